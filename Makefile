@@ -1,0 +1,27 @@
+# region_tracking: the two commands of the README, plus benchmarks.
+#   make sim    run the simulated team (3 robots, 12 targets) and print the Observation
+#   make test   run the whole test suite (what CI runs)
+#   make bench  run every benchmark under benchmarks/, results in benchmarks/results.{json,md}
+PY := .venv/bin/python
+SIM_ARGS ?=
+TEST_ARGS ?=
+
+.PHONY: venv sim test bench lint clean
+
+venv:
+	@bash scripts/setup_venv.sh
+
+sim: venv
+	$(PY) -m region_tracking.tools.sim_team $(SIM_ARGS)
+
+test: venv
+	$(PY) -m pytest $(TEST_ARGS)
+
+bench: venv
+	$(PY) benchmarks/run_all.py
+
+lint: venv
+	$(PY) -m pytest test/test_flake8.py test/test_pep257.py test/test_copyright.py
+
+clean:
+	rm -rf build install log .pytest_cache benchmarks/results.json benchmarks/results.md

@@ -1,0 +1,56 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""ament_python packaging for region_tracking."""
+
+from glob import glob
+import os
+
+from setuptools import find_packages, setup
+
+package_name = 'region_tracking'
+
+
+def data_tree(folder, pattern):
+    """List (install_dir, [files]) pairs for every file under folder matching pattern."""
+    pairs = {}
+    for path in sorted(glob(os.path.join(folder, '**', pattern), recursive=True)):
+        target = os.path.join('share', package_name, os.path.dirname(path))
+        pairs.setdefault(target, []).append(path)
+    return sorted(pairs.items())
+
+
+# One line per executable: `ros2 run region_tracking <name>`.
+# Entries under region_tracking.nodes are ROS nodes (the packaging test starts each one).
+console_scripts = [
+]
+
+setup(
+    name=package_name,
+    version='0.1.0',
+    packages=find_packages(exclude=['test', 'benchmarks']),
+    data_files=[
+        ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
+        ('share/' + package_name, ['package.xml']),
+        ('share/' + package_name + '/launch', sorted(glob('launch/*.launch.py'))),
+    ] + data_tree('config', '*.yaml'),
+    install_requires=['setuptools'],
+    zip_safe=True,
+    maintainer='The region_tracking Authors',
+    maintainer_email='region-tracking@example.org',
+    description='Cooperative multi-robot target tracking with the Region-based Approach.',
+    license='Apache-2.0',
+    tests_require=['pytest'],
+    entry_points={'console_scripts': console_scripts},
+)

@@ -1,0 +1,194 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+The one helper for tests that use DDS: isolation and processes that always stop.
+
+Every :class:`RosEnv` takes its own ROS_DOMAIN_ID (held by a lock file, so parallel test
+runs never share one), a temporary ROS_HOME / ROS_LOG_DIR, and localhost-only discovery.
+Children run with this interpreter (the venv's), and :meth:`RosEnv.stop_all` stops them with
+SIGINT, then SIGTERM, then SIGKILL plus removal of the Fast DDS shared memory they left.
+"""
+
+from __future__ import annotations
+
+import fcntl
+import os
+import queue
+import re
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from typing import Optional
+
+DOMAIN_RANGE = range(20, 101)
+_LOCK_DIR = os.path.join(tempfile.gettempdir(), 'region_tracking_domains')
+
+
+def _claim_domain() -> tuple[int, int]:
+    """Lock and return (domain_id, lock_fd) for a domain no other test run holds."""
+    os.makedirs(_LOCK_DIR, exist_ok=True)
+    start = os.getpid() % len(DOMAIN_RANGE)
+    for offset in range(len(DOMAIN_RANGE)):
+        domain = DOMAIN_RANGE[(start + offset) % len(DOMAIN_RANGE)]
+        fd = os.open(os.path.join(_LOCK_DIR, f'{domain}.lock'), os.O_CREAT | os.O_RDWR)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            return domain, fd
+        except OSError:
+            os.close(fd)
+    raise RuntimeError('no free ROS_DOMAIN_ID for the test')
+
+
+class RosProcess:
+    """A child process whose merged stdout/stderr lines are collected in the background."""
+
+    def __init__(self, name: str, popen: subprocess.Popen, started: float):
+        self.name = name
+        self.popen = popen
+        self.started = started
+        self.lines: list[str] = []
+        self._queue: 'queue.Queue[str]' = queue.Queue()
+        self._reader = threading.Thread(target=self._read, daemon=True)
+        self._reader.start()
+
+    def _read(self) -> None:
+        for line in self.popen.stdout:
+            line = line.rstrip('\n')
+            self.lines.append(line)
+            self._queue.put(line)
+
+    @property
+    def output(self) -> str:
+        """Everything the process printed so far."""
+        return '\n'.join(self.lines)
+
+    def alive(self) -> bool:
+        """Return True while the process runs."""
+        return self.popen.poll() is None
+
+    def wait_for(self, pattern: str, timeout: float = 30.0) -> re.Match:
+        """Wait for an output line matching pattern (regex); raise with the output if none."""
+        regex = re.compile(pattern)
+        for line in list(self.lines):
+            match = regex.search(line)
+            if match:
+                return match
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            try:
+                line = self._queue.get(timeout=0.1)
+            except queue.Empty:
+                if not self.alive() and self._queue.empty():
+                    break
+                continue
+            match = regex.search(line)
+            if match:
+                return match
+        raise AssertionError(f'{self.name}: no line matching {pattern!r} within {timeout} s; '
+                             f'exit={self.popen.poll()}; output:\n{self.output[-4000:]}')
+
+    def wait_exit(self, timeout: float = 30.0) -> int:
+        """Wait for the process to exit by itself; return its exit code."""
+        code = self.popen.wait(timeout=timeout)
+        self._reader.join(timeout=2.0)
+        return code
+
+    def stop(self, grace: float = 10.0) -> Optional[int]:
+        """Stop: SIGINT, then SIGTERM, then SIGKILL and shared-memory clean-up."""
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            if not self.alive():
+                break
+            self.popen.send_signal(sig)
+            try:
+                self.popen.wait(timeout=grace)
+            except subprocess.TimeoutExpired:
+                continue
+        if self.alive():
+            self.popen.kill()
+            self.popen.wait(timeout=grace)
+            remove_orphan_shm(self.started)
+        self._reader.join(timeout=2.0)
+        return self.popen.returncode
+
+
+def remove_orphan_shm(since: float) -> None:
+    """Remove /dev/shm/fastrtps_* files made after since that no live process holds open."""
+    try:
+        names = [n for n in os.listdir('/dev/shm') if n.startswith(('fastrtps_', 'sem.fastrtps_'))]
+    except FileNotFoundError:
+        return
+    held = set()
+    for pid in filter(str.isdigit, os.listdir('/proc')):
+        try:
+            for fd in os.listdir(f'/proc/{pid}/fd'):
+                held.add(os.readlink(f'/proc/{pid}/fd/{fd}'))
+        except OSError:
+            continue
+    for name in names:
+        path = os.path.join('/dev/shm', name)
+        try:
+            if os.stat(path).st_mtime >= since - 1.0 and path not in held:
+                os.unlink(path)
+        except OSError:
+            pass
+
+
+class RosEnv:
+    """An isolated ROS 2 environment for one test: own domain, own ROS_HOME, own processes."""
+
+    def __init__(self) -> None:
+        self.domain_id, self._lock_fd = _claim_domain()
+        self.home = tempfile.mkdtemp(prefix='rt_ros_home_')
+        self.env = dict(os.environ)
+        self.env.update({
+            'ROS_DOMAIN_ID': str(self.domain_id),
+            'ROS_HOME': self.home,
+            'ROS_LOG_DIR': os.path.join(self.home, 'log'),
+            'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST',
+            'RMW_IMPLEMENTATION': 'rmw_fastrtps_cpp',
+            'PYTHONUNBUFFERED': '1',
+            'RCUTILS_COLORIZED_OUTPUT': '0',
+        })
+        self.env.pop('ROS_LOCALHOST_ONLY', None)
+        self.processes: list[RosProcess] = []
+
+    def start(self, args: list[str], name: Optional[str] = None,
+              env: Optional[dict] = None) -> RosProcess:
+        """Start a child process with this interpreter and the isolated environment."""
+        child_env = dict(self.env)
+        child_env.update(env or {})
+        popen = subprocess.Popen([sys.executable] + list(args), env=child_env,
+                                 stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                 stdin=subprocess.DEVNULL, text=True, bufsize=1)
+        proc = RosProcess(name or ' '.join(args[:2]), popen, time.time())
+        self.processes.append(proc)
+        return proc
+
+    def start_module(self, module: str, *args: str, name: Optional[str] = None) -> RosProcess:
+        """Start python -m module args..."""
+        return self.start(['-m', module] + list(args), name=name or module.rsplit('.', 1)[-1])
+
+    def stop_all(self) -> None:
+        """Stop every process this environment started, newest first."""
+        for proc in reversed(self.processes):
+            proc.stop()
+
+    def close(self) -> None:
+        """Stop everything and release the domain id."""
+        self.stop_all()
+        os.close(self._lock_fd)
