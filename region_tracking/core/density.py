@@ -1,0 +1,236 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+Robot and target density fields, the paper's Eqs. 2-9.
+
+A point model (a robot or a target) is a delta function (Eqs. 2, 4) or a bi-variate Gaussian
+N(mu_i, Sigma_i) (Eqs. 3, 5). The region boundary R is a binary disk of radius r (Eq. 6) or a
+zero-mean Gaussian N(0, sigma_R^2 I) (Eq. 7). The density D = (sum of point models) (x) R
+(Eqs. 8, 9) is evaluated at the cell centres of a :class:`~region_tracking.core.grid.Grid`:
+
+- delta (x) binary: exact, the count of points closer than r (a disk stamped per point);
+- delta (x) Gaussian: exact, sum_i N(x; x_i, Sigma_R) stamped per point (separable);
+- Gaussian (x) Gaussian: exact closed form, sum_i N(x; mu_i, Sigma_i + Sigma_R) stamped per
+  point (separable when the covariance is diagonal);
+- Gaussian (x) binary: no closed form; each Gaussian is rasterised as cell masses and the
+  mass field is convolved with the sampled disk by FFT.
+
+Gaussian stamps are truncated at `cutoff` standard deviations (default 5: the neglected tail
+is below 4e-6 of the peak). :func:`direct_density` is the brute-force numerical convolution
+the fast paths are checked against (tests) and timed against (benchmarks).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+import math
+from typing import Optional
+
+import numpy as np
+from region_tracking.core.grid import Grid
+from scipy import signal
+
+POINT_MODELS = ('delta', 'gaussian')
+REGION_MODELS = ('binary', 'gaussian')
+
+
+@dataclass(frozen=True)
+class Region:
+    """The region boundary R: a binary disk of radius (Eq. 6) or N(0, sigma^2 I) (Eq. 7)."""
+
+    model: str = 'gaussian'
+    radius: float = 8.0
+    sigma: float = 4.0
+
+    def __post_init__(self) -> None:
+        """Refuse unknown models and non-positive sizes."""
+        if self.model not in REGION_MODELS:
+            raise ValueError(f'region model must be one of {list(REGION_MODELS)}, '
+                             f'got {self.model!r}')
+        if not (math.isfinite(self.radius) and self.radius > 0.0):
+            raise ValueError(f'region radius must be finite and > 0, got {self.radius}')
+        if not (math.isfinite(self.sigma) and self.sigma > 0.0):
+            raise ValueError(f'region sigma must be finite and > 0, got {self.sigma}')
+
+    def peak(self) -> float:
+        """R(0): 1 for the disk, 1 / (2 pi sigma^2) for the Gaussian."""
+        if self.model == 'binary':
+            return 1.0
+        return 1.0 / (2.0 * math.pi * self.sigma * self.sigma)
+
+    def evaluate(self, dx: np.ndarray, dy: np.ndarray) -> np.ndarray:
+        """R at the offsets (dx, dy) (broadcast together)."""
+        d2 = np.asarray(dx) ** 2 + np.asarray(dy) ** 2
+        if self.model == 'binary':
+            return (d2 < self.radius * self.radius).astype(float)
+        return self.peak() * np.exp(-0.5 * d2 / (self.sigma * self.sigma))
+
+
+def _as_points(points: np.ndarray) -> np.ndarray:
+    pts = np.asarray(points, dtype=float).reshape(-1, 2)
+    if not np.isfinite(pts).all():
+        raise ValueError('density points must be finite')
+    return pts
+
+
+def _as_covariances(covariances: Optional[np.ndarray], count: int) -> Optional[np.ndarray]:
+    if covariances is None:
+        return None
+    covs = np.asarray(covariances, dtype=float)
+    if covs.shape == (2, 2):
+        covs = np.broadcast_to(covs, (count, 2, 2))
+    covs = covs.reshape(-1, 2, 2)
+    if covs.shape[0] != count:
+        raise ValueError(f'{covs.shape[0]} covariances for {count} points')
+    if not np.isfinite(covs).all():
+        raise ValueError('covariances must be finite')
+    return covs
+
+
+def _window(centres: np.ndarray, origin: float, res: float, low: float, high: float,
+            size: int) -> tuple[int, int]:
+    """Return the index range [i0, i1) of cell centres within [low, high]."""
+    i0 = max(0, int(math.ceil((low - origin) / res - 0.5)))
+    i1 = min(size, int(math.floor((high - origin) / res - 0.5)) + 1)
+    return i0, i1
+
+
+def density(grid: Grid, points: np.ndarray, region: Region,
+            covariances: Optional[np.ndarray] = None, cutoff: float = 5.0) -> np.ndarray:
+    """
+    Return D = (sum of point models) (x) R at the cell centres, shape grid.shape.
+
+    points is (N, 2) in the grid's frame; covariances None selects the delta model, else an
+    (N, 2, 2) array (or one (2, 2) for all) selects the Gaussian model. Points outside the
+    grid still contribute where their region overlaps it.
+    """
+    pts = _as_points(points)
+    covs = _as_covariances(covariances, len(pts))
+    field = grid.zeros()
+    if len(pts) == 0:
+        return field
+    if region.model == 'binary' and covs is not None:
+        return _gaussian_disk(grid, pts, covs, region, cutoff)
+    xs, ys = grid.xs(), grid.ys()
+    res = grid.resolution
+    s2r = region.sigma * region.sigma
+    for index, (px, py) in enumerate(pts):
+        if region.model == 'binary':
+            reach_x = reach_y = region.radius
+        elif covs is None:
+            reach_x = reach_y = cutoff * region.sigma
+            sxx, syy, sxy = s2r, s2r, 0.0
+        else:
+            cov = covs[index]
+            sxx, syy = cov[0, 0] + s2r, cov[1, 1] + s2r
+            sxy = 0.5 * (cov[0, 1] + cov[1, 0])
+            reach_x, reach_y = cutoff * math.sqrt(sxx), cutoff * math.sqrt(syy)
+        c0, c1 = _window(xs, grid.xmin, res, px - reach_x, px + reach_x, grid.nx)
+        r0, r1 = _window(ys, grid.ymin, res, py - reach_y, py + reach_y, grid.ny)
+        if c0 >= c1 or r0 >= r1:
+            continue
+        dx = xs[c0:c1] - px
+        dy = ys[r0:r1] - py
+        if region.model == 'binary':
+            stamp = (dy[:, None] ** 2 + dx[None, :] ** 2) < region.radius * region.radius
+            field[r0:r1, c0:c1] += stamp
+            continue
+        det = sxx * syy - sxy * sxy
+        coef = 1.0 / (2.0 * math.pi * math.sqrt(det))
+        if sxy == 0.0:
+            gx = np.exp(-0.5 * dx * dx / sxx)
+            gy = np.exp(-0.5 * dy * dy / syy)
+            field[r0:r1, c0:c1] += coef * np.outer(gy, gx)
+        else:
+            ixx, iyy, ixy = syy / det, sxx / det, -sxy / det
+            quad = (ixx * dx[None, :] ** 2 + 2.0 * ixy * dx[None, :] * dy[:, None]
+                    + iyy * dy[:, None] ** 2)
+            field[r0:r1, c0:c1] += coef * np.exp(-0.5 * quad)
+    return field
+
+
+def rasterise(grid: Grid, points: np.ndarray, covariances: Optional[np.ndarray] = None,
+              cutoff: float = 5.0) -> np.ndarray:
+    """
+    Return the point models as masses per cell (each in-grid point has mass 1).
+
+    Delta points put their mass in the cell that holds them; Gaussian points spread it over
+    the cells within cutoff sigma, proportionally to the pdf at the cell centres (a Gaussian
+    narrower than a cell lands in the nearest cell). Mass outside the grid is lost.
+    """
+    pts = _as_points(points)
+    covs = _as_covariances(covariances, len(pts))
+    mass = grid.zeros()
+    xs, ys = grid.xs(), grid.ys()
+    res = grid.resolution
+    for index, (px, py) in enumerate(pts):
+        if covs is None or max(covs[index, 0, 0], covs[index, 1, 1]) <= 0.0:
+            if grid.contains(px, py):
+                mass[grid.cell_of(px, py)] += 1.0
+            continue
+        cov = covs[index]
+        # Never narrower than a cell: keeps the rasterised mass on the grid.
+        sxx = max(cov[0, 0], (0.5 * res) ** 2)
+        syy = max(cov[1, 1], (0.5 * res) ** 2)
+        sxy = 0.5 * (cov[0, 1] + cov[1, 0])
+        sxy = math.copysign(min(abs(sxy), 0.99 * math.sqrt(sxx * syy)), sxy)
+        reach_x, reach_y = cutoff * math.sqrt(sxx), cutoff * math.sqrt(syy)
+        c0, c1 = _window(xs, grid.xmin, res, px - reach_x, px + reach_x, grid.nx)
+        r0, r1 = _window(ys, grid.ymin, res, py - reach_y, py + reach_y, grid.ny)
+        if c0 >= c1 or r0 >= r1:
+            continue
+        dx = xs[c0:c1] - px
+        dy = ys[r0:r1] - py
+        det = sxx * syy - sxy * sxy
+        quad = (syy * dx[None, :] ** 2 - 2.0 * sxy * dx[None, :] * dy[:, None]
+                + sxx * dy[:, None] ** 2) / det
+        pdf = np.exp(-0.5 * quad) / (2.0 * math.pi * math.sqrt(det))
+        mass[r0:r1, c0:c1] += pdf * grid.cell_area
+    return mass
+
+
+def region_kernel(grid: Grid, region: Region, cutoff: float = 5.0) -> np.ndarray:
+    """Return R sampled at whole-cell offsets, an odd square array centred on offset 0."""
+    reach = region.radius if region.model == 'binary' else cutoff * region.sigma
+    half = int(math.floor(reach / grid.resolution))
+    offsets = np.arange(-half, half + 1) * grid.resolution
+    return region.evaluate(offsets[None, :], offsets[:, None])
+
+
+def _gaussian_disk(grid: Grid, pts: np.ndarray, covs: np.ndarray, region: Region,
+                   cutoff: float) -> np.ndarray:
+    mass = rasterise(grid, pts, covs, cutoff)
+    kernel = region_kernel(grid, region, cutoff)
+    field = signal.fftconvolve(mass, kernel, mode='same')
+    # FFT round-off leaves values ~1e-16 where the exact result is 0.
+    field[field < 1e-9] = 0.0
+    return field
+
+
+def direct_density(grid: Grid, points: np.ndarray, region: Region,
+                   covariances: Optional[np.ndarray] = None, cutoff: float = 5.0,
+                   kernel_cutoff: Optional[float] = None) -> np.ndarray:
+    """
+    Brute-force baseline: rasterise the point models, then a direct (non-FFT) 2-D convolution.
+
+    The Gaussian region kernel is sampled out to kernel_cutoff sigma (default: far enough
+    to cover the whole grid, which makes this the plain numerical convolution integral).
+    """
+    mass = rasterise(grid, points, covariances, cutoff)
+    if region.model == 'gaussian' and kernel_cutoff is None:
+        span = max(grid.xmax - grid.xmin, grid.ymax - grid.ymin)
+        kernel_cutoff = span / region.sigma + 1.0
+    kernel = region_kernel(grid, region, kernel_cutoff or cutoff)
+    return signal.convolve2d(mass, kernel, mode='same')

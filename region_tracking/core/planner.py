@@ -1,0 +1,251 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+The Region-based planner (paper Section 3): team picture in, one goal out.
+
+:class:`RegionPlanner.plan` takes what a robot knows about its team (a
+:class:`~region_tracking.core.team.TeamState` holding the robot itself under its own name),
+keeps the robots in radio range with a fresh pose and their merged targets, builds the robot
+and target densities (Eqs. 2-9), the urgency (Eq. 10, regularised) and this robot's utility
+(Eq. 11), and applies the configured strategy:
+
+=================  ====================================================================
+strategy           goal
+=================  ====================================================================
+global_max         peak of the utility (Eq. 13)
+local_gradient     end of a hill climb on the utility from the robot's cell, at most
+                   gradient_horizon metres; on a flat (zero) utility, a step of
+                   gradient_horizon towards the utility peak; at a local maximum, stay
+cog_following      centre of the targets this robot itself reports (no communication)
+=================  ====================================================================
+
+Nothing to track (no target known to global_max / local_gradient, none in view for
+cog_following): the goal is the farthest point of the robot's own Voronoi cell among the
+robots it knows (cog_following knows only itself), a step of at most gradient_horizon towards
+it for local_gradient. The goal is always finite and inside the bounds; the same inputs give
+the same goal.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields, replace
+import math
+from typing import Optional
+
+import numpy as np
+
+from region_tracking.core import strategies
+from region_tracking.core.density import density, POINT_MODELS, Region, REGION_MODELS
+from region_tracking.core.geometry import Pose2D
+from region_tracking.core.grid import Grid
+from region_tracking.core.team import TeamState, TeamView
+from region_tracking.core.urgency import urgency, utility
+
+STRATEGIES = ('global_max', 'local_gradient', 'cog_following')
+#: Largest grid the planner accepts (cells), so a typo in bounds cannot exhaust memory.
+MAX_CELLS = 25_000_000
+
+
+def _positive(name: str, value: float) -> None:
+    if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0.0):
+        raise ValueError(f'{name} must be a finite number > 0, got {value!r}')
+
+
+@dataclass
+class PlannerConfig:
+    """Every planner parameter, with its default (the node's parameters of the same name)."""
+
+    strategy: str = 'global_max'          # global_max | local_gradient | cog_following
+    robot_model: str = 'gaussian'         # delta (Eq. 2) | gaussian (Eq. 3)
+    target_model: str = 'gaussian'        # delta (Eq. 4) | gaussian (Eq. 5)
+    region_model: str = 'gaussian'        # binary (Eq. 6) | gaussian (Eq. 7)
+    region_radius: float = 8.0            # m, binary region radius r
+    region_sigma: float = 4.0             # m, Gaussian region Sigma = sigma^2 I
+    target_sigma: float = 0.5             # m, per-target sigma of the Gaussian target model
+    robot_sigma: float = 0.5              # m, robot sigma when a pose comes without covariance
+    grid_resolution: float = 1.0          # m per cell
+    bounds: tuple = (0.0, 0.0, 50.0, 50.0)  # [xmin, ymin, xmax, ymax], map frame, m
+    comm_range: float = -1.0              # m, radio range; -1 = unlimited
+    peer_timeout: float = 3.0             # s, a report older than this is ignored
+    merge_radius: float = 1.0             # m, targets of different robots closer = one
+    cost_scale: float = 10.0              # m, c_r(d) = 1 + d / cost_scale
+    regularisation: float = 0.05          # u = Dt / (Dr + regularisation * R(0))
+    gradient_horizon: float = 5.0         # m, longest local_gradient climb / explore step
+    gaussian_cutoff: float = 5.0          # sigmas at which Gaussian stamps are truncated
+
+    def validate(self) -> None:
+        """Raise ValueError with a clear reason when a value is unusable."""
+        if self.strategy not in STRATEGIES:
+            raise ValueError(f'strategy must be one of {list(STRATEGIES)}, '
+                             f'got {self.strategy!r}')
+        for name in ('robot_model', 'target_model'):
+            if getattr(self, name) not in POINT_MODELS:
+                raise ValueError(f'{name} must be one of {list(POINT_MODELS)}, '
+                                 f'got {getattr(self, name)!r}')
+        if self.region_model not in REGION_MODELS:
+            raise ValueError(f'region_model must be one of {list(REGION_MODELS)}, '
+                             f'got {self.region_model!r}')
+        for name in ('region_radius', 'region_sigma', 'grid_resolution', 'peer_timeout',
+                     'cost_scale', 'regularisation', 'gradient_horizon'):
+            _positive(name, getattr(self, name))
+        for name in ('target_sigma', 'robot_sigma', 'merge_radius'):
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0.0):
+                raise ValueError(f'{name} must be a finite number >= 0, got {value!r}')
+        if not (isinstance(self.comm_range, (int, float)) and math.isfinite(self.comm_range)
+                and (self.comm_range > 0.0 or self.comm_range == -1.0)):
+            raise ValueError(f'comm_range must be > 0 m or -1 (unlimited), '
+                             f'got {self.comm_range!r}')
+        if not (isinstance(self.gaussian_cutoff, (int, float))
+                and 2.0 <= self.gaussian_cutoff <= 10.0):
+            raise ValueError(f'gaussian_cutoff must be in [2, 10] sigmas, '
+                             f'got {self.gaussian_cutoff!r}')
+        grid = Grid.from_bounds(self.bounds, self.grid_resolution)
+        if grid.nx * grid.ny > MAX_CELLS:
+            raise ValueError(f'bounds {list(self.bounds)} at {self.grid_resolution} m make '
+                             f'{grid.nx * grid.ny} cells, more than {MAX_CELLS}')
+        if self.region_radius < self.grid_resolution:
+            raise ValueError(f'region_radius ({self.region_radius} m) must be at least '
+                             f'grid_resolution ({self.grid_resolution} m)')
+        if self.gradient_horizon < self.grid_resolution:
+            raise ValueError(f'gradient_horizon ({self.gradient_horizon} m) must be at least '
+                             f'grid_resolution ({self.grid_resolution} m)')
+
+    def with_changes(self, **changes) -> 'PlannerConfig':
+        """Return a validated copy with some fields changed."""
+        known = {f.name for f in fields(self)}
+        unknown = set(changes) - known
+        if unknown:
+            raise ValueError(f'unknown planner parameter(s): {sorted(unknown)}')
+        config = replace(self, **changes)
+        config.validate()
+        return config
+
+
+@dataclass
+class Plan:
+    """One planning result: the goal and why, plus the fields it came from."""
+
+    goal: Pose2D                          # always finite, inside bounds
+    strategy: str
+    reason: str                           # why this goal
+    urgency: Optional[np.ndarray] = None  # (ny, nx), None for cog_following
+    utility: Optional[np.ndarray] = None  # (ny, nx), None for cog_following
+    exploring: bool = False               # True when there was nothing to track
+    robots: int = 0                       # robots taken into account (self included)
+    targets: int = 0                      # targets taken into account (after merging)
+    robot_density: Optional[np.ndarray] = field(default=None, repr=False)
+    target_density: Optional[np.ndarray] = field(default=None, repr=False)
+
+
+class RegionPlanner:
+    """The Region-based Approach for one robot: densities, urgency, utility, strategy."""
+
+    def __init__(self, config: PlannerConfig) -> None:
+        """Validate config and prepare the grid and region model."""
+        config.validate()
+        self.config = config
+        self.grid = Grid.from_bounds(config.bounds, config.grid_resolution)
+        self.region = Region(config.region_model, float(config.region_radius),
+                             float(config.region_sigma))
+
+    # Fields --------------------------------------------------------------------------------
+    def robot_density(self, view: TeamView) -> np.ndarray:
+        """Return Dr for the robots of view (Eq. 2 or 3, convolved with R by Eq. 8)."""
+        covs = None
+        if self.config.robot_model == 'gaussian':
+            default = np.eye(2) * self.config.robot_sigma ** 2
+            covs = np.array([default if c is None else c for c in view.covariances])
+        return density(self.grid, view.positions, self.region, covs,
+                       self.config.gaussian_cutoff)
+
+    def target_density(self, targets_xy: np.ndarray) -> np.ndarray:
+        """Return Dt for targets (Eq. 4 or 5, convolved with R by Eq. 9)."""
+        covs = None
+        if self.config.target_model == 'gaussian':
+            covs = np.eye(2) * self.config.target_sigma ** 2
+        return density(self.grid, targets_xy, self.region, covs, self.config.gaussian_cutoff)
+
+    def urgency(self, view: TeamView) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Return (u, Dr, Dt) for view."""
+        d_r = self.robot_density(view)
+        d_t = self.target_density(view.targets_xy)
+        return urgency(d_t, d_r, self.region.peak(), self.config.regularisation), d_r, d_t
+
+    # Planning ------------------------------------------------------------------------------
+    def plan(self, self_name: str, team: TeamState, now: float) -> Plan:
+        """
+        Return the goal of robot self_name at time now.
+
+        comm_range and peer_timeout are those of this planner's config, applied relative to
+        self_name's pose at now (team is not modified). Raises LookupError when self_name has
+        no fresh pose in team: there is nothing to plan from.
+        """
+        scoped = TeamState(self.config.peer_timeout, self.config.merge_radius,
+                           self.config.comm_range)
+        scoped.entries = team.entries
+        view = scoped.view(self_name, now)
+        me = team.entries[self_name].pose
+        strategy = self.config.strategy
+        if strategy == 'cog_following':
+            return self._cog(view, me)
+        u, d_r, d_t = self.urgency(view)
+        big_u = utility(u, self.grid, me.x, me.y, self.config.cost_scale)
+        plan = Plan(goal=me, strategy=strategy, reason='', urgency=u, utility=big_u,
+                    robots=len(view.names), targets=len(view.targets_xy),
+                    robot_density=d_r, target_density=d_t)
+        if len(view.targets_xy) == 0 or not float(big_u.max()) > 0.0:
+            goal = strategies.explore_goal(self.grid, view.positions, view.self_index)
+            plan.exploring = True
+            if strategy == 'local_gradient':
+                goal = strategies.limit_step((me.x, me.y), goal, self.config.gradient_horizon)
+            plan.reason = (f'no targets known: exploring the far side of own Voronoi cell '
+                           f'({len(view.names)} robot(s) known)')
+        elif strategy == 'global_max':
+            goal = self.grid.centre(*strategies.global_max(big_u))
+            plan.reason = 'peak of utility'
+        else:
+            goal, plan.reason = self._local_gradient(big_u, me)
+        plan.goal = self._pose(me, goal)
+        return plan
+
+    def _local_gradient(self, big_u: np.ndarray, me: Pose2D) -> tuple:
+        start = self.grid.cell_of(me.x, me.y)
+        steps = max(1, int(round(self.config.gradient_horizon / self.grid.resolution)))
+        end = strategies.hill_climb(big_u, start, steps)
+        if end != start:
+            return self.grid.centre(*end), 'hill climb on utility'
+        if big_u[start] > 0.0:
+            return self.grid.clamp(me.x, me.y), 'at a local maximum of utility: staying'
+        peak = self.grid.centre(*strategies.global_max(big_u))
+        goal = strategies.limit_step((me.x, me.y), peak, self.config.gradient_horizon)
+        return self.grid.clamp(*goal), 'no utility here: stepping towards the utility peak'
+
+    def _cog(self, view: TeamView, me: Pose2D) -> Plan:
+        own = view.own_targets_xy
+        if len(own):
+            goal = self.grid.clamp(*strategies.centre_of_targets(own))
+            return Plan(self._pose(me, goal), 'cog_following',
+                        f'centre of {len(own)} own target(s)', robots=1, targets=len(own))
+        goal = strategies.explore_goal(self.grid, np.array([[me.x, me.y]]), 0)
+        return Plan(self._pose(me, goal), 'cog_following',
+                    'no target in view: exploring the farthest point', exploring=True,
+                    robots=1, targets=0)
+
+    def _pose(self, me: Pose2D, goal: tuple) -> Pose2D:
+        x, y = self.grid.clamp(*goal)
+        dx, dy = x - me.x, y - me.y
+        yaw = math.atan2(dy, dx) if math.hypot(dx, dy) > 1e-6 else me.yaw
+        return Pose2D(x, y, yaw)

@@ -1,0 +1,109 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+Motion strategies over a utility field (paper Section 3.3) and the fall-backs they share.
+
+- :func:`global_max`: the peak of the utility, Eq. 13 (first cell in row-major order on ties).
+- :func:`hill_climb`: Eq. 12 read as the text means it (towards higher utility): from the
+  robot's cell, step to the best of the 8 neighbours while that is strictly higher, at most
+  `steps` times; the goal is where the climb ends.
+- :func:`centre_of_targets`: the COG Following baseline, the mean of the robot's own targets.
+- :func:`explore_goal`: where to go when there is nothing to track: the point of the robot's
+  own Voronoi cell (cells nearer to it than to any known teammate) farthest from it. A lone
+  robot patrols between far corners; a team spreads out. Never the robot's own position, so
+  an idle robot never stands still for ever.
+- :func:`limit_step`: cut a goal back to at most a given distance from the robot.
+
+Everything is deterministic: ties are broken by array order, never at random.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from region_tracking.core.grid import Grid
+
+# Neighbour order of the hill climb (fixed, so ties always break the same way).
+_NEIGHBOURS = ((0, 1), (1, 0), (0, -1), (-1, 0), (1, 1), (1, -1), (-1, -1), (-1, 1))
+
+
+def global_max(utility_field: np.ndarray) -> tuple[int, int]:
+    """Return the (row, col) of the utility's peak (Eq. 13)."""
+    flat = int(np.argmax(utility_field))
+    row, col = divmod(flat, utility_field.shape[1])
+    return row, col
+
+
+def hill_climb(utility_field: np.ndarray, start: tuple[int, int],
+               steps: int) -> tuple[int, int]:
+    """Climb from start to ever higher neighbours, at most steps cells; return the end cell."""
+    ny, nx = utility_field.shape
+    row, col = start
+    for _ in range(max(0, int(steps))):
+        best, best_value = None, utility_field[row, col]
+        for d_row, d_col in _NEIGHBOURS:
+            r, c = row + d_row, col + d_col
+            if 0 <= r < ny and 0 <= c < nx and utility_field[r, c] > best_value:
+                best, best_value = (r, c), utility_field[r, c]
+        if best is None:
+            break
+        row, col = best
+    return row, col
+
+
+def centre_of_targets(targets_xy: np.ndarray) -> tuple[float, float]:
+    """Return the mean of an (N >= 1, 2) array of targets."""
+    pts = np.asarray(targets_xy, dtype=float).reshape(-1, 2)
+    if len(pts) == 0:
+        raise ValueError('no targets to take the centre of')
+    return float(pts[:, 0].mean()), float(pts[:, 1].mean())
+
+
+def explore_goal(grid: Grid, positions: np.ndarray, self_index: int,
+                 max_cells: int = 200) -> tuple[float, float]:
+    """
+    Return the point of the robot's own Voronoi cell farthest from it.
+
+    positions is (K, 2), robot self_index is this one. The search runs on a grid thinned to
+    at most max_cells per side (the precision an exploration goal needs).
+    """
+    pts = np.asarray(positions, dtype=float).reshape(-1, 2)
+    stride = max(1, int(math.ceil(max(grid.nx, grid.ny) / max_cells)))
+    xs, ys = grid.xs()[::stride], grid.ys()[::stride]
+    me = pts[self_index]
+    d_self = (ys[:, None] - me[1]) ** 2 + (xs[None, :] - me[0]) ** 2
+    d_other = np.full_like(d_self, np.inf)
+    for index, (px, py) in enumerate(pts):
+        if index != self_index:
+            np.minimum(d_other, (ys[:, None] - py) ** 2 + (xs[None, :] - px) ** 2, out=d_other)
+    score = np.where(d_self <= d_other, d_self, -1.0)
+    row, col = divmod(int(np.argmax(score)), score.shape[1])
+    if score[row, col] <= 0.0:
+        # Degenerate (every cell nearer to a teammate at the same spot): farthest point at all.
+        row, col = divmod(int(np.argmax(d_self)), d_self.shape[1])
+    return grid.clamp(xs[col], ys[row])
+
+
+def limit_step(start: tuple[float, float], goal: tuple[float, float],
+               max_distance: float) -> tuple[float, float]:
+    """Return goal, or the point max_distance from start towards it if goal is farther."""
+    dx, dy = goal[0] - start[0], goal[1] - start[1]
+    dist = math.hypot(dx, dy)
+    if dist <= max_distance or dist == 0.0:
+        return float(goal[0]), float(goal[1])
+    scale = max_distance / dist
+    return float(start[0] + dx * scale), float(start[1] + dy * scale)

@@ -1,0 +1,262 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+What one robot knows about its team: every robot's latest pose and tracked targets.
+
+The robot itself is one entry of its own TeamState (under its own name). Entries carry the
+stamp they were reported with; an entry older than peer_timeout counts as absent and
+:meth:`TeamState.expire` forgets it. :meth:`TeamState.view` gives the planner's picture for
+one robot at one time: the robots in radio range (comm_range from its own pose, -1 =
+unlimited) with a fresh pose, and their targets with duplicates merged (targets reported by
+different robots closer than merge_radius count once, at their mean). A teammate whose pose
+is unknown or stale contributes nothing (its range cannot be checked).
+
+Inputs are checked: NaN or infinite values, malformed arrays, covariances that are not
+symmetric positive semi-definite, and (when bounds are given) positions outside the bounds are
+refused; nothing unchecked reaches the planner.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+import math
+from typing import Optional, Sequence
+
+import numpy as np
+from region_tracking.core.geometry import Pose2D
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import connected_components
+from scipy.spatial import cKDTree
+
+
+@dataclass
+class TeamEntry:
+    """One robot's latest report: pose (+ xy covariance) and targets, each with its stamp."""
+
+    pose: Optional[Pose2D] = None
+    covariance_xy: Optional[np.ndarray] = None
+    pose_stamp: float = -math.inf
+    targets_xy: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+    targets_stamp: float = -math.inf
+
+
+@dataclass
+class TeamView:
+    """The team as one robot sees it at one time (robots sorted by name, self included)."""
+
+    self_name: str
+    names: list
+    positions: np.ndarray          # (K, 2)
+    covariances: list              # K entries: (2, 2) array or None
+    targets_xy: np.ndarray         # (M, 2), merged across robots
+    own_targets_xy: np.ndarray     # (m, 2), the targets self_name itself reports
+
+    @property
+    def self_index(self) -> int:
+        """Index of self_name in names."""
+        return self.names.index(self.self_name)
+
+
+def _finite(*values: float) -> bool:
+    return all(math.isfinite(v) for v in values)
+
+
+def valid_covariance(cov: np.ndarray) -> bool:
+    """Return True for a finite, symmetric, positive semi-definite 2x2 matrix."""
+    cov = np.asarray(cov, dtype=float)
+    if cov.shape != (2, 2) or not np.isfinite(cov).all():
+        return False
+    if abs(cov[0, 1] - cov[1, 0]) > 1e-9 * max(1.0, abs(cov[0, 1])):
+        return False
+    return bool(cov[0, 0] >= 0.0 and cov[1, 1] >= 0.0
+                and cov[0, 0] * cov[1, 1] - cov[0, 1] * cov[1, 0] >= -1e-12)
+
+
+def merge_targets(groups: Sequence[np.ndarray], merge_radius: float) -> np.ndarray:
+    """
+    Merge targets reported by different robots that lie within merge_radius of each other.
+
+    groups holds one (N_i, 2) array per robot. Points of different robots closer than
+    merge_radius are linked; each connected group becomes its mean. Points from the same robot
+    are never merged with each other directly. The result is sorted (x, then y), so it does
+    not depend on the order of the groups.
+    """
+    arrays = [np.asarray(g, dtype=float).reshape(-1, 2) for g in groups]
+    if not arrays:
+        return np.zeros((0, 2))
+    pts = np.concatenate(arrays)
+    if len(pts) == 0:
+        return np.zeros((0, 2))
+    owner = np.concatenate([np.full(len(a), i) for i, a in enumerate(arrays)])
+    if merge_radius > 0.0 and len(arrays) > 1:
+        pairs = cKDTree(pts).query_pairs(merge_radius, output_type='ndarray')
+        pairs = pairs[owner[pairs[:, 0]] != owner[pairs[:, 1]]] if len(pairs) else pairs
+    else:
+        pairs = np.zeros((0, 2), dtype=int)
+    if len(pairs) == 0:
+        merged = pts
+    else:
+        graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])),
+                           shape=(len(pts), len(pts)))
+        count, labels = connected_components(graph, directed=False)
+        merged = np.zeros((count, 2))
+        for label in range(count):
+            members = pts[labels == label]
+            order = np.lexsort((members[:, 1], members[:, 0]))
+            merged[label] = members[order].mean(axis=0)
+    order = np.lexsort((merged[:, 1], merged[:, 0]))
+    return merged[order]
+
+
+class TeamState:
+    """The latest pose and targets of every robot of the team (this robot included)."""
+
+    def __init__(self, peer_timeout: float = 3.0, merge_radius: float = 1.0,
+                 comm_range: float = -1.0,
+                 bounds: Optional[Sequence[float]] = None) -> None:
+        """Keep entries for peer_timeout s; merge within merge_radius m; radio comm_range m."""
+        if not (_finite(peer_timeout) and peer_timeout > 0.0):
+            raise ValueError(f'peer_timeout must be finite and > 0, got {peer_timeout}')
+        if not (_finite(merge_radius) and merge_radius >= 0.0):
+            raise ValueError(f'merge_radius must be finite and >= 0, got {merge_radius}')
+        if not (_finite(comm_range) and (comm_range > 0.0 or comm_range == -1.0)):
+            raise ValueError(f'comm_range must be > 0 or -1 (unlimited), got {comm_range}')
+        self.peer_timeout = float(peer_timeout)
+        self.merge_radius = float(merge_radius)
+        self.comm_range = float(comm_range)
+        self.bounds = None if bounds is None else tuple(float(v) for v in bounds)
+        self.entries: dict[str, TeamEntry] = {}
+        #: Targets dropped (outside the bounds) by the last accepted update_targets call.
+        self.last_dropped = 0
+
+    def _inside(self, x: float, y: float) -> bool:
+        if self.bounds is None:
+            return True
+        xmin, ymin, xmax, ymax = self.bounds
+        return xmin <= x <= xmax and ymin <= y <= ymax
+
+    def names(self) -> list[str]:
+        """Names with any entry, sorted."""
+        return sorted(self.entries)
+
+    def update_pose(self, name: str, pose: Pose2D, covariance_xy: Optional[np.ndarray],
+                    stamp: float) -> bool:
+        """Store name's pose; False (and nothing stored) if it is not finite or out of bounds."""
+        if not name or not _finite(stamp) or not pose.is_finite():
+            return False
+        if not self._inside(pose.x, pose.y):
+            return False
+        cov = None
+        if covariance_xy is not None:
+            cov = np.array(covariance_xy, dtype=float)
+            if not valid_covariance(cov):
+                return False
+            cov = 0.5 * (cov + cov.T)
+        entry = self.entries.setdefault(name, TeamEntry())
+        entry.pose, entry.covariance_xy, entry.pose_stamp = pose, cov, float(stamp)
+        return True
+
+    def update_targets(self, name: str, targets_xy: np.ndarray, stamp: float) -> bool:
+        """
+        Store the targets name tracks now, (N, 2) in the map frame (N may be 0).
+
+        A message with a non-finite value or the wrong shape is refused whole (False);
+        targets outside the bounds are dropped one by one (counted in last_dropped).
+        """
+        if not name or not _finite(stamp):
+            return False
+        try:
+            pts = np.array(targets_xy, dtype=float)
+        except (TypeError, ValueError):
+            return False
+        if pts.size == 0:
+            pts = np.zeros((0, 2))
+        if pts.ndim != 2 or pts.shape[1] != 2 or not np.isfinite(pts).all():
+            return False
+        if self.bounds is not None and len(pts):
+            xmin, ymin, xmax, ymax = self.bounds
+            keep = ((pts[:, 0] >= xmin) & (pts[:, 0] <= xmax)
+                    & (pts[:, 1] >= ymin) & (pts[:, 1] <= ymax))
+            self.last_dropped = int((~keep).sum())
+            pts = pts[keep]
+        else:
+            self.last_dropped = 0
+        entry = self.entries.setdefault(name, TeamEntry())
+        entry.targets_xy, entry.targets_stamp = pts, float(stamp)
+        return True
+
+    def forget(self, name: str) -> None:
+        """Drop everything known about name."""
+        self.entries.pop(name, None)
+
+    def _fresh(self, stamp: float, now: float) -> bool:
+        return now - stamp <= self.peer_timeout
+
+    def expire(self, now: float) -> list[str]:
+        """Drop parts older than peer_timeout at now; return the names forgotten entirely."""
+        gone = []
+        for name in sorted(self.entries):
+            entry = self.entries[name]
+            if entry.pose is not None and not self._fresh(entry.pose_stamp, now):
+                entry.pose, entry.covariance_xy, entry.pose_stamp = None, None, -math.inf
+            if entry.targets_stamp > -math.inf and not self._fresh(entry.targets_stamp, now):
+                entry.targets_xy, entry.targets_stamp = np.zeros((0, 2)), -math.inf
+            if entry.pose is None and entry.targets_stamp == -math.inf:
+                del self.entries[name]
+                gone.append(name)
+        return gone
+
+    def pose_of(self, name: str, now: float) -> Optional[Pose2D]:
+        """Return name's pose if known and fresh at now, else None."""
+        entry = self.entries.get(name)
+        if entry is None or entry.pose is None or not self._fresh(entry.pose_stamp, now):
+            return None
+        return entry.pose
+
+    def targets_of(self, name: str, now: float) -> np.ndarray:
+        """Return the targets name reports, if fresh at now (else an empty (0, 2) array)."""
+        entry = self.entries.get(name)
+        if entry is None or not self._fresh(entry.targets_stamp, now):
+            return np.zeros((0, 2))
+        return entry.targets_xy.copy()
+
+    def in_range(self, self_name: str, now: float) -> list[str]:
+        """Names with a fresh pose within comm_range of self_name (self first, then sorted)."""
+        me = self.pose_of(self_name, now)
+        if me is None:
+            return []
+        names = [self_name]
+        for name in sorted(self.entries):
+            if name == self_name:
+                continue
+            pose = self.pose_of(name, now)
+            if pose is None:
+                continue
+            if self.comm_range < 0.0 or math.hypot(pose.x - me.x,
+                                                   pose.y - me.y) <= self.comm_range:
+                names.append(name)
+        return names
+
+    def view(self, self_name: str, now: float) -> TeamView:
+        """Return the team as self_name sees it at now (raises LookupError without its pose)."""
+        names = self.in_range(self_name, now)
+        if not names:
+            raise LookupError(f'no fresh pose of {self_name!r}: cannot plan')
+        names = sorted(names)
+        positions = np.array([[self.entries[n].pose.x, self.entries[n].pose.y] for n in names])
+        covariances = [self.entries[n].covariance_xy for n in names]
+        targets = merge_targets([self.targets_of(n, now) for n in names], self.merge_radius)
+        return TeamView(self_name, names, positions, covariances, targets,
+                        self.targets_of(self_name, now))
