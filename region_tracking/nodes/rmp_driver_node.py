@@ -1,0 +1,452 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+rmp_driver: a Segway RMP 50/100/200/400 base over serial (RS-232, FTDI USB) or CAN.
+
+cmd_vel (geometry_msgs/Twist, reliable) becomes 0x0413 command frames re-sent at
+keepalive_rate; when cmd_vel stops for motor_timeout, zero is commanded. Publishes odom
+(nav_msgs/Odometry, sensor QoS), rmp/imu (sensor_msgs/Imu: pitch, roll and rates, sensor
+QoS), battery (sensor_msgs/BatteryState, sensor QoS) and /diagnostics. Services ~/stop
+(Trigger), ~/enable (SetBool) and ~/reset_integrators (Trigger). The protocol lives in
+core/rmp_protocol.py, odometry and command shaping in core/rmp_kinematics.py, the link in
+drivers/; this file is plumbing.
+"""
+
+from __future__ import annotations
+
+import collections
+import math
+import sys
+import threading
+
+from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
+from geometry_msgs.msg import Twist
+from nav_msgs.msg import Odometry
+from rclpy.node import Node
+from region_tracking.core import rmp_protocol as rp
+from region_tracking.core.geometry import quaternion_from_yaw
+from region_tracking.core.rmp_kinematics import CommandShaper, WheelOdometry
+from region_tracking.drivers.can_transport import CanTransport
+from region_tracking.drivers.link import RmpLink
+from region_tracking.drivers.serial_transport import SerialTransport
+from region_tracking.drivers.transport import Backoff
+from region_tracking.nodes.common import (declare_parameters, in_range, one_of, Param,
+                                          ParameterError, positive, RELIABLE_QOS, run_node,
+                                          SENSOR_QOS)
+from sensor_msgs.msg import BatteryState, Imu
+from std_srvs.srv import SetBool, Trigger
+
+
+def _is_bool(value) -> str | None:
+    return None if isinstance(value, bool) else f'must be true or false, got {value!r}'
+
+
+def _non_empty(value) -> str | None:
+    return None if isinstance(value, str) and value else 'must be a non-empty string'
+
+
+def _int_range(low: int, high: int):
+    def check(value) -> str | None:
+        if isinstance(value, bool) or not isinstance(value, int):
+            return f'must be an integer, got {value!r}'
+        return None if low <= value <= high else f'must be in [{low}, {high}], got {value}'
+    return check
+
+
+CONFIG_PARAMS = ('velocity_scale', 'acceleration_scale', 'turn_rate_scale', 'gain_schedule',
+                 'current_limit_scale', 'balance_lockout', 'operational_mode')
+SHAPER_PARAMS = ('max_linear_velocity', 'max_angular_velocity', 'max_linear_acceleration',
+                 'max_angular_acceleration', 'motor_timeout')
+
+PARAMS = [
+    Param('interface', 'serial', 'Transport to the base: serial (RS-232 or FTDI USB) or can',
+          one_of('serial', 'can'), read_only=True),
+    Param('port', '/dev/ttyUSB0', 'Serial device path (or pyserial URL)', _non_empty,
+          read_only=True),
+    Param('baud', 460800, 'Serial baud rate', _int_range(1200, 4000000), read_only=True),
+    Param('can_interface', 'socketcan',
+          'python-can interface (socketcan on robots; udp_multicast or virtual to test)',
+          _non_empty, read_only=True),
+    Param('can_channel', 'can0', 'python-can channel (e.g. can0; a multicast group for '
+          'udp_multicast)', _non_empty, read_only=True),
+    Param('can_bitrate', 500000, 'CAN bit rate, bit/s (the RMP uses 500 kbit/s)',
+          _int_range(10000, 1000000), read_only=True),
+    Param('can_port', 0, 'udp_multicast only: UDP port (0 = python-can default)',
+          _int_range(0, 65535), read_only=True),
+    Param('rmp_type', rp.DEFAULT_RMP_TYPE, 'RMP model for the scale factors: rmp50, rmp100, '
+          'rmp200, rmp400', one_of(*sorted(rp.RMP_TYPES)), read_only=True),
+    Param('keepalive_rate', 20.0, 'Command re-send rate, Hz (the RMP wants one every '
+          '10-300 ms)', in_range(3.4, 100.0), read_only=True),
+    Param('motor_timeout', 0.5, 'Command zero when no cmd_vel came for this long, s',
+          in_range(0.05, 10.0)),
+    Param('max_linear_velocity', 1.0, 'Clamp of cmd_vel linear.x, m/s (also limited by the '
+          'model, 3.54 m/s on an RMP 200)', in_range(0.0, 4.0)),
+    Param('max_angular_velocity', 1.0, 'Clamp of cmd_vel angular.z, rad/s (protocol limit '
+          '2.29 rad/s)', in_range(0.0, 2.3)),
+    Param('max_linear_acceleration', 1.0, 'Acceleration limit of the commanded velocity, '
+          'm/s^2', positive),
+    Param('max_angular_acceleration', 2.0, 'Acceleration limit of the commanded yaw rate, '
+          'rad/s^2', positive),
+    Param('velocity_scale', 1.0, 'RMP max velocity scale (config command 10), 0..1',
+          in_range(0.0, 1.0)),
+    Param('acceleration_scale', 1.0, 'RMP max acceleration scale (config command 11), 0..1',
+          in_range(0.0, 1.0)),
+    Param('turn_rate_scale', 1.0, 'RMP max turn-rate scale (config command 12), 0..1',
+          in_range(0.0, 1.0)),
+    Param('gain_schedule', 'light', 'RMP gain schedule (config command 13): light, tall, '
+          'heavy', one_of(*rp.GAIN_SCHEDULES)),
+    Param('current_limit_scale', 1.0, 'RMP current limit scale (config command 14), 0..1',
+          in_range(0.0, 1.0)),
+    Param('balance_lockout', False, 'Lock out balance mode (config command 15)', _is_bool),
+    Param('operational_mode', 'keep', 'Operational mode to set (config command 16): keep '
+          '(send nothing), tractor, balance, disabled',
+          one_of('keep', 'tractor', 'balance', 'disabled')),
+    Param('config_param_layout', 'word', "Config parameter bytes: 'word' (uint16 in bytes "
+          "6-7, libsegwayrmp) or 'duplicate' (byte in 6 and 7, Player)",
+          one_of('word', 'duplicate'), read_only=True),
+    Param('commanded_yaw_divisor', rp.COUNTS_PER_DEG, 'Counts per deg/s of the commanded '
+          'yaw rate in status 0x0407 (sources disagree: 7.8 or 1024)', positive,
+          read_only=True),
+    Param('status_timeout', 1.0, 'Link counts as lost after this long without a valid '
+          'status cycle, s', in_range(0.1, 30.0), read_only=True),
+    Param('reconnect_initial', 0.5, 'First reconnect back-off delay, s', in_range(0.05, 60.0),
+          read_only=True),
+    Param('reconnect_max', 5.0, 'Largest reconnect back-off delay, s', in_range(0.05, 300.0),
+          read_only=True),
+    Param('start_enabled', True, 'Accept cmd_vel from start (else call ~/enable first)',
+          _is_bool, read_only=True),
+    Param('odom_frame', 'odom', 'Frame of the odometry pose', _non_empty, read_only=True),
+    Param('base_frame', 'base_link', 'Child frame of odom, frame of rmp/imu', _non_empty,
+          read_only=True),
+    Param('publish_rate', 50.0, 'odom and rmp/imu publish rate, Hz (the RMP streams '
+          '100 Hz)', in_range(1.0, 100.0), read_only=True),
+    Param('diagnostics_period', 1.0, 'Period of /diagnostics and battery, s',
+          in_range(0.1, 60.0), read_only=True),
+    Param('battery_empty_voltage', 60.0, 'Powerbase voltage reported as 0 % charge, V',
+          in_range(0.0, 200.0)),
+    Param('battery_full_voltage', 80.0, 'Powerbase voltage reported as 100 % charge, V',
+          in_range(0.0, 200.0)),
+]
+
+
+def quaternion_from_rpy(roll: float, pitch: float, yaw: float) -> tuple:
+    """Return (x, y, z, w) of the rotation roll about x, pitch about y, yaw about z (ZYX)."""
+    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
+    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+    return (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
+            cr * cp * sy - sr * sp * cy, cr * cp * cy + sr * sp * sy)
+
+
+def _finite_status(s: rp.RmpStatus) -> bool:
+    return all(math.isfinite(v) for v in (
+        s.pitch, s.roll, s.pitch_rate, s.roll_rate, s.yaw_rate, s.left_wheel_speed,
+        s.right_wheel_speed, s.ui_battery_voltage, s.powerbase_battery_voltage))
+
+
+class RmpDriverNode(Node):
+    """The Segway RMP driver node (see the module docstring)."""
+
+    def __init__(self, **kwargs):
+        """Declare parameters, open the link in the background, start the timers."""
+        super().__init__('rmp_driver', **kwargs)
+        self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
+        p = self.params
+        if p['reconnect_initial'] > p['reconnect_max']:
+            raise ParameterError("parameter 'reconnect_initial' must be <= reconnect_max")
+        self.rmp = rp.rmp_type(p['rmp_type'])
+        self.layout = p['config_param_layout']
+        self.shaper = CommandShaper(*self._shaper_limits())
+        self.shaper.set_enabled(p['start_enabled'])
+        self.odometry = WheelOdometry(self.rmp)
+        self._statuses: collections.deque = collections.deque(maxlen=400)
+        self._config_queue: collections.deque = collections.deque()
+        self._last_status: rp.RmpStatus | None = None
+        self._lock = threading.Lock()
+        self._dropped_cmds = 0
+        self._last_shaped = None
+
+        if p['interface'] == 'serial':
+            transport = SerialTransport(p['port'], p['baud'])
+        else:
+            extra = {'port': p['can_port']} if p['can_port'] else {}
+            transport = CanTransport(p['can_interface'], p['can_channel'], p['can_bitrate'],
+                                     **extra)
+        decoder = rp.StatusDecoder(self.rmp, p['commanded_yaw_divisor'])
+        self.link = RmpLink(transport, decoder, self._statuses.append,
+                            rp.command_message(0.0, 0.0, self.rmp), log=self._link_log,
+                            backoff=Backoff(p['reconnect_initial'], p['reconnect_max']),
+                            status_timeout=p['status_timeout'], on_connect=self._queue_config)
+
+        self.odom_pub = self.create_publisher(Odometry, 'odom', SENSOR_QOS)
+        self.imu_pub = self.create_publisher(Imu, 'rmp/imu', SENSOR_QOS)
+        self.battery_pub = self.create_publisher(BatteryState, 'battery', SENSOR_QOS)
+        self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
+        self.create_subscription(Twist, 'cmd_vel', self._on_cmd_vel, RELIABLE_QOS)
+        self.create_service(Trigger, '~/stop', self._on_stop)
+        self.create_service(SetBool, '~/enable', self._on_enable)
+        self.create_service(Trigger, '~/reset_integrators', self._on_reset_integrators)
+        self.create_timer(1.0 / p['keepalive_rate'], self._on_keepalive)
+        self.create_timer(1.0 / p['publish_rate'], self._on_publish)
+        self.create_timer(p['diagnostics_period'], self._on_diagnostics)
+        self.get_logger().info(
+            f'RMP driver ({p["rmp_type"]}) on {transport.description}; keepalive '
+            f'{p["keepalive_rate"]:.0f} Hz, motor_timeout {p["motor_timeout"]} s')
+        self.link.start()
+
+    # -- parameters -------------------------------------------------------------------------
+    def _shaper_limits(self) -> tuple:
+        p = self.params
+        return (min(p['max_linear_velocity'], self.rmp.max_velocity),
+                min(p['max_angular_velocity'], rp.MAX_YAW_RATE),
+                p['max_linear_acceleration'], p['max_angular_acceleration'],
+                p['motor_timeout'])
+
+    def _config_commands(self, names) -> list:
+        p = self.params
+        out = []
+        for name in names:
+            if name == 'velocity_scale':
+                out.append(rp.config_max_velocity_scale(p[name]))
+            elif name == 'acceleration_scale':
+                out.append(rp.config_max_acceleration_scale(p[name]))
+            elif name == 'turn_rate_scale':
+                out.append(rp.config_max_turn_rate_scale(p[name]))
+            elif name == 'gain_schedule':
+                out.append(rp.config_gain_schedule(p[name]))
+            elif name == 'current_limit_scale':
+                out.append(rp.config_current_limit_scale(p[name]))
+            elif name == 'balance_lockout':
+                out.append(rp.config_balance_lockout(p[name]))
+            elif name == 'operational_mode' and p[name] != 'keep':
+                out.append(rp.config_operational_mode(p[name]))
+        return out
+
+    def _queue_config(self) -> None:
+        """Queue every configuration command (at start and on each reconnect)."""
+        self._config_queue.extend(self._config_commands(CONFIG_PARAMS))
+
+    def _on_params(self, changed: dict) -> None:
+        if any(name in SHAPER_PARAMS for name in changed):
+            self.shaper.configure(*self._shaper_limits())
+        names = [name for name in CONFIG_PARAMS if name in changed]
+        if names:
+            self._config_queue.extend(self._config_commands(names))
+            self.get_logger().info(f'configuration changed, sending: {", ".join(names)}')
+
+    # -- link -------------------------------------------------------------------------------
+    def _link_log(self, level: str, text: str, throttled: bool) -> None:
+        logger = self.get_logger()
+        if level == 'info':
+            logger.info(text)
+        elif throttled:
+            logger.warning(text, throttle_duration_sec=30.0)
+        elif level == 'warn':
+            logger.warning(text)
+        else:
+            logger.error(text)
+
+    # -- commands ---------------------------------------------------------------------------
+    def _now(self) -> float:
+        return self.get_clock().now().nanoseconds * 1e-9
+
+    def _on_cmd_vel(self, msg: Twist) -> None:
+        reason = self.shaper.request(msg.linear.x, msg.angular.z, self._now())
+        if reason is not None:
+            self._dropped_cmds += 1
+            self.get_logger().warning(f'cmd_vel dropped: {reason}', throttle_duration_sec=5.0)
+
+    def _on_keepalive(self) -> None:
+        shaped = self.shaper.step(self._now())
+        self._last_shaped = shaped
+        if not self.link.is_open:
+            return
+        config_id, config_param = (self._config_queue.popleft() if self._config_queue
+                                   else (rp.CFG_NONE, 0))
+        try:
+            msg = rp.command_message(shaped.linear, shaped.angular, self.rmp, config_id,
+                                     config_param, self.layout)
+        except rp.ProtocolError as error:  # cannot happen with finite shaped values
+            self.get_logger().error(f'command not encoded: {error}',
+                                    throttle_duration_sec=5.0)
+            return
+        if not self.link.send(msg) and config_id != rp.CFG_NONE:
+            self._config_queue.appendleft((config_id, config_param))
+
+    def _on_stop(self, request, response):
+        self.shaper.set_enabled(False)
+        sent = self.link.send(rp.command_message(0.0, 0.0, self.rmp))
+        response.success = True
+        response.message = ('base stopped and disabled; call ~/enable to move again'
+                            + ('' if sent else ' (link down: nothing sent)'))
+        self.get_logger().info(response.message)
+        return response
+
+    def _on_enable(self, request, response):
+        self.shaper.set_enabled(bool(request.data))
+        response.success = True
+        response.message = 'base enabled' if request.data else 'base stopped and disabled'
+        self.get_logger().info(response.message)
+        return response
+
+    def _on_reset_integrators(self, request, response):
+        if not self.link.is_open:
+            response.success = False
+            response.message = 'RMP link is down: integrators not reset'
+            return response
+        self._config_queue.append(rp.config_reset_integrators(rp.RESET_ALL))
+        with self._lock:
+            self.odometry.reset()
+        response.success = True
+        response.message = 'integrators reset requested; odometry restarts at zero'
+        self.get_logger().info(response.message)
+        return response
+
+    # -- status -----------------------------------------------------------------------------
+    def _on_publish(self) -> None:
+        latest = None
+        while self._statuses:
+            status = self._statuses.popleft()
+            if not _finite_status(status):
+                continue
+            with self._lock:
+                self.odometry.update(status.left_wheel_counts, status.right_wheel_counts,
+                                     status.yaw_counts)
+            latest = status
+        if latest is None:
+            return
+        self._last_status = latest
+        stamp = self.get_clock().now().to_msg()
+        self.odom_pub.publish(self._odometry_msg(latest, stamp))
+        self.imu_pub.publish(self._imu_msg(latest, stamp))
+
+    def _odometry_msg(self, s: rp.RmpStatus, stamp) -> Odometry:
+        msg = Odometry()
+        msg.header.stamp = stamp
+        msg.header.frame_id = self.params['odom_frame']
+        msg.child_frame_id = self.params['base_frame']
+        pose = self.odometry.pose
+        msg.pose.pose.position.x = pose.x
+        msg.pose.pose.position.y = pose.y
+        q = quaternion_from_yaw(pose.yaw)
+        (msg.pose.pose.orientation.x, msg.pose.pose.orientation.y,
+         msg.pose.pose.orientation.z, msg.pose.pose.orientation.w) = q
+        big = 1e6
+        msg.pose.covariance = [0.0] * 36
+        for i, v in enumerate((1e-3, 1e-3, big, big, big, 1e-2)):
+            msg.pose.covariance[7 * i] = v
+        msg.twist.twist.linear.x = 0.5 * (s.left_wheel_speed + s.right_wheel_speed)
+        msg.twist.twist.angular.z = s.yaw_rate
+        msg.twist.covariance = [0.0] * 36
+        for i, v in enumerate((1e-3, 1e-3, big, big, big, 1e-3)):
+            msg.twist.covariance[7 * i] = v
+        return msg
+
+    def _imu_msg(self, s: rp.RmpStatus, stamp) -> Imu:
+        msg = Imu()
+        msg.header.stamp = stamp
+        msg.header.frame_id = self.params['base_frame']
+        q = quaternion_from_rpy(s.roll, s.pitch, 0.0)
+        msg.orientation.x, msg.orientation.y, msg.orientation.z, msg.orientation.w = q
+        var = math.radians(0.5) ** 2
+        msg.orientation_covariance = [var, 0.0, 0.0, 0.0, var, 0.0, 0.0, 0.0, 1e6]
+        msg.angular_velocity.x = s.roll_rate
+        msg.angular_velocity.y = s.pitch_rate
+        msg.angular_velocity.z = s.yaw_rate
+        rate_var = math.radians(1.0) ** 2
+        msg.angular_velocity_covariance = [rate_var, 0.0, 0.0, 0.0, rate_var, 0.0,
+                                           0.0, 0.0, rate_var]
+        msg.linear_acceleration_covariance = [-1.0] + [0.0] * 8
+        return msg
+
+    def _on_diagnostics(self) -> None:
+        stamp = self.get_clock().now().to_msg()
+        s = self._last_status
+        stats = self.link.stats()
+        status = DiagnosticStatus()
+        status.name = 'rmp_driver: Segway RMP base'
+        status.hardware_id = self.link.transport.description
+        if not stats['streaming']:
+            status.level = DiagnosticStatus.ERROR
+            status.message = ('no RMP status: ' + (stats['last_error'] or 'connecting'))
+        elif s is not None and s.fault_status:
+            status.level = DiagnosticStatus.WARN
+            status.message = f'RMP reports faults {s.fault_status:#06x}'
+        else:
+            status.level = DiagnosticStatus.OK
+            status.message = 'streaming'
+        shaped = self._last_shaped
+        values = {
+            'enabled': self.shaper.enabled,
+            'cmd_vel_timed_out': shaped.timed_out if shaped else True,
+            'commanded_linear': f'{self.shaper.output[0]:.3f}',
+            'commanded_angular': f'{self.shaper.output[1]:.3f}',
+            'cmd_vel_dropped': self._dropped_cmds,
+            'odometry_rebaselines': self.odometry.rebaselines,
+        }
+        values.update(stats)
+        if s is not None:
+            values.update({
+                'ui_battery_voltage': f'{s.ui_battery_voltage:.2f}',
+                'powerbase_battery_voltage': f'{s.powerbase_battery_voltage:.2f}',
+                'operational_mode': s.mode_name, 'gain_schedule': s.gain_name,
+                'motors_enabled': s.motors_enabled, 'balance_mode': s.balance_mode,
+                'fault_status': f'{s.fault_status:#06x}',
+                'rmp_commanded_velocity': f'{s.commanded_velocity:.3f}',
+                'rmp_commanded_yaw_rate': f'{s.commanded_yaw_rate:.3f}',
+            })
+        status.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
+        array = DiagnosticArray()
+        array.header.stamp = stamp
+        array.status = [status]
+        self.diag_pub.publish(array)
+        if s is not None and stats['streaming']:
+            self.battery_pub.publish(self._battery_msg(s, stamp))
+
+    def _battery_msg(self, s: rp.RmpStatus, stamp) -> BatteryState:
+        p = self.params
+        msg = BatteryState()
+        msg.header.stamp = stamp
+        msg.header.frame_id = p['base_frame']
+        msg.voltage = float(s.powerbase_battery_voltage)
+        span = p['battery_full_voltage'] - p['battery_empty_voltage']
+        fraction = (s.powerbase_battery_voltage - p['battery_empty_voltage']) / span \
+            if span > 0 else 0.0
+        msg.percentage = float(max(0.0, min(1.0, fraction)))
+        msg.temperature = 0.0
+        msg.current = 0.0
+        msg.charge = 0.0
+        msg.capacity = 0.0
+        msg.design_capacity = 0.0
+        msg.power_supply_status = BatteryState.POWER_SUPPLY_STATUS_UNKNOWN
+        msg.power_supply_health = BatteryState.POWER_SUPPLY_HEALTH_UNKNOWN
+        msg.power_supply_technology = BatteryState.POWER_SUPPLY_TECHNOLOGY_UNKNOWN
+        msg.present = True
+        msg.location = 'powerbase'
+        return msg
+
+    def destroy_node(self) -> None:
+        """Send a zero command, stop the link thread, then destroy the node."""
+        self.link.stop(send_zero=True)
+        super().destroy_node()
+
+
+def main(args=None):
+    """Console-script entry point: rmp_driver."""
+    return run_node(RmpDriverNode, args)
+
+
+if __name__ == '__main__':
+    sys.exit(main())
