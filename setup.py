@@ -37,6 +37,9 @@ console_scripts = [
     'rmp_driver = region_tracking.nodes.rmp_driver_node:main',
     'rmp_emulator = region_tracking.tools.rmp_emulator:main',
     'planner = region_tracking.nodes.planner_node:main',
+    'record = region_tracking.tools.record:main',
+    'report = region_tracking.tools.report:main',
+    'sim_team = region_tracking.tools.sim_team:main',
 ]
 
 setup(

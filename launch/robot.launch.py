@@ -1,0 +1,70 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+One robot on a machine with a full ROS 2 install: the RMP driver plus the four team nodes.
+
+    ros2 launch region_tracking robot.launch.py namespace:=robot1 \
+        params_file:=<share>/config/examples/two_robot_team/robot1.yaml
+
+Each node runs as its own process under the namespace with its defaults from
+config/<executable>.yaml, then params_file on top (a team member's overrides, node-specific
+keys such as `/**/planner:`). This mirrors `ros2 run region_tracking robot --with-driver`,
+which runs the same nodes in one process.
+"""
+
+from launch import LaunchDescription
+from launch.actions import DeclareLaunchArgument
+from launch.conditions import IfCondition
+from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
+from launch_ros.actions import Node
+from launch_ros.substitutions import FindPackageShare
+
+PACKAGE = 'region_tracking'
+
+
+def _config(name):
+    """Return the installed path of config/<name>."""
+    return PathJoinSubstitution([FindPackageShare(PACKAGE), 'config', name])
+
+
+def _node(executable, condition=None, **overrides):
+    """Start one of the package's node executables in the robot's namespace."""
+    overrides['use_sim_time'] = LaunchConfiguration('use_sim_time')
+    return Node(package=PACKAGE, executable=executable, name=executable,
+                namespace=LaunchConfiguration('namespace'), output='screen',
+                condition=condition,
+                parameters=[_config(executable + '.yaml'), LaunchConfiguration('params_file'),
+                            overrides])
+
+
+def generate_launch_description():
+    """Declare the arguments and the five nodes of one robot."""
+    return LaunchDescription([
+        DeclareLaunchArgument('namespace', default_value='robot1',
+                              description='the robot name; every topic lives under it'),
+        DeclareLaunchArgument('params_file', default_value=_config('robot.yaml'),
+                              description='per-robot overrides on top of config/<node>.yaml'),
+        DeclareLaunchArgument('use_sim_time', default_value='false',
+                              description='follow /clock (simulation or bag replay)'),
+        DeclareLaunchArgument('with_driver', default_value='true',
+                              description='start the Segway RMP driver (false in simulation)'),
+        DeclareLaunchArgument('strategy', default_value='global_max',
+                              description='global_max | local_gradient | cog_following'),
+        _node('rmp_driver', condition=IfCondition(LaunchConfiguration('with_driver'))),
+        _node('localizer'),
+        _node('tracker_adapter'),
+        _node('planner', strategy=LaunchConfiguration('strategy')),
+        _node('navigator'),
+    ])

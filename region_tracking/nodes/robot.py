@@ -1,0 +1,142 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+One robot in one process: localizer, tracker_adapter, planner and navigator (+ rmp_driver).
+
+    python -m region_tracking.nodes.robot [--with-driver] --ros-args -r __ns:=/robot1 \
+        [-p use_sim_time:=true] [--params-file team_member.yaml] [-p strategy:=cog_following]
+
+Every node gets its defaults from <config_dir>/<executable>.yaml (the package's config/
+unless the `config_dir` parameter says otherwise) as node-local arguments, then the command
+line's --ros-args on top, so `/**` keys of one node's file never leak into another node of
+the same process. A `-p name:=value` on the command line reaches every node that declares
+that parameter. All nodes share one executor (nodes/common.py spin_nodes).
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import os
+import sys
+from typing import Optional
+
+import rclpy
+from rclpy.node import Node
+
+from region_tracking.nodes.common import declare_parameters, Param, ParameterError, spin_nodes
+
+#: (executable = config file stem, module, class) of the nodes every robot runs, in order.
+TEAM_NODES = (
+    ('localizer', 'region_tracking.nodes.localizer_node', 'LocalizerNode'),
+    ('tracker_adapter', 'region_tracking.nodes.tracker_adapter_node', 'TrackerAdapterNode'),
+    ('planner', 'region_tracking.nodes.planner_node', 'PlannerNode'),
+    ('navigator', 'region_tracking.nodes.navigator_node', 'NavigatorNode'),
+)
+#: The Segway RMP driver, for real robots only.
+DRIVER_NODE = ('rmp_driver', 'region_tracking.nodes.rmp_driver_node', 'RmpDriverNode')
+
+PARAMS = [
+    Param('with_driver', False, 'Also run the Segway RMP driver in this process (real robot).',
+          read_only=True),
+    Param('config_dir', '', "Directory of the per-node defaults <executable>.yaml; '' = the "
+          "package's config/ directory.", read_only=True),
+]
+
+
+def default_config_dir() -> str:
+    """Return the installed share/region_tracking/config, else the source tree's config/."""
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        share = os.path.join(get_package_share_directory('region_tracking'), 'config')
+        if os.path.isdir(share):
+            return share
+    except (ImportError, LookupError, ValueError):
+        pass
+    return os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
+        os.path.abspath(__file__)))), 'config')
+
+
+def ros_arguments(argv: list[str]) -> list[str]:
+    """Return the tokens of every --ros-args section of argv (without the markers)."""
+    tokens, inside = [], False
+    for token in argv:
+        if token == '--ros-args':
+            inside = True
+        elif token == '--' and inside:
+            inside = False
+        elif inside:
+            tokens.append(token)
+    return tokens
+
+
+class RobotNode(Node):
+    """The robot's own small node: holds the robot-level parameters of this process."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__('robot', **kwargs)
+        self.params = declare_parameters(self, PARAMS)
+
+
+def build_nodes(robot: RobotNode, with_driver: bool, user_ros_args: list[str]) -> list[Node]:
+    """Construct the robot's team nodes (and driver); each reads its own config file first."""
+    config_dir = robot.params['config_dir'] or default_config_dir()
+    specs = ((DRIVER_NODE,) if with_driver else ()) + TEAM_NODES
+    nodes: list[Node] = []
+    try:
+        for exe, module, class_name in specs:
+            cls = getattr(importlib.import_module(module), class_name)
+            cli = ['--ros-args']
+            path = os.path.join(config_dir, exe + '.yaml')
+            if os.path.isfile(path):
+                cli += ['--params-file', path]
+            else:
+                robot.get_logger().warning(f'no {path}: {exe} starts with its built-in defaults')
+            cli += user_ros_args
+            nodes.append(cls(cli_args=cli))
+    except BaseException:
+        for node in nodes:
+            node.destroy_node()
+        raise
+    return nodes
+
+
+def main(args: Optional[list[str]] = None) -> int:
+    """Run the robot's nodes on one executor until SIGINT/SIGTERM."""
+    argv = sys.argv if args is None else ['robot'] + list(args)
+    parser = argparse.ArgumentParser(prog='robot', description=__doc__.strip().splitlines()[0])
+    parser.add_argument('--with-driver', action='store_true',
+                        help='also run the Segway RMP driver (or -p with_driver:=true)')
+    options = parser.parse_args(rclpy.utilities.remove_ros_args(argv)[1:])
+    rclpy.init(args=argv)
+    robot = None
+    try:
+        robot = RobotNode()
+        with_driver = options.with_driver or bool(robot.params['with_driver'])
+        nodes = build_nodes(robot, with_driver, ros_arguments(argv))
+    except ParameterError as error:
+        print(f'[FATAL] {error}', file=sys.stderr)
+        if robot is not None:
+            robot.destroy_node()
+        rclpy.try_shutdown()
+        return 2
+    robot.get_logger().info(
+        f'robot {robot.get_namespace()} running ' + ', '.join(n.get_name() for n in nodes))
+    spin_nodes([robot] + nodes)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,346 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+Run the simulated team: the sim world plus N robot processes on sim time, then the result.
+
+    python -m region_tracking.tools.sim_team [--robots 3] [--targets 12] [--duration 120]
+        [--strategy global_max|local_gradient|cog_following] [--seed 0]
+        [--real-time-factor 1.0] [--output DIR] [--no-record] [--no-report]
+        [--sim-param NAME:=VALUE]... [--robot-param NAME:=VALUE]...
+
+Every robot (robot1..robotN) is its own `robot` process (nodes/robot.py) under its namespace
+with use_sim_time; the sim world publishes /clock. The run lasts --duration simulated seconds
+counted from the moment every robot broadcasts team/pose. At the end the Observation (Eq. 1,
+core/metrics.py) over that window is printed, with the sim's own running value since its
+start; the team's topics are recorded (tools/record.py) into DIR/bag and drawn
+(tools/report.py) into DIR/bag_report/index.html unless told not to. Child logs go to
+DIR/logs/. The same ROS_DOMAIN_ID as the caller is used.
+"""
+
+from __future__ import annotations
+
+import argparse
+import datetime
+import json
+import math
+import os
+import signal
+import subprocess
+import sys
+import time
+from typing import Optional, Sequence
+
+from geometry_msgs.msg import PoseArray, PoseWithCovarianceStamped
+import rclpy
+from rclpy.executors import ExternalShutdownException
+from rclpy.node import Node
+from region_tracking.core.metrics import observation
+from region_tracking.core.planner import STRATEGIES
+from region_tracking.nodes.common import RELIABLE_QOS, SENSOR_QOS
+from rosgraph_msgs.msg import Clock
+from std_msgs.msg import Float64, Int32
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+SIM_MODULE = 'region_tracking.nodes.sim_world_node'
+ROBOT_MODULE = 'region_tracking.nodes.robot'
+RECORD_MODULE = 'region_tracking.tools.record'
+WORLD = (0.0, 0.0, 50.0, 50.0)
+
+
+def config_file(name: str) -> Optional[str]:
+    """Return config/<name> of the source tree or installed share directory, if it exists."""
+    candidates = [os.path.join(ROOT, 'config', name)]
+    try:
+        from ament_index_python.packages import get_package_share_directory
+        candidates.append(os.path.join(get_package_share_directory('region_tracking'),
+                                       'config', name))
+    except (ImportError, LookupError, ValueError):
+        pass
+    return next((c for c in candidates if os.path.isfile(c)), None)
+
+
+def robot_names(count: int, first: int = 1) -> list[str]:
+    """Return ['robot1', ..., 'robotN'] (numbering from first)."""
+    return [f'robot{i}' for i in range(first, first + count)]
+
+
+def start_poses(count: int, bounds: Sequence[float] = WORLD) -> list[float]:
+    """Return flat [x, y, yaw, ...]: robots spread along the southern edge, facing north."""
+    x0, y0, x1, y1 = bounds
+    width = (x1 - x0) / max(count, 1)
+    return [v for i in range(count)
+            for v in (x0 + (i + 0.5) * width, y0 + 0.2 * (y1 - y0), math.pi / 2)]
+
+
+def _fmt_list(values) -> str:
+    return '[' + ', '.join(str(v) if isinstance(v, str) else repr(float(v))
+                           for v in values) + ']'
+
+
+def sim_command(names: Sequence[str], targets: int, seed: int, real_time_factor: float,
+                extra: Sequence[str] = (), poses: Optional[Sequence[float]] = None) -> list:
+    """Return the argument list (after the interpreter) that starts the sim world."""
+    args = ['-m', SIM_MODULE, '--ros-args']
+    path = config_file('sim_world.yaml')
+    if path:
+        args += ['--params-file', path]
+    poses = start_poses(len(names)) if poses is None else poses
+    args += ['-p', 'publish_clock:=true', '-p', f'robot_names:={_fmt_list(names)}',
+             '-p', f'robot_poses:={_fmt_list(poses)}', '-p', f'num_targets:={int(targets)}',
+             '-p', f'seed:={int(seed)}', '-p', f'real_time_factor:={float(real_time_factor)}']
+    for item in extra:
+        args += ['-p', item]
+    return args
+
+
+def robot_command(name: str, strategy: str, extra: Sequence[str] = ()) -> list:
+    """Return the argument list (after the interpreter) that starts robot `name` on sim time."""
+    args = ['-m', ROBOT_MODULE, '--ros-args', '-r', f'__ns:=/{name}',
+            '-p', 'use_sim_time:=true', '-p', f'strategy:={strategy}']
+    for item in extra:
+        args += ['-p', item]
+    return args
+
+
+def record_command(output: str) -> list:
+    """Return the argument list (after the interpreter) that records the team on sim time."""
+    return ['-m', RECORD_MODULE, '-o', output, '--ros-args', '-p', 'use_sim_time:=true']
+
+
+class Child:
+    """A child process of the launcher, its output in a log file."""
+
+    def __init__(self, name: str, args: list, log_dir: Optional[str]) -> None:
+        self.name = name
+        self.log_path = os.path.join(log_dir, name + '.log') if log_dir else None
+        out = open(self.log_path, 'w', encoding='utf-8') if self.log_path else None
+        self.popen = subprocess.Popen([sys.executable] + list(args), stdout=out,
+                                      stderr=subprocess.STDOUT if out else None,
+                                      stdin=subprocess.DEVNULL, cwd=ROOT)
+        if out:
+            out.close()
+
+    def alive(self) -> bool:
+        """Return True while the process runs."""
+        return self.popen.poll() is None
+
+    def stop(self, grace: float = 10.0) -> Optional[int]:
+        """SIGINT, then SIGTERM, then SIGKILL; return the exit code."""
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            if not self.alive():
+                break
+            self.popen.send_signal(sig)
+            try:
+                self.popen.wait(timeout=grace)
+            except subprocess.TimeoutExpired:
+                continue
+        if self.alive():
+            self.popen.kill()
+            self.popen.wait(timeout=grace)
+        return self.popen.returncode
+
+    def tail(self, lines: int = 20) -> str:
+        """Return the last lines of the log."""
+        if not self.log_path or not os.path.exists(self.log_path):
+            return ''
+        with open(self.log_path, encoding='utf-8', errors='replace') as handle:
+            return ''.join(handle.readlines()[-lines:])
+
+
+class Monitor(Node):
+    """Watch /clock, the sim's Observation, the true target count and every robot's pose."""
+
+    def __init__(self, names: Sequence[str]) -> None:
+        super().__init__('sim_team_monitor', start_parameter_services=False)
+        self.clock: Optional[float] = None
+        self.sim_observation: Optional[float] = None
+        self.num_targets: Optional[int] = None
+        self.samples: list[tuple[float, int, int]] = []   # (sim t, n(t), N(t))
+        self.seen: set[str] = set()
+        self.create_subscription(Clock, '/clock', self._on_clock, 10)
+        self.create_subscription(Float64, '/sim/observation', self._on_obs, RELIABLE_QOS)
+        self.create_subscription(Int32, '/sim/observed_count', self._on_count, RELIABLE_QOS)
+        self.create_subscription(PoseArray, '/sim/targets', self._on_targets, SENSOR_QOS)
+        for name in names:
+            self.create_subscription(PoseWithCovarianceStamped, f'/{name}/team/pose',
+                                     lambda _msg, n=name: self.seen.add(n), RELIABLE_QOS)
+
+    def _on_clock(self, msg: Clock) -> None:
+        self.clock = msg.clock.sec + msg.clock.nanosec * 1e-9
+
+    def _on_obs(self, msg: Float64) -> None:
+        if math.isfinite(msg.data):
+            self.sim_observation = float(msg.data)
+
+    def _on_targets(self, msg: PoseArray) -> None:
+        self.num_targets = len(msg.poses)
+
+    def _on_count(self, msg: Int32) -> None:
+        if self.clock is not None and self.num_targets is not None:
+            self.samples.append((self.clock, int(msg.data), self.num_targets))
+
+    def observation_since(self, start: float) -> Optional[float]:
+        """Return Eq. 1 (percent) over the samples from sim time start on."""
+        rows = [(t, n, total) for t, n, total in self.samples if t >= start and total > 0]
+        if len(rows) < 2:
+            return None
+        times = [t for t, _, _ in rows]
+        durations = [b - a for a, b in zip(times[:-1], times[1:])]
+        fractions = [n / total for _, n, total in rows[:-1]]
+        return observation(fractions, durations)
+
+
+def parse_args(argv: list[str]) -> argparse.Namespace:
+    """Parse the command line."""
+    parser = argparse.ArgumentParser(prog='sim_team', description=__doc__.strip().splitlines()[0])
+    parser.add_argument('--robots', type=int, default=3, help='team size N (>= 1)')
+    parser.add_argument('--targets', type=int, default=12, help='targets at start (>= 0)')
+    parser.add_argument('--duration', type=float, default=120.0,
+                        help='simulated seconds, counted once every robot is up')
+    parser.add_argument('--strategy', default='global_max', choices=STRATEGIES)
+    parser.add_argument('--seed', type=int, default=0, help='sim seed (same seed, same targets)')
+    parser.add_argument('--real-time-factor', type=float, default=1.0,
+                        help='simulated seconds per wall second')
+    parser.add_argument('--output', default='', help='directory for bag, report and logs '
+                        '(default: output/sim_team_<time>)')
+    parser.add_argument('--no-record', action='store_true', help='do not write a bag')
+    parser.add_argument('--no-report', action='store_true', help='do not draw the report')
+    parser.add_argument('--sim-param', action='append', default=[], metavar='NAME:=VALUE',
+                        help='extra sim_world parameter (repeatable)')
+    parser.add_argument('--robot-param', action='append', default=[], metavar='NAME:=VALUE',
+                        help='extra parameter for every robot node (repeatable)')
+    parser.add_argument('--startup-timeout', type=float, default=120.0,
+                        help='wall seconds to wait for every robot to broadcast team/pose')
+    args = parser.parse_args(argv)
+    if args.robots < 1 or args.targets < 0 or not args.duration > 0 or \
+            not 0.1 <= args.real_time_factor <= 100.0:
+        parser.error('need --robots >= 1, --targets >= 0, --duration > 0, '
+                     '0.1 <= --real-time-factor <= 100')
+    for item in args.sim_param + args.robot_param:
+        if ':=' not in item:
+            parser.error(f'parameters are NAME:=VALUE, got {item!r}')
+    return args
+
+
+def run(args: argparse.Namespace) -> dict:
+    """Run the team as the arguments say; return the result (also printed as JSON)."""
+    stamp = datetime.datetime.now().strftime('%Y%m%d_%H%M%S')
+    output = os.path.abspath(args.output or os.path.join(ROOT, 'output', f'sim_team_{stamp}'))
+    logs = os.path.join(output, 'logs')
+    os.makedirs(logs, exist_ok=True)
+    bag = os.path.join(output, 'bag')
+    names = robot_names(args.robots)
+    result = {'robots': args.robots, 'targets': args.targets, 'strategy': args.strategy,
+              'seed': args.seed, 'duration': args.duration, 'observation': None,
+              'sim_observation': None, 'bag': None, 'report': None, 'output': output,
+              'lost': []}
+    rclpy.init(args=['sim_team'])
+    monitor = Monitor(names)
+    executor = rclpy.executors.SingleThreadedExecutor()
+    executor.add_node(monitor)
+    children: list[Child] = []
+
+    def spin(seconds: float) -> None:
+        end = time.monotonic() + seconds
+        while rclpy.ok() and time.monotonic() < end:
+            executor.spin_once(timeout_sec=0.05)
+
+    try:
+        recorder = None
+        if not args.no_record:
+            if os.path.exists(bag):
+                raise SystemExit(f'{bag} exists; choose another --output')
+            recorder = Child('record', record_command(bag), logs)
+            children.append(recorder)
+        robots = {n: Child(n, robot_command(n, args.strategy, args.robot_param), logs)
+                  for n in names}
+        children.extend(robots.values())
+        sim = Child('sim_world', sim_command(names, args.targets, args.seed,
+                                             args.real_time_factor, args.sim_param), logs)
+        children.append(sim)
+        print(f'sim_team: {args.robots} robots, {args.targets} targets, {args.strategy}, '
+              f'seed {args.seed}, {args.duration:g} s sim time at {args.real_time_factor:g}x; '
+              f'logs in {logs}', flush=True)
+        deadline = time.monotonic() + args.startup_timeout
+        while rclpy.ok() and (monitor.clock is None or len(monitor.seen) < len(names)):
+            spin(0.2)
+            dead = [c.name for c in children if not c.alive()]
+            if dead or time.monotonic() > deadline:
+                missing = sorted(set(names) - monitor.seen)
+                why = f'{dead} exited' if dead else f'no team/pose from {missing}'
+                raise RuntimeError(f'start-up failed: {why}\n' +
+                                   ''.join(f'--- {c.name}\n{c.tail()}' for c in children
+                                           if c.name in dead or c.name in missing))
+        start = monitor.clock
+        print(f'sim_team: all {len(names)} robots up at sim t = {start:.1f} s', flush=True)
+        last_print = start
+        while rclpy.ok() and monitor.clock < start + args.duration:
+            spin(0.2)
+            if not sim.alive():
+                raise RuntimeError('sim_world exited\n' + sim.tail())
+            for name, child in robots.items():
+                if not child.alive() and name not in result['lost']:
+                    result['lost'].append(name)
+                    print(f'sim_team: {name} exited with {child.popen.returncode}\n'
+                          f'{child.tail()}', flush=True)
+            if monitor.clock - last_print >= 10.0:
+                last_print = monitor.clock
+                obs = monitor.observation_since(start)
+                print(f'  t = {monitor.clock - start:6.1f} s  Observation so far '
+                      f'{obs if obs is not None else float("nan"):5.1f} %', flush=True)
+        result['observation'] = monitor.observation_since(start)
+        result['sim_observation'] = monitor.sim_observation
+    except (KeyboardInterrupt, ExternalShutdownException):
+        result['observation'] = monitor.observation_since(monitor.clock or 0.0) \
+            if monitor.clock is not None else None
+        print('sim_team: interrupted', flush=True)
+    finally:
+        for child in children:           # recorder first, so the bag ends with the run
+            child.stop()
+        monitor.destroy_node()
+        executor.shutdown()
+        rclpy.try_shutdown()
+    if not args.no_record and os.path.isfile(os.path.join(bag, 'metadata.yaml')):
+        result['bag'] = bag
+        if not args.no_report:
+            from region_tracking.tools.report import make_report
+            result['report'], _ = make_report(bag, bag + '_report')
+    return result
+
+
+def main(argv: Optional[list[str]] = None) -> int:
+    """Run the team, print the Observation; exit 1 if the run could not be made."""
+    args = parse_args(sys.argv[1:] if argv is None else list(argv))
+    try:
+        result = run(args)
+    except RuntimeError as error:
+        print(f'[FATAL] sim_team: {error}', file=sys.stderr, flush=True)
+        return 1
+    obs, sim_obs = result['observation'], result['sim_observation']
+    print(f'Observation: {obs:.1f} % over {args.duration:g} s '
+          f'({args.robots} robots, {args.targets} targets, {args.strategy}, seed {args.seed})'
+          if obs is not None else 'Observation: not measured (no samples)', flush=True)
+    if sim_obs is not None:
+        print(f"sim's running Observation since its start: {sim_obs:.1f} %")
+    if result['bag']:
+        print(f"bag: {result['bag']}")
+    if result['report']:
+        print(f"report: {result['report']}")
+    print('result: ' + json.dumps(result), flush=True)
+    return 0 if obs is not None else 1
+
+
+if __name__ == '__main__':
+    sys.exit(main())
