@@ -40,6 +40,7 @@ console_scripts = [
     'record = region_tracking.tools.record:main',
     'report = region_tracking.tools.report:main',
     'sim_team = region_tracking.tools.sim_team:main',
+    'sim_world = region_tracking.nodes.sim_world_node:main',
 ]
 
 setup(

@@ -1,0 +1,24 @@
+# Parameters of the `planner` node (region_tracking.nodes.planner_node), one per robot
+# namespace. Every key is described in docs/planner.md; floats must be written as floats.
+/**:
+  ros__parameters:
+    strategy: global_max        # global_max | local_gradient | cog_following
+    robot_model: gaussian       # delta (Eq. 2) | gaussian (Eq. 3)
+    target_model: gaussian      # delta (Eq. 4) | gaussian (Eq. 5)
+    region_model: gaussian      # binary (Eq. 6) | gaussian (Eq. 7)
+    region_radius: 8.0          # m, binary region radius
+    region_sigma: 4.0           # m, Gaussian region sigma
+    target_sigma: 0.5           # m, Gaussian target sigma
+    robot_sigma: 0.5            # m, robot sigma when a pose has no covariance
+    grid_resolution: 1.0        # m
+    bounds: [0.0, 0.0, 50.0, 50.0]   # xmin, ymin, xmax, ymax (map frame, m)
+    comm_range: -1.0            # m, -1 = unlimited
+    peer_timeout: 3.0           # s
+    merge_radius: 1.0           # m
+    cost_scale: 10.0            # m, c_r(d) = 1 + d / cost_scale
+    regularisation: 0.05        # u = Dt / (Dr + regularisation * R(0))
+    gradient_horizon: 5.0       # m
+    gaussian_cutoff: 5.0        # sigmas
+    update_rate: 2.0            # Hz, goal_pose
+    map_rate: 0.5               # Hz, planner/urgency and planner/utility
+    discovery_period: 1.0       # s

@@ -1,0 +1,374 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+The `planner` node: the Region-based planner of one robot, in that robot's namespace.
+
+Subscribes to its own `odometry/filtered` (nav_msgs/Odometry, frame map) and to every
+`/<name>/team/pose` (geometry_msgs/PoseWithCovarianceStamped) and `/<name>/team/targets`
+(geometry_msgs/PoseArray) it finds in the ROS graph (checked every `discovery_period` s);
+its own namespace's team topics are itself. Publishes `goal_pose` (geometry_msgs/PoseStamped,
+frame map) at `update_rate` and `planner/urgency`, `planner/utility` (nav_msgs/OccupancyGrid,
+0..100 scaled to the field's maximum) at `map_rate`. All the algorithm is in
+region_tracking.core.planner; this file is plumbing.
+
+Reports are stamped on receipt with this node's clock (robots' clocks need not agree); a
+teammate silent for longer than `peer_timeout` is forgotten. Malformed messages (non-finite
+values, a frame other than map, positions outside `bounds`) are dropped with a throttled
+warning. Without a fresh own pose the node publishes no goal.
+"""
+
+from __future__ import annotations
+
+import array
+import dataclasses
+import math
+import re
+import time
+
+from geometry_msgs.msg import PoseArray, PoseStamped, PoseWithCovarianceStamped
+from nav_msgs.msg import OccupancyGrid, Odometry
+import numpy as np
+from rcl_interfaces.msg import SetParametersResult
+from rclpy.node import Node
+from region_tracking.core.geometry import Pose2D, quaternion_from_yaw, yaw_from_quaternion
+from region_tracking.core.planner import PlannerConfig, RegionPlanner, STRATEGIES
+from region_tracking.core.team import TeamState
+from region_tracking.nodes.common import (declare_parameters, float_list, in_range, one_of,
+                                          Param, ParameterError, positive, RELIABLE_QOS,
+                                          run_node, SENSOR_QOS)
+
+_DEFAULTS = PlannerConfig()
+POSE_TYPE = 'geometry_msgs/msg/PoseWithCovarianceStamped'
+TARGETS_TYPE = 'geometry_msgs/msg/PoseArray'
+#: Repeats of one warning (same key) are logged at most this often, s (wall time).
+WARN_PERIOD = 5.0
+_TEAM_TOPIC = re.compile(r'^(.*)/team/(pose|targets)$')
+
+
+def _comm_range(value) -> str | None:
+    reason = in_range(-1.0, 1e7)(value)
+    if reason is None and not (value > 0.0 or value == -1.0):
+        return f'must be > 0 m or -1 (unlimited), got {value!r}'
+    return reason
+
+
+def _non_negative(value) -> str | None:
+    return in_range(0.0, 1e7)(value)
+
+
+PARAMS = [
+    Param('strategy', _DEFAULTS.strategy,
+          'Motion strategy: global_max (peak of utility, Eq. 13), local_gradient (hill climb '
+          'on utility, Eq. 12) or cog_following (centre of own targets, no communication).',
+          one_of(*STRATEGIES)),
+    Param('robot_model', _DEFAULTS.robot_model,
+          'Robot position model: delta (Eq. 2) or gaussian (Eq. 3, from the pose covariance).',
+          one_of('delta', 'gaussian')),
+    Param('target_model', _DEFAULTS.target_model,
+          'Target position model: delta (Eq. 4) or gaussian (Eq. 5, sigma = target_sigma).',
+          one_of('delta', 'gaussian')),
+    Param('region_model', _DEFAULTS.region_model,
+          'Region boundary: binary disk of region_radius (Eq. 6) or gaussian N(0, '
+          'region_sigma^2 I) (Eq. 7).', one_of('binary', 'gaussian')),
+    Param('region_radius', _DEFAULTS.region_radius,
+          'Radius r of the binary region, m (>= grid_resolution).', positive),
+    Param('region_sigma', _DEFAULTS.region_sigma, 'Sigma of the Gaussian region, m.', positive),
+    Param('target_sigma', _DEFAULTS.target_sigma,
+          'Position sigma of every target in the Gaussian target model, m.', _non_negative),
+    Param('robot_sigma', _DEFAULTS.robot_sigma,
+          'Robot position sigma used when a pose carries no usable covariance, m.',
+          _non_negative),
+    Param('grid_resolution', _DEFAULTS.grid_resolution, 'Grid cell size, m.', positive),
+    Param('bounds', [float(v) for v in _DEFAULTS.bounds],
+          'Environment bounds [xmin, ymin, xmax, ymax] in the map frame, m (floats).',
+          float_list(4)),
+    Param('comm_range', _DEFAULTS.comm_range,
+          'Radio range: teammates farther than this from the robot are ignored, m; -1 = '
+          'unlimited.', _comm_range),
+    Param('peer_timeout', _DEFAULTS.peer_timeout,
+          'A teammate (or own pose) not heard from for this long is forgotten, s.', positive),
+    Param('merge_radius', _DEFAULTS.merge_radius,
+          'Targets reported by different robots closer than this count once, m.',
+          _non_negative),
+    Param('cost_scale', _DEFAULTS.cost_scale,
+          'Travel cost scale: c_r(d) = 1 + d / cost_scale, m.', positive),
+    Param('regularisation', _DEFAULTS.regularisation,
+          'Urgency regularisation: u = Dt / (Dr + regularisation * R(0)), > 0.', positive),
+    Param('gradient_horizon', _DEFAULTS.gradient_horizon,
+          'Longest local_gradient climb (and explore step), m (>= grid_resolution).', positive),
+    Param('gaussian_cutoff', _DEFAULTS.gaussian_cutoff,
+          'Gaussian stamps are truncated at this many sigmas.', in_range(2.0, 10.0)),
+    Param('update_rate', 2.0, 'Rate of planning and of goal_pose, Hz.', in_range(0.01, 100.0)),
+    Param('map_rate', 0.5, 'Rate of planner/urgency and planner/utility, Hz (0 = never).',
+          in_range(0.0, 10.0)),
+    Param('discovery_period', 1.0, 'Period of the graph scan for teammates, s.',
+          in_range(0.1, 60.0)),
+    Param('map_frame', 'map', 'Frame of goals, team topics and own odometry.', None, True),
+]
+
+_CONFIG_FIELDS = {f.name for f in dataclasses.fields(PlannerConfig)}
+
+
+def _stamp_seconds(clock_now) -> float:
+    return clock_now.nanoseconds * 1e-9
+
+
+class PlannerNode(Node):
+    """Thin rclpy wrapper around RegionPlanner and TeamState (see the module docstring)."""
+
+    def __init__(self, **kwargs) -> None:
+        """Declare parameters, build the planner, subscribe to own odometry, start timers."""
+        super().__init__('planner', **kwargs)
+        self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
+        self.add_on_set_parameters_callback(self._check_config)
+        config = self._config(self.params)
+        try:
+            config.validate()
+        except ValueError as error:
+            raise ParameterError(str(error)) from error
+        self.planner = RegionPlanner(config)
+        self.team = self._team(config)
+        ns = self.get_namespace()
+        self.self_name = ns if ns else '/'
+        self.frame = self.params['map_frame']
+        self.goal_pub = self.create_publisher(PoseStamped, 'goal_pose', RELIABLE_QOS)
+        self.urgency_pub = self.create_publisher(OccupancyGrid, 'planner/urgency', RELIABLE_QOS)
+        self.utility_pub = self.create_publisher(OccupancyGrid, 'planner/utility', RELIABLE_QOS)
+        self.create_subscription(Odometry, 'odometry/filtered', self._on_odometry, SENSOR_QOS)
+        self.team_subs: dict[str, object] = {}
+        self.heard: set[str] = set()
+        self._warned: dict[str, float] = {}
+        self.last_plan = None
+        self.last_reason = None
+        self.plan_timer = self.map_timer = None
+        self._start_timers()
+        self.discovery_timer = self.create_timer(self.params['discovery_period'],
+                                                 self._discover)
+        self.get_logger().info(
+            f'planner of {self.self_name}: strategy {config.strategy}, models '
+            f'{config.robot_model}/{config.target_model}/{config.region_model}, bounds '
+            f'{list(config.bounds)} at {config.grid_resolution} m')
+
+    # Parameters ----------------------------------------------------------------------------
+    @staticmethod
+    def _config(values: dict) -> PlannerConfig:
+        kwargs = {k: v for k, v in values.items() if k in _CONFIG_FIELDS}
+        kwargs['bounds'] = tuple(float(v) for v in kwargs['bounds'])
+        return PlannerConfig(**kwargs)
+
+    @staticmethod
+    def _team(config: PlannerConfig) -> TeamState:
+        return TeamState(config.peer_timeout, config.merge_radius, config.comm_range,
+                         bounds=config.bounds)
+
+    def _check_config(self, changes) -> SetParametersResult:
+        values = dict(self.params)
+        for change in changes:
+            if change.name in values:
+                value = change.value
+                if isinstance(values[change.name], float) and isinstance(value, int):
+                    value = float(value)
+                values[change.name] = value
+        try:
+            self._config(values).validate()
+        except (ValueError, TypeError) as error:
+            return SetParametersResult(successful=False, reason=str(error))
+        return SetParametersResult(successful=True)
+
+    def _on_params(self, changed: dict) -> None:
+        config = self._config(self.params)
+        self.planner = RegionPlanner(config)
+        team = self._team(config)
+        team.entries = self.team.entries
+        self.team = team
+        if {'update_rate', 'map_rate'} & set(changed):
+            self._start_timers()
+        if 'discovery_period' in changed:
+            self.discovery_timer.cancel()
+            self.destroy_timer(self.discovery_timer)
+            self.discovery_timer = self.create_timer(changed['discovery_period'],
+                                                     self._discover)
+        self.last_reason = None
+        self.get_logger().info(f'parameters changed: {changed}')
+
+    def _start_timers(self) -> None:
+        for timer in (self.plan_timer, self.map_timer):
+            if timer is not None:
+                timer.cancel()
+                self.destroy_timer(timer)
+        self.plan_timer = self.create_timer(1.0 / self.params['update_rate'], self._tick)
+        rate = self.params['map_rate']
+        self.map_timer = self.create_timer(1.0 / rate, self._publish_maps) if rate > 0 else None
+
+    # Inputs --------------------------------------------------------------------------------
+    def _now(self) -> float:
+        return _stamp_seconds(self.get_clock().now())
+
+    def _warn(self, text: str, key: str | None = None) -> None:
+        """Log a warning at most once per 5 s per key (default: the text itself)."""
+        key = text if key is None else key
+        now = time.monotonic()
+        if now - self._warned.get(key, -math.inf) >= WARN_PERIOD:
+            self._warned[key] = now
+            self.get_logger().warning(text)
+
+    def _pose_in(self, name: str, frame: str, pose, covariance, source: str) -> None:
+        if frame != self.frame:
+            self._warn(f'dropped {source} of {name}: frame {frame!r}, expected {self.frame!r}')
+            return
+        p, q = pose.position, pose.orientation
+        values = (p.x, p.y, q.x, q.y, q.z, q.w)
+        if not all(math.isfinite(v) for v in values):
+            self._warn(f'dropped {source} of {name}: non-finite pose')
+            return
+        cov = np.array(covariance, dtype=float).reshape(6, 6)[:2, :2]
+        if not np.isfinite(cov).all():
+            self._warn(f'dropped {source} of {name}: non-finite covariance')
+            return
+        if not cov.any():
+            cov = None          # an all-zero covariance means "not given" (REP 145 style)
+        pose2d = Pose2D(float(p.x), float(p.y), yaw_from_quaternion(q.x, q.y, q.z, q.w))
+        if not self.team.update_pose(name, pose2d, cov, self._now()):
+            self._warn(f'dropped {source} of {name}: pose ({p.x:.2f}, {p.y:.2f}) outside bounds '
+                       f'{list(self.planner.config.bounds)} or bad covariance',
+                       key=f'{source} {name} bounds')
+
+    def _on_odometry(self, msg: Odometry) -> None:
+        self._pose_in(self.self_name, msg.header.frame_id, msg.pose.pose, msg.pose.covariance,
+                      'odometry/filtered')
+
+    def _on_team_pose(self, name: str, msg: PoseWithCovarianceStamped) -> None:
+        self._note_teammate(name)
+        self._pose_in(name, msg.header.frame_id, msg.pose.pose, msg.pose.covariance,
+                      'team/pose')
+
+    def _on_team_targets(self, name: str, msg: PoseArray) -> None:
+        self._note_teammate(name)
+        if msg.header.frame_id != self.frame:
+            self._warn(f'dropped team/targets of {name}: frame {msg.header.frame_id!r}, '
+                       f'expected {self.frame!r}')
+            return
+        xy = np.array([[p.position.x, p.position.y] for p in msg.poses], dtype=float)
+        if not self.team.update_targets(name, xy.reshape(-1, 2), self._now()):
+            self._warn(f'dropped team/targets of {name}: non-finite target position')
+        elif self.team.last_dropped:
+            self._warn(f'dropped {self.team.last_dropped} target(s) of {name} outside bounds',
+                       key=f'targets {name} bounds')
+
+    def _note_teammate(self, name: str) -> None:
+        if name not in self.heard:
+            self.heard.add(name)
+            self.get_logger().info(f'teammate {name} heard')
+
+    # Discovery -----------------------------------------------------------------------------
+    def _discover(self) -> None:
+        try:
+            topics = self.get_topic_names_and_types()
+        except Exception as error:  # noqa: B902 - a graph query failing must not kill us
+            self._warn(f'graph query failed: {error}')
+            return
+        for topic, types in topics:
+            match = _TEAM_TOPIC.match(topic)
+            if not match or topic in self.team_subs:
+                continue
+            name, kind = match.group(1) or '/', match.group(2)
+            wanted = POSE_TYPE if kind == 'pose' else TARGETS_TYPE
+            if wanted not in types:
+                self._warn(f'ignored {topic}: type {types}, expected {wanted}')
+                continue
+            if self.count_publishers(topic) == 0:
+                continue
+            if kind == 'pose':
+                sub = self.create_subscription(
+                    PoseWithCovarianceStamped, topic,
+                    lambda msg, n=name: self._on_team_pose(n, msg), RELIABLE_QOS)
+            else:
+                sub = self.create_subscription(
+                    PoseArray, topic, lambda msg, n=name: self._on_team_targets(n, msg),
+                    RELIABLE_QOS)
+            self.team_subs[topic] = sub
+            self.get_logger().info(f'discovered teammate {name}: subscribed to {topic}')
+        for topic in list(self.team_subs):
+            if self.count_publishers(topic) == 0:
+                self.destroy_subscription(self.team_subs.pop(topic))
+                self.get_logger().info(f'{topic} has no publisher any more: unsubscribed')
+
+    # Outputs -------------------------------------------------------------------------------
+    def _tick(self) -> None:
+        now = self._now()
+        for name in self.team.expire(now):
+            self.heard.discard(name)
+            self.get_logger().info(f'forgot {name}: silent for more than '
+                                   f'{self.planner.config.peer_timeout} s')
+        try:
+            plan = self.planner.plan(self.self_name, self.team, now)
+        except LookupError:
+            self._warn('no fresh own pose (odometry/filtered or team/pose): no goal')
+            return
+        except Exception as error:  # noqa: B902 - never die in a callback; never publish junk
+            self._warn(f'planning failed, no goal: {error!r}', key='plan failed')
+            return
+        goal = plan.goal
+        if not goal.is_finite():
+            self._warn(f'planner produced a non-finite goal {goal}: not published')
+            return
+        self.last_plan = plan
+        msg = PoseStamped()
+        msg.header.stamp = self.get_clock().now().to_msg()
+        msg.header.frame_id = self.frame
+        msg.pose.position.x, msg.pose.position.y = goal.x, goal.y
+        qx, qy, qz, qw = quaternion_from_yaw(goal.yaw)
+        o = msg.pose.orientation
+        o.x, o.y, o.z, o.w = qx, qy, qz, qw
+        self.goal_pub.publish(msg)
+        if plan.reason != self.last_reason:
+            self.last_reason = plan.reason
+            self.get_logger().info(
+                f'goal ({goal.x:.2f}, {goal.y:.2f}) [{plan.strategy}: {plan.reason}; '
+                f'{plan.robots} robot(s), {plan.targets} target(s)]')
+
+    def _grid_msg(self, field: np.ndarray) -> OccupancyGrid:
+        grid = self.planner.grid
+        msg = OccupancyGrid()
+        msg.header.stamp = self.get_clock().now().to_msg()
+        msg.header.frame_id = self.frame
+        msg.info.map_load_time = msg.header.stamp
+        msg.info.resolution = float(grid.resolution)
+        msg.info.width, msg.info.height = grid.nx, grid.ny
+        msg.info.origin.position.x, msg.info.origin.position.y = grid.xmin, grid.ymin
+        msg.info.origin.orientation.w = 1.0
+        top = float(np.max(field)) if field.size else 0.0
+        if math.isfinite(top) and top > 0.0:
+            scaled = np.clip(np.rint(100.0 * field / top), 0, 100).astype(np.int8)
+        else:
+            scaled = np.zeros(field.shape, dtype=np.int8)
+        msg.data = array.array('b', scaled.tobytes())
+        return msg
+
+    def _publish_maps(self) -> None:
+        plan = self.last_plan
+        if plan is None or plan.urgency is None or plan.urgency.shape != self.planner.grid.shape:
+            return
+        self.urgency_pub.publish(self._grid_msg(plan.urgency))
+        self.utility_pub.publish(self._grid_msg(plan.utility))
+
+
+def main(args=None):
+    """Run the planner node."""
+    return run_node(PlannerNode, args)
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())
