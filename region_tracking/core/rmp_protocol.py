@@ -23,7 +23,8 @@ and frames/deframes both directions with a resynchronising :class:`FrameReader`.
 
 Choices where the public sources disagree (see docs/rmp_driver.md):
 
-- velocity and yaw-rate counts are rounded to nearest (libsegwayrmp truncates);
+- velocity and yaw-rate counts are rounded to nearest, halves away from zero (libsegwayrmp
+  truncates);
 - the configuration parameter is a big-endian 16-bit word in bytes 6-7 (``'word'``, what
   libsegwayrmp sends for values < 256); Player's copy of the byte into 6 and 7 is
   ``'duplicate'``;
@@ -148,10 +149,14 @@ def _clamp_int(value: float, limit: int) -> int:
     return int(max(-limit, min(limit, value)))
 
 
+def _round_half_away(value: float) -> int:
+    return int(math.copysign(math.floor(abs(value) + 0.5), value))
+
+
 def _round_counts(value: float, limit: int) -> int:
     if not math.isfinite(value):
         raise ProtocolError(f'cannot encode a non-finite value {value!r}')
-    return _clamp_int(round(value), limit)
+    return _clamp_int(_round_half_away(max(-1e9, min(1e9, value))), limit)
 
 
 def to_int16(value: int) -> int:
@@ -449,11 +454,11 @@ class StatusDecoder:
 
 
 def _i16(value: float) -> int:
-    return _clamp_int(round(value), 0x7FFF)
+    return _clamp_int(_round_half_away(max(-1e9, min(1e9, value))), 0x7FFF)
 
 
 def _u16(value: float) -> int:
-    return int(max(0, min(0xFFFF, round(value))))
+    return int(max(0, min(0xFFFF, _round_half_away(max(-1e9, min(1e9, value))))))
 
 
 def encode_status_cycle(s: RmpStatus, rmp: RmpType, include_cu: bool = True,
