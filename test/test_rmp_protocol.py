@@ -218,7 +218,8 @@ def test_int32_word_swap_roundtrip(value):
 def test_command_roundtrip(velocity, yaw_rate, name):
     rmp = rp.rmp_type(name)
     cmd = rp.decode_command(rp.command_message(velocity, yaw_rate, rmp), rmp)
-    assert abs(cmd.velocity - velocity) <= 0.5 / rmp.counts_per_mps + 1e-12
+    expected = max(-rmp.max_velocity, min(rmp.max_velocity, velocity))   # limited to 1176
+    assert abs(cmd.velocity - expected) <= 0.5 / rmp.counts_per_mps + 1e-12
     assert abs(cmd.yaw_rate - yaw_rate) <= math.radians(0.5 / 7.8) + 1e-12
 
 
@@ -320,6 +321,15 @@ def test_resynchronises_after_garbage(parts, cuts):
     reader = rp.FrameReader()
     assert _feed_in_chunks(reader, stream, cuts) == expected
     assert reader.stats.garbage_bytes == sum(len(g) for g, _, _ in parts)
+
+
+def test_frame_ending_in_header_byte_is_not_garbage():
+    msg = rp.CanMessage(278, b'\x0c\x15\x1c/\x83\xb7\xc7\xcc')   # checksum is 0xF0
+    frame = rp.encode_rmp_frame(msg)
+    assert frame[-1] == 0xF0
+    reader = rp.FrameReader()
+    assert reader.feed(frame) == [msg]
+    assert reader.stats.garbage_bytes == 0 and reader.pending() == 0
 
 
 def test_bad_checksum_and_channel_b():

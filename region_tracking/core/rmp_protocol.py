@@ -606,7 +606,7 @@ class FrameReader:
             start = buf.find(HEADER, pos)
             if start < 0:
                 # Keep a trailing 0xF0 that may start the next header.
-                keep = 1 if n and buf[n - 1] == 0xF0 else 0
+                keep = 1 if n > pos and buf[n - 1] == 0xF0 else 0
                 self.stats.garbage_bytes += (n - keep) - pos
                 pos = n - keep
                 break
