@@ -1,0 +1,18 @@
+# A real two-robot team, robot2: an RMP 100 on its serial port (FTDI USB adapter).
+#   ros2 launch region_tracking robot.launch.py namespace:=robot2 \
+#       params_file:=$(ros2 pkg prefix region_tracking)/share/region_tracking/config/examples/two_robot_team/robot2.yaml
+# Same planner bounds and localizer datum as robot1: one shared map frame.
+/**/rmp_driver:
+  ros__parameters:
+    interface: serial
+    port: /dev/ttyUSB0
+    baud: 460800
+    rmp_type: rmp100
+    max_linear_velocity: 1.0
+    max_angular_velocity: 1.0
+/**/planner:
+  ros__parameters:
+    strategy: global_max
+    bounds: [0.0, 0.0, 30.0, 30.0]
+    comm_range: -1.0
+    peer_timeout: 3.0
