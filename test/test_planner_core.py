@@ -179,8 +179,8 @@ def test_worked_example_every_model(models):
 
 
 def test_regularisation_decides_how_urgent_an_unwatched_target_is():
-    grid_args = dict(bounds=(0.0, 0.0, 100.0, 100.0), robot_model='delta',
-                     target_model='delta', region_model='binary')
+    grid_args = {'bounds': (0.0, 0.0, 100.0, 100.0), 'robot_model': 'delta',
+                 'target_model': 'delta', 'region_model': 'binary'}
     for reg in (0.05, 0.5):
         planner = RegionPlanner(PlannerConfig(regularisation=reg, **grid_args))
         u = planner.plan('r3', paper_team(), 10.0).urgency

@@ -85,8 +85,8 @@ def test_more_robots_never_raise_urgency(models, robots, targets, extra):
 
 @SETTINGS
 @given(models=model, strategy=st.sampled_from(STRATEGIES),
-       robots=st.lists(point, min_size=1, max_size=5), targets=st.lists(points, min_size=5,
-                                                                         max_size=5),
+       robots=st.lists(point, min_size=1, max_size=5),
+       targets=st.lists(points, min_size=5, max_size=5),
        order=st.permutations(range(5)))
 def test_result_does_not_depend_on_teammate_order(models, strategy, robots, targets, order):
     planner = planner_for(models, strategy)
