@@ -1,0 +1,78 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+A go-to-goal controller for a unicycle (differential drive, Segway RMP): pose + goal -> (v, w).
+
+The robot turns towards the goal (proportional on the heading error, saturated at
+max_turn_rate), drives forward with a speed that falls with the heading error (zero beyond
+turn_in_place, so it turns on the spot instead of driving away) and with the distance left
+(linear inside slow_radius), and stops inside goal_tolerance. It never reverses. Obstacle
+avoidance is not its job (VFH+ is); the batch experiments use it in the empty world.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from region_tracking.core.geometry import Pose2D
+
+
+def drive_towards(pose: Pose2D, goal_xy, max_speed: float, max_turn_rate: float, *,
+                  goal_tolerance: float = 0.25, slow_radius: float = 1.0,
+                  heading_gain: float = 2.0,
+                  turn_in_place: float = math.pi / 3.0) -> tuple[float, float]:
+    """
+    Return (v m/s, w rad/s) that drives pose towards goal_xy = (x, y).
+
+    A non-finite pose or goal gives (0, 0): no motion that cannot be justified.
+    """
+    v, w = drive_towards_many(
+        np.array([[pose.x, pose.y, pose.yaw]], dtype=float),
+        np.asarray(goal_xy, dtype=float).reshape(1, 2), max_speed, max_turn_rate,
+        goal_tolerance=goal_tolerance, slow_radius=slow_radius, heading_gain=heading_gain,
+        turn_in_place=turn_in_place)
+    return float(v[0]), float(w[0])
+
+
+def drive_towards_many(poses: np.ndarray, goals_xy: np.ndarray, max_speed: float,
+                       max_turn_rate: float, *, goal_tolerance: float = 0.25,
+                       slow_radius: float = 1.0, heading_gain: float = 2.0,
+                       turn_in_place: float = math.pi / 3.0) -> tuple[np.ndarray, np.ndarray]:
+    """
+    Vectorised :func:`drive_towards`: poses (M, 3) [x, y, yaw], goals (M, 2) -> v (M,), w (M,).
+
+    Rows with a non-finite pose or goal get (0, 0).
+    """
+    if not (max_speed >= 0.0 and max_turn_rate >= 0.0):
+        raise ValueError('max_speed and max_turn_rate must be >= 0')
+    poses = np.asarray(poses, dtype=float).reshape(-1, 3)
+    goals = np.asarray(goals_xy, dtype=float).reshape(-1, 2)
+    dx = goals[:, 0] - poses[:, 0]
+    dy = goals[:, 1] - poses[:, 1]
+    dist = np.hypot(dx, dy)
+    err = np.arctan2(dy, dx) - poses[:, 2]
+    err = (err + math.pi) % (2.0 * math.pi) - math.pi
+    w = np.clip(heading_gain * err, -max_turn_rate, max_turn_rate)
+    align = np.clip(1.0 - np.abs(err) / turn_in_place, 0.0, 1.0)
+    approach = np.clip(dist / slow_radius, 0.0, 1.0) if slow_radius > 0.0 else 1.0
+    v = max_speed * align * approach
+    arrived = dist < goal_tolerance
+    bad = ~(np.all(np.isfinite(poses), axis=1) & np.all(np.isfinite(goals), axis=1))
+    stop = arrived | bad
+    v = np.where(stop, 0.0, v)
+    w = np.where(stop, 0.0, w)
+    return v, w

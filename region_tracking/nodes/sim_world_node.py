@@ -1,0 +1,584 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+sim_world: the whole simulated world as one node (stands in for robots, sensors, trackers).
+
+Per robot ``<name>`` (relative names, so ``__ns`` prefixes them): publishes
+``<name>/gps/fix``, ``<name>/imu/data``, ``<name>/odom``, ``<name>/scan``,
+``<name>/detections`` (robot-relative PoseArray, as an external tracker) and
+``<name>/sim/ground_truth`` (Odometry, frame map); consumes ``<name>/cmd_vel`` (a robot
+whose command is older than cmd_timeout stops). Global: ``/clock`` (publish_clock),
+``sim/targets``, ``sim/robots`` (PoseArray, map), ``sim/markers`` (MarkerArray),
+``sim/observation`` (Float64, running Eq. 1 in percent), ``sim/observed_count`` (Int32).
+Run-time changes: ``sim/spawn`` "name [x y yaw]", ``sim/remove`` "name",
+``sim/spawn_target`` "[x y]", ``sim/remove_target`` "id" (std_msgs/String).
+
+The world runs on a steady (wall) timer at real_time_factor x real time. Stamps are the
+world's time when publish_clock is on (that is what /clock says), else the node clock.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import time
+from typing import Optional
+
+from builtin_interfaces.msg import Time
+from geometry_msgs.msg import Point, Pose, PoseArray, Twist
+from nav_msgs.msg import Odometry
+import numpy as np
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from region_tracking.core.geodesy import Datum
+from region_tracking.core.geometry import Pose2D, quaternion_from_yaw
+from region_tracking.nodes.common import (declare_parameters, float_list, in_range, one_of,
+                                          Param, ParameterError, positive, RELIABLE_QOS,
+                                          run_node, SENSOR_QOS)
+from region_tracking.sim.obstacles import ObstacleMap
+from region_tracking.sim.sensors import (GpsSensor, ImuSensor, LaserScanner, TargetSensor,
+                                         WheelOdometry)
+from region_tracking.sim.simulation import SensorModels, SensorRates, Simulation
+from region_tracking.sim.world import TARGET_MODELS, World, WorldConfig
+from rosgraph_msgs.msg import Clock as ClockMsg
+from sensor_msgs.msg import Imu, LaserScan, NavSatFix, NavSatStatus
+from std_msgs.msg import ColorRGBA, Float64, Int32, String
+from visualization_msgs.msg import Marker, MarkerArray
+
+NAME_RE = re.compile(r'^[A-Za-z][A-Za-z0-9_]*$')
+
+
+def _nonneg(value) -> Optional[str]:
+    return in_range(0.0, math.inf)(value) if value != math.inf else 'must be finite'
+
+
+def _prob(value) -> Optional[str]:
+    return in_range(0.0, 1.0)(value)
+
+
+def _names(value) -> Optional[str]:
+    items = list(value) if not isinstance(value, str) else None
+    if items is None or not all(isinstance(v, str) and NAME_RE.match(v) for v in items):
+        return f'must be a list of robot names ([A-Za-z][A-Za-z0-9_]*), got {value!r}'
+    if len(set(items)) != len(items):
+        return f'must not repeat a name, got {value!r}'
+    return None
+
+
+def _flat(multiple: int):
+    """Validate a flat list of finite numbers, a multiple long, or [0.0] meaning none."""
+    def check(value) -> Optional[str]:
+        try:
+            items = [float(v) for v in value]
+        except (TypeError, ValueError):
+            return f'must be a list of numbers, got {value!r}'
+        if items in ([], [0.0]):
+            return None
+        if len(items) % multiple or not all(math.isfinite(v) for v in items):
+            return f'must be finite numbers, a multiple of {multiple}, got {value!r}'
+        return None
+    return check
+
+
+def _polygons(value) -> Optional[str]:
+    for text in value:
+        if not text:
+            continue
+        try:
+            nums = [float(v) for v in str(text).replace(',', ' ').split()]
+        except ValueError:
+            return f'polygons are strings of numbers "x y x y x y ...", got {text!r}'
+        if len(nums) < 6 or len(nums) % 2 or not all(math.isfinite(v) for v in nums):
+            return f'a polygon needs >= 3 finite x y pairs, got {text!r}'
+    return None
+
+
+PARAMS = [
+    Param('robot_names', ['robot1', 'robot2', 'robot3'],
+          'Robots present at start (each gets <name>/... topics).', _names, read_only=True),
+    Param('robot_poses', [0.0], 'Initial poses, flat [x, y, yaw, ...] (map, m, rad), one '
+          'triple per robot_names entry; [0.0] = random free poses.', _flat(3),
+          read_only=True),
+    Param('world_bounds', [0.0, 0.0, 50.0, 50.0], 'World rectangle [x_min, y_min, x_max, '
+          'y_max] (map, m).', float_list(4), read_only=True),
+    Param('obstacle_circles', [0.0], 'Static discs, flat [x, y, r, ...] (m); [0.0] = none.',
+          _flat(3), read_only=True),
+    Param('obstacle_rectangles', [0.0], 'Static boxes, flat [x_min, y_min, x_max, y_max, '
+          '...] (m); [0.0] = none.', _flat(4), read_only=True),
+    Param('obstacle_polygons', [''], 'Static polygons, one string "x y x y x y ..." each.',
+          _polygons, read_only=True),
+    Param('num_targets', 12, 'Targets placed at random at start.', in_range(0, 10000),
+          read_only=True),
+    Param('target_model', 'random', f'Target motion model: {", ".join(TARGET_MODELS)}.',
+          one_of(*TARGET_MODELS), read_only=True),
+    Param('target_speed', 0.5, 'Target walking speed (m/s).', _nonneg, read_only=True),
+    Param('heading_change_rate', 0.1, "Random heading changes per second ('random').",
+          _nonneg, read_only=True),
+    Param('seed', 0, 'Random seed: same seed, same world.', in_range(0, 2 ** 31 - 1),
+          read_only=True),
+    Param('step', 0.05, 'World time step (simulated s).', in_range(0.001, 0.5),
+          read_only=True),
+    Param('real_time_factor', 1.0, 'Simulated seconds per wall second (1x and faster).',
+          in_range(0.1, 100.0)),
+    Param('publish_clock', False, 'Publish /clock with the world time (for use_sim_time).',
+          read_only=True),
+    Param('robot_max_speed', 1.0, 'Robot speed limit (m/s).', positive, read_only=True),
+    Param('robot_max_turn_rate', 1.5, 'Robot turn-rate limit (rad/s).', positive,
+          read_only=True),
+    Param('robot_max_accel', 2.0, 'Robot acceleration limit (m/s^2).', positive,
+          read_only=True),
+    Param('robot_radius', 0.35, 'Robot disc radius for collisions and scans (m).', positive,
+          read_only=True),
+    Param('cmd_timeout', 0.5, 'A robot stops when its cmd_vel is older than this (sim s).',
+          positive, read_only=True),
+    Param('sensing_range', 8.0, 'Target sensor range (m); also the Observation range.',
+          positive, read_only=True),
+    Param('detection_noise_std', 0.0, 'Detection position noise (m, per axis).', _nonneg,
+          read_only=True),
+    Param('detection_miss_prob', 0.0, 'Chance a target in range is missed.', _prob,
+          read_only=True),
+    Param('detection_false_alarm_rate', 0.0, 'Expected clutter detections per message.',
+          _nonneg, read_only=True),
+    Param('detection_occlusion', False, 'Obstacles hide targets behind them.', read_only=True),
+    Param('gps_datum', [34.0205, -118.2856, 0.0], 'Map origin [lat, lon, alt] (WGS84 deg, m).',
+          float_list(3), read_only=True),
+    Param('gps_noise_std', 0.5, 'GPS horizontal noise (m).', _nonneg, read_only=True),
+    Param('gps_dropout_prob', 0.0, 'Chance a GPS fix is missing.', _prob, read_only=True),
+    Param('imu_orientation_noise_std', 0.01, 'IMU yaw noise (rad).', _nonneg, read_only=True),
+    Param('imu_gyro_noise_std', 0.005, 'Gyro noise (rad/s).', _nonneg, read_only=True),
+    Param('imu_gyro_bias', 0.0, 'Gyro z bias (rad/s).', in_range(-1.0, 1.0), read_only=True),
+    Param('imu_accel_noise_std', 0.05, 'Accelerometer noise (m/s^2).', _nonneg,
+          read_only=True),
+    Param('imu_accel_bias', 0.0, 'Accelerometer forward bias (m/s^2).', in_range(-5.0, 5.0),
+          read_only=True),
+    Param('odom_scale_error', 0.01, 'Wheel odometry speed scale error (fraction).',
+          in_range(-0.4, 0.4), read_only=True),
+    Param('odom_yaw_rate_bias', 0.002, 'Wheel odometry turn-rate bias (rad/s).',
+          in_range(-1.0, 1.0), read_only=True),
+    Param('odom_noise_v', 0.01, 'Wheel odometry speed noise (m/s).', _nonneg, read_only=True),
+    Param('odom_noise_w', 0.005, 'Wheel odometry turn-rate noise (rad/s).', _nonneg,
+          read_only=True),
+    Param('odom_origin', 'start', "Odom frame origin: 'start' (REP 105: the spawn pose) or "
+          "'map' (odom = map pose at spawn).", one_of('start', 'map'), read_only=True),
+    Param('scan_beams', 360, 'Laser beams over 360 degrees.', in_range(1, 4096),
+          read_only=True),
+    Param('scan_range_max', 20.0, 'Laser maximum range (m).', positive, read_only=True),
+    Param('scan_noise_std', 0.01, 'Laser range noise (m).', _nonneg, read_only=True),
+    Param('odom_rate', 20.0, 'odom rate (Hz, sim time; 0 = off).', in_range(0.0, 200.0),
+          read_only=True),
+    Param('imu_rate', 50.0, 'imu/data rate (Hz, sim time; 0 = off).', in_range(0.0, 400.0),
+          read_only=True),
+    Param('gps_rate', 5.0, 'gps/fix rate (Hz, sim time; 0 = off).', in_range(0.0, 50.0),
+          read_only=True),
+    Param('scan_rate', 10.0, 'scan rate (Hz, sim time; 0 = off).', in_range(0.0, 50.0),
+          read_only=True),
+    Param('detections_rate', 5.0, 'detections rate (Hz, sim time; 0 = off).',
+          in_range(0.0, 50.0), read_only=True),
+    Param('truth_rate', 5.0, 'Ground truth, markers and Observation rate (Hz, sim time).',
+          in_range(0.0, 50.0), read_only=True),
+    Param('frame_prefix', False, 'Prefix child frames with the robot name '
+          "('robot1/base_link') instead of plain 'base_link' / 'odom'.", read_only=True),
+]
+
+TICK = 0.02  # wall seconds between timer callbacks
+
+
+def _stamp(seconds: float) -> Time:
+    sec = int(math.floor(seconds))
+    return Time(sec=sec, nanosec=min(int(round((seconds - sec) * 1e9)), 999_999_999))
+
+
+def _pose_msg(x: float, y: float, yaw: float) -> Pose:
+    msg = Pose()
+    msg.position.x, msg.position.y = float(x), float(y)
+    qx, qy, qz, qw = quaternion_from_yaw(float(yaw))
+    msg.orientation.x, msg.orientation.y = qx, qy
+    msg.orientation.z, msg.orientation.w = qz, qw
+    return msg
+
+
+class SimWorldNode(Node):
+    """The simulated world: robots, targets, sensors, ground truth, Observation."""
+
+    def __init__(self, **kwargs) -> None:
+        """Declare parameters, build the world and its robots, start the timer."""
+        super().__init__('sim_world', **kwargs)
+        self.params = p = declare_parameters(self, PARAMS, on_change=self._on_params)
+        self.sim = self._build(p)
+        self._robot_io: dict[str, dict] = {}
+        self._pub_targets = self.create_publisher(PoseArray, 'sim/targets', SENSOR_QOS)
+        self._pub_robots = self.create_publisher(PoseArray, 'sim/robots', SENSOR_QOS)
+        self._pub_markers = self.create_publisher(MarkerArray, 'sim/markers', RELIABLE_QOS)
+        self._pub_obs = self.create_publisher(Float64, 'sim/observation', RELIABLE_QOS)
+        self._pub_count = self.create_publisher(Int32, 'sim/observed_count', RELIABLE_QOS)
+        self._pub_clock = (self.create_publisher(ClockMsg, '/clock', 10)
+                           if p['publish_clock'] else None)
+        self.create_subscription(String, 'sim/spawn', self._on_spawn, RELIABLE_QOS)
+        self.create_subscription(String, 'sim/remove', self._on_remove, RELIABLE_QOS)
+        self.create_subscription(String, 'sim/spawn_target', self._on_spawn_target,
+                                 RELIABLE_QOS)
+        self.create_subscription(String, 'sim/remove_target', self._on_remove_target,
+                                 RELIABLE_QOS)
+        for name in self.sim.world.robot_names:
+            self._open_robot(name)
+        self._steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self._rebase()
+        self.create_timer(TICK, self._tick, clock=self._steady)
+        self.get_logger().info(
+            f'sim_world: {len(self.sim.world.robot_names)} robots '
+            f'{self.sim.world.robot_names}, {len(self.sim.world.target_ids)} targets '
+            f"({p['target_model']}), seed {p['seed']}, {p['real_time_factor']}x real time, "
+            f"clock {'on' if p['publish_clock'] else 'off'}")
+
+    # -- construction ---------------------------------------------------------------------
+
+    def _build(self, p: dict) -> Simulation:
+        try:
+            polygons = []
+            for text in p['obstacle_polygons']:
+                if text:
+                    nums = [float(v) for v in str(text).replace(',', ' ').split()]
+                    polygons.append([nums[i:i + 2] for i in range(0, len(nums), 2)])
+            circles = [] if list(p['obstacle_circles']) == [0.0] else p['obstacle_circles']
+            rects = [] if list(p['obstacle_rectangles']) == [0.0] else p['obstacle_rectangles']
+            obstacles = ObstacleMap.from_dict({'circles': circles, 'rectangles': rects,
+                                               'polygons': polygons})
+            config = WorldConfig(
+                bounds=tuple(p['world_bounds']), robot_max_speed=p['robot_max_speed'],
+                robot_max_turn_rate=p['robot_max_turn_rate'],
+                robot_max_accel=p['robot_max_accel'], robot_radius=p['robot_radius'],
+                cmd_timeout=p['cmd_timeout'], target_model=p['target_model'],
+                target_speed=p['target_speed'], heading_change_rate=p['heading_change_rate'])
+            world = World(config, obstacles, seed=p['seed'])
+            names = list(p['robot_names'])
+            poses = [float(v) for v in p['robot_poses']]
+            if poses == [0.0]:
+                poses = []
+            elif len(poses) != 3 * len(names):
+                raise ValueError(f'robot_poses needs 3 numbers per robot ({3 * len(names)}), '
+                                 f'got {len(poses)}')
+            for i, name in enumerate(names):
+                pose = Pose2D(*poses[3 * i:3 * i + 3]) if poses else None
+                world.add_robot(name, pose)
+            world.add_targets(p['num_targets'])
+            models = SensorModels(
+                targets=TargetSensor(p['sensing_range'], p['detection_noise_std'],
+                                     p['detection_miss_prob'],
+                                     p['detection_false_alarm_rate'],
+                                     p['detection_occlusion']),
+                gps=GpsSensor(Datum(*p['gps_datum']), p['gps_noise_std'],
+                              dropout_prob=p['gps_dropout_prob']),
+                imu=ImuSensor(p['imu_orientation_noise_std'], p['imu_gyro_noise_std'],
+                              p['imu_gyro_bias'], p['imu_accel_noise_std'],
+                              p['imu_accel_bias']),
+                odometry=WheelOdometry(p['odom_scale_error'], p['odom_yaw_rate_bias'],
+                                       p['odom_noise_v'], p['odom_noise_w']),
+                laser=LaserScanner(num_beams=p['scan_beams'],
+                                   angle_max=math.pi - 2.0 * math.pi / p['scan_beams'],
+                                   range_max=p['scan_range_max'],
+                                   noise_std=p['scan_noise_std']),
+                odom_origin=p['odom_origin'])
+            rates = SensorRates(p['odom_rate'], p['imu_rate'], p['gps_rate'], p['scan_rate'],
+                                p['detections_rate'], p['truth_rate'])
+            return Simulation(world, models, rates, step=p['step'])
+        except (ValueError, RuntimeError) as error:
+            raise ParameterError(f'sim_world: {error}') from error
+
+    def _frame(self, robot: str, frame: str) -> str:
+        return f'{robot}/{frame}' if self.params['frame_prefix'] else frame
+
+    def _open_robot(self, name: str) -> None:
+        io = {
+            'gps': self.create_publisher(NavSatFix, f'{name}/gps/fix', SENSOR_QOS),
+            'imu': self.create_publisher(Imu, f'{name}/imu/data', SENSOR_QOS),
+            'odom': self.create_publisher(Odometry, f'{name}/odom', SENSOR_QOS),
+            'scan': self.create_publisher(LaserScan, f'{name}/scan', SENSOR_QOS),
+            'detections': self.create_publisher(PoseArray, f'{name}/detections', SENSOR_QOS),
+            'truth': self.create_publisher(Odometry, f'{name}/sim/ground_truth', SENSOR_QOS),
+        }
+        io['cmd'] = self.create_subscription(
+            Twist, f'{name}/cmd_vel', lambda msg, n=name: self._on_cmd(n, msg), RELIABLE_QOS)
+        self._robot_io[name] = io
+
+    def _close_robot(self, name: str) -> None:
+        io = self._robot_io.pop(name, {})
+        for key, entity in io.items():
+            if key == 'cmd':
+                self.destroy_subscription(entity)
+            else:
+                self.destroy_publisher(entity)
+
+    # -- time -----------------------------------------------------------------------------
+
+    def _rebase(self) -> None:
+        self._wall0 = self._steady.now().nanoseconds * 1e-9
+        self._sim0 = self.sim.time
+
+    def _on_params(self, changed: dict) -> None:
+        if 'real_time_factor' in changed:
+            self._rebase()
+
+    def _tick(self) -> None:
+        wall = self._steady.now().nanoseconds * 1e-9
+        target = self._sim0 + self.params['real_time_factor'] * (wall - self._wall0)
+        max_steps = max(1, int(math.ceil(0.25 * self.params['real_time_factor']
+                                         / self.params['step'])))
+        start = time.monotonic()
+        for _ in range(max_steps):
+            if self.sim.time + self.sim.step_size > target + 1e-9:
+                break
+            for reading in self.sim.step():
+                self._publish(reading)
+            if time.monotonic() - start > 0.2:
+                break
+        if target - self.sim.time > 1.0:
+            self.get_logger().warning(
+                f'sim_world cannot keep {self.params["real_time_factor"]}x real time; '
+                'slipping', throttle_duration_sec=10.0)
+            self._rebase()
+        if self._pub_clock is not None:
+            self._pub_clock.publish(ClockMsg(clock=_stamp(self.sim.time)))
+
+    def _now(self, sim_time: float) -> Time:
+        if self.params['publish_clock']:
+            return _stamp(sim_time)
+        return self.get_clock().now().to_msg()
+
+    # -- publishing -----------------------------------------------------------------------
+
+    def _publish(self, reading) -> None:
+        if reading.kind == 'truth':
+            self._publish_truth(reading.stamp)
+            return
+        io = self._robot_io.get(reading.robot)
+        if io is None:
+            return
+        stamp = self._now(reading.stamp)
+        kind, name, data = reading.kind, reading.robot, reading.data
+        if kind == 'odom':
+            io['odom'].publish(self._odom_msg(name, stamp, data))
+        elif kind == 'imu':
+            io['imu'].publish(self._imu_msg(name, stamp, data))
+        elif kind == 'gps':
+            io['gps'].publish(self._gps_msg(name, stamp, data))
+        elif kind == 'scan':
+            io['scan'].publish(self._scan_msg(name, stamp, data))
+        elif kind == 'detections':
+            msg = PoseArray()
+            msg.header.stamp = stamp
+            msg.header.frame_id = self._frame(name, 'base_link')
+            msg.poses = [_pose_msg(x, y, 0.0) for x, y in np.asarray(data).reshape(-1, 2)]
+            io['detections'].publish(msg)
+
+    def _odom_msg(self, name: str, stamp: Time, snap) -> Odometry:
+        msg = Odometry()
+        msg.header.stamp = stamp
+        msg.header.frame_id = self._frame(name, 'odom')
+        msg.child_frame_id = self._frame(name, 'base_link')
+        msg.pose.pose = _pose_msg(snap.pose.x, snap.pose.y, snap.pose.yaw)
+        pos_var, yaw_var = snap.pose_variance
+        cov = np.zeros((6, 6))
+        cov[0, 0] = cov[1, 1] = pos_var
+        cov[2, 2] = cov[3, 3] = cov[4, 4] = 1e6  # z, roll, pitch: not measured
+        cov[5, 5] = yaw_var
+        msg.pose.covariance = cov.reshape(-1).tolist()
+        msg.twist.twist.linear.x = float(snap.velocity[0])
+        msg.twist.twist.angular.z = float(snap.velocity[1])
+        tcov = np.zeros((6, 6))
+        tcov[0, 0], tcov[5, 5] = snap.twist_variance
+        tcov[1, 1] = tcov[2, 2] = tcov[3, 3] = tcov[4, 4] = 1e-6  # non-holonomic: ~0
+        msg.twist.covariance = tcov.reshape(-1).tolist()
+        return msg
+
+    def _imu_msg(self, name: str, stamp: Time, reading) -> Imu:
+        msg = Imu()
+        msg.header.stamp = stamp
+        msg.header.frame_id = self._frame(name, 'base_link')
+        (msg.orientation.x, msg.orientation.y, msg.orientation.z,
+         msg.orientation.w) = reading.orientation
+        (msg.angular_velocity.x, msg.angular_velocity.y,
+         msg.angular_velocity.z) = reading.angular_velocity
+        (msg.linear_acceleration.x, msg.linear_acceleration.y,
+         msg.linear_acceleration.z) = reading.linear_acceleration
+        msg.orientation_covariance = np.diag([reading.orientation_variance] * 3).reshape(
+            -1).tolist()
+        msg.angular_velocity_covariance = np.diag(
+            [reading.angular_velocity_variance] * 3).reshape(-1).tolist()
+        msg.linear_acceleration_covariance = np.diag(
+            [reading.linear_acceleration_variance] * 3).reshape(-1).tolist()
+        return msg
+
+    def _gps_msg(self, name: str, stamp: Time, fix) -> NavSatFix:
+        msg = NavSatFix()
+        msg.header.stamp = stamp
+        msg.header.frame_id = self._frame(name, 'base_link')
+        msg.status.status = NavSatStatus.STATUS_FIX
+        msg.status.service = NavSatStatus.SERVICE_GPS
+        msg.latitude, msg.longitude, msg.altitude = fix.latitude, fix.longitude, fix.altitude
+        msg.position_covariance = [fix.horizontal_variance, 0.0, 0.0,
+                                   0.0, fix.horizontal_variance, 0.0,
+                                   0.0, 0.0, fix.vertical_variance]
+        msg.position_covariance_type = NavSatFix.COVARIANCE_TYPE_DIAGONAL_KNOWN
+        return msg
+
+    def _scan_msg(self, name: str, stamp: Time, ranges: np.ndarray) -> LaserScan:
+        laser = self.sim.models.laser
+        msg = LaserScan()
+        msg.header.stamp = stamp
+        msg.header.frame_id = self._frame(name, 'base_link')
+        msg.angle_min, msg.angle_max = float(laser.angle_min), float(laser.angle_max)
+        msg.angle_increment = float(laser.angle_increment)
+        msg.scan_time = 1.0 / self.sim.rates.scan if self.sim.rates.scan > 0 else 0.0
+        msg.range_min, msg.range_max = float(laser.range_min), float(laser.range_max)
+        msg.ranges = np.asarray(ranges, dtype=np.float32).tolist()
+        return msg
+
+    def _publish_truth(self, sim_time: float) -> None:
+        stamp = self._now(sim_time)
+        world = self.sim.world
+        targets = PoseArray()
+        targets.header.stamp, targets.header.frame_id = stamp, 'map'
+        targets.poses = [_pose_msg(x, y, h) for (x, y), h in
+                         zip(world.targets_xy(), world.target_headings())]
+        self._pub_targets.publish(targets)
+        robots = PoseArray()
+        robots.header.stamp, robots.header.frame_id = stamp, 'map'
+        robots.poses = [_pose_msg(*row) for row in world.robot_poses()]
+        self._pub_robots.publish(robots)
+        for name in world.robot_names:
+            io = self._robot_io.get(name)
+            if io is None:
+                continue
+            pose = world.robot_pose(name)
+            v, w = world.robot_velocity(name)
+            msg = Odometry()
+            msg.header.stamp, msg.header.frame_id = stamp, 'map'
+            msg.child_frame_id = self._frame(name, 'base_link')
+            msg.pose.pose = _pose_msg(pose.x, pose.y, pose.yaw)
+            msg.twist.twist.linear.x, msg.twist.twist.angular.z = v, w
+            io['truth'].publish(msg)
+        self._pub_obs.publish(Float64(data=float(self.sim.meter.value)))
+        self._pub_count.publish(Int32(data=self.sim.observed_count()))
+        self._pub_markers.publish(self._markers(stamp))
+
+    def _markers(self, stamp: Time) -> MarkerArray:
+        world = self.sim.world
+        out = MarkerArray()
+        clear = Marker(action=Marker.DELETEALL)
+        clear.header.stamp, clear.header.frame_id = stamp, 'map'
+        out.markers.append(clear)
+        seen = world.observed_mask(self.sim.models.targets.max_range)
+        tm = Marker(ns='targets', id=0, type=Marker.SPHERE_LIST, action=Marker.ADD)
+        tm.header.stamp, tm.header.frame_id = stamp, 'map'
+        tm.pose.orientation.w = 1.0
+        tm.scale.x = tm.scale.y = tm.scale.z = 2.0 * world.config.target_radius
+        for (x, y), s in zip(world.targets_xy(), seen):
+            tm.points.append(Point(x=float(x), y=float(y), z=0.3))
+            tm.colors.append(ColorRGBA(r=0.1, g=0.8, b=0.1, a=1.0) if s
+                             else ColorRGBA(r=0.9, g=0.1, b=0.1, a=1.0))
+        out.markers.append(tm)
+        rng = self.sim.models.targets.max_range
+        circle = [Point(x=rng * math.cos(a), y=rng * math.sin(a))
+                  for a in np.linspace(0.0, 2.0 * math.pi, 49)]
+        for i, name in enumerate(world.robot_names):
+            pose = world.robot_pose(name)
+            body = Marker(ns='robots', id=i, type=Marker.CYLINDER, action=Marker.ADD)
+            body.header.stamp, body.header.frame_id = stamp, 'map'
+            body.pose = _pose_msg(pose.x, pose.y, pose.yaw)
+            body.scale.x = body.scale.y = 2.0 * world.config.robot_radius
+            body.scale.z = 0.8
+            body.color = ColorRGBA(r=0.2, g=0.3, b=0.9, a=1.0)
+            label = Marker(ns='robot_names', id=i, type=Marker.TEXT_VIEW_FACING,
+                           action=Marker.ADD, text=name)
+            label.header.stamp, label.header.frame_id = stamp, 'map'
+            label.pose = _pose_msg(pose.x, pose.y, 0.0)
+            label.pose.position.z = 1.4
+            label.scale.z = 0.6
+            label.color = ColorRGBA(r=1.0, g=1.0, b=1.0, a=1.0)
+            ring = Marker(ns='sensing_range', id=i, type=Marker.LINE_STRIP, action=Marker.ADD)
+            ring.header.stamp, ring.header.frame_id = stamp, 'map'
+            ring.pose = _pose_msg(pose.x, pose.y, 0.0)
+            ring.scale.x = 0.05
+            ring.color = ColorRGBA(r=0.2, g=0.3, b=0.9, a=0.6)
+            ring.points = circle
+            out.markers += [body, label, ring]
+        return out
+
+    # -- inputs ---------------------------------------------------------------------------
+
+    def _on_cmd(self, name: str, msg: Twist) -> None:
+        v, w = msg.linear.x, msg.angular.z
+        if not (math.isfinite(v) and math.isfinite(w)):
+            self.get_logger().warning(f'{name}/cmd_vel: non-finite command dropped',
+                                      throttle_duration_sec=5.0)
+            return
+        self.sim.world.command(name, v, w)
+
+    def _on_spawn(self, msg: String) -> None:
+        parts = msg.data.split()
+        try:
+            if not parts or not NAME_RE.match(parts[0]) or len(parts) not in (1, 4):
+                raise ValueError('expected "name" or "name x y yaw"')
+            name = parts[0]
+            pose = Pose2D(*map(float, parts[1:])) if len(parts) == 4 else None
+            pose = self.sim.add_robot(name, pose)
+        except (ValueError, RuntimeError) as error:
+            self.get_logger().warning(f'sim/spawn {msg.data!r} refused: {error}',
+                                      throttle_duration_sec=1.0)
+            return
+        self._open_robot(name)
+        self.get_logger().info(f'spawned robot {name} at ({pose.x:.2f}, {pose.y:.2f}, '
+                               f'{pose.yaw:.2f})')
+
+    def _on_remove(self, msg: String) -> None:
+        name = msg.data.strip()
+        if not self.sim.remove_robot(name):
+            self.get_logger().warning(f'sim/remove: no robot {name!r}',
+                                      throttle_duration_sec=1.0)
+            return
+        self._close_robot(name)
+        self.get_logger().info(f'removed robot {name}')
+
+    def _on_spawn_target(self, msg: String) -> None:
+        parts = msg.data.split()
+        try:
+            if len(parts) not in (0, 2):
+                raise ValueError('expected "" or "x y"')
+            tid = self.sim.world.add_target([float(v) for v in parts] if parts else None)
+        except (ValueError, RuntimeError) as error:
+            self.get_logger().warning(f'sim/spawn_target {msg.data!r} refused: {error}',
+                                      throttle_duration_sec=1.0)
+            return
+        self.get_logger().info(f'spawned target {tid}')
+
+    def _on_remove_target(self, msg: String) -> None:
+        try:
+            tid = int(msg.data.strip())
+        except ValueError:
+            tid = None
+        if tid is None or not self.sim.world.remove_target(tid):
+            self.get_logger().warning(f'sim/remove_target: no target {msg.data!r}',
+                                      throttle_duration_sec=1.0)
+            return
+        self.get_logger().info(f'removed target {tid}')
+
+
+def main(args=None):
+    """Run the sim_world node."""
+    return run_node(SimWorldNode, args)
+
+
+if __name__ == '__main__':
+    raise SystemExit(main())
