@@ -63,7 +63,7 @@ def default_config_dir() -> str:
         share = os.path.join(get_package_share_directory('region_tracking'), 'config')
         if os.path.isdir(share):
             return share
-    except (ImportError, LookupError, ValueError):
+    except (ImportError, LookupError, OSError, ValueError):
         pass
     return os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
         os.path.abspath(__file__)))), 'config')

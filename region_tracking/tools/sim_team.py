@@ -66,7 +66,7 @@ def config_file(name: str) -> Optional[str]:
         from ament_index_python.packages import get_package_share_directory
         candidates.append(os.path.join(get_package_share_directory('region_tracking'),
                                        'config', name))
-    except (ImportError, LookupError, ValueError):
+    except (ImportError, LookupError, OSError, ValueError):
         pass
     return next((c for c in candidates if os.path.isfile(c)), None)
 
