@@ -99,6 +99,12 @@ def _as_covariances(covariances: Optional[np.ndarray], count: int) -> Optional[n
     return covs
 
 
+def _span(origin: float, res: float, low: float, high: float) -> tuple[int, int]:
+    """Return the unclipped index range [i0, i1) of cell centres within [low, high]."""
+    return (int(math.ceil((low - origin) / res - 0.5)),
+            int(math.floor((high - origin) / res - 0.5)) + 1)
+
+
 def _window(centres: np.ndarray, origin: float, res: float, low: float, high: float,
             size: int) -> tuple[int, int]:
     """Return the index range [i0, i1) of cell centres within [low, high]."""
@@ -167,37 +173,41 @@ def rasterise(grid: Grid, points: np.ndarray, covariances: Optional[np.ndarray] 
     Return the point models as masses per cell (each in-grid point has mass 1).
 
     Delta points put their mass in the cell that holds them; Gaussian points spread it over
-    the cells within cutoff sigma, proportionally to the pdf at the cell centres (a Gaussian
-    narrower than a cell lands in the nearest cell). Mass outside the grid is lost.
+    the cells within cutoff sigma, proportionally to the pdf at the cell centres and
+    normalised to 1 over that window (a Gaussian is never taken narrower than half a cell).
+    Mass that falls outside the grid is lost.
     """
     pts = _as_points(points)
     covs = _as_covariances(covariances, len(pts))
     mass = grid.zeros()
-    xs, ys = grid.xs(), grid.ys()
     res = grid.resolution
     for index, (px, py) in enumerate(pts):
-        if covs is None or max(covs[index, 0, 0], covs[index, 1, 1]) <= 0.0:
+        if covs is None:
             if grid.contains(px, py):
                 mass[grid.cell_of(px, py)] += 1.0
             continue
         cov = covs[index]
-        # Never narrower than a cell: keeps the rasterised mass on the grid.
+        # Never narrower than half a cell, so a point-like Gaussian still has mass.
         sxx = max(cov[0, 0], (0.5 * res) ** 2)
         syy = max(cov[1, 1], (0.5 * res) ** 2)
         sxy = 0.5 * (cov[0, 1] + cov[1, 0])
         sxy = math.copysign(min(abs(sxy), 0.99 * math.sqrt(sxx * syy)), sxy)
         reach_x, reach_y = cutoff * math.sqrt(sxx), cutoff * math.sqrt(syy)
-        c0, c1 = _window(xs, grid.xmin, res, px - reach_x, px + reach_x, grid.nx)
-        r0, r1 = _window(ys, grid.ymin, res, py - reach_y, py + reach_y, grid.ny)
-        if c0 >= c1 or r0 >= r1:
-            continue
-        dx = xs[c0:c1] - px
-        dy = ys[r0:r1] - py
+        # The whole window, also the part off the grid, so the masses can be normalised.
+        c0, c1 = _span(grid.xmin, res, px - reach_x, px + reach_x)
+        r0, r1 = _span(grid.ymin, res, py - reach_y, py + reach_y)
+        dx = grid.xmin + (np.arange(c0, c1) + 0.5) * res - px
+        dy = grid.ymin + (np.arange(r0, r1) + 0.5) * res - py
         det = sxx * syy - sxy * sxy
         quad = (syy * dx[None, :] ** 2 - 2.0 * sxy * dx[None, :] * dy[:, None]
                 + sxx * dy[:, None] ** 2) / det
-        pdf = np.exp(-0.5 * quad) / (2.0 * math.pi * math.sqrt(det))
-        mass[r0:r1, c0:c1] += pdf * grid.cell_area
+        weight = np.exp(-0.5 * quad)
+        total = weight.sum()
+        g0, g1 = max(c0, 0), min(c1, grid.nx)
+        h0, h1 = max(r0, 0), min(r1, grid.ny)
+        if total <= 0.0 or g0 >= g1 or h0 >= h1:
+            continue
+        mass[h0:h1, g0:g1] += weight[h0 - r0:h1 - r0, g0 - c0:g1 - c0] / total
     return mass
 
 
