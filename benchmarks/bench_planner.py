@@ -73,14 +73,14 @@ def make_team(robots: int, targets: int, size: float, seed: int = 1,
 
 
 def direct_plan(planner: RegionPlanner, team: TeamState) -> tuple:
-    """The same update as planner.plan (global_max), densities by direct convolution."""
+    """Run the update of planner.plan (global_max) with densities by direct convolution."""
     config = planner.config
     view = TeamState(config.peer_timeout, config.merge_radius, config.comm_range)
     view.entries = team.entries
     view = view.view('robot000', 0.0)
     robot_covs = None
     if config.robot_model == 'gaussian':
-        robot_covs = np.array([c for c in view.covariances])
+        robot_covs = np.array(list(view.covariances))
     target_covs = None
     if config.target_model == 'gaussian':
         target_covs = np.array([np.eye(2) * config.target_sigma ** 2] * len(view.targets_xy))
