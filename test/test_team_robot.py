@@ -22,12 +22,10 @@ driver runs in the same process against the RMP emulator on a pty. A refused par
 stops it with exit code 2.
 """
 
-import json
 import re
 import time
 
 from region_tracking.nodes.robot import ros_arguments
-from region_tracking.tools.sim_team import robot_command, sim_command
 
 TOPIC = 'region_tracking.tools.topic'
 
