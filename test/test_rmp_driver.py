@@ -1,0 +1,251 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+rmp_driver end to end over real DDS against the RMP emulator, on a pty and on CAN.
+
+Every process is separate: the emulator console script (a pty the driver opens by a real tty
+path, or a python-can udp_multicast bus), the driver node, and the topic tool / probe.
+Waits are on messages and log lines with generous timeouts; nothing asserts on timing.
+"""
+
+import json
+import math
+import os
+import re
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+CONFIG = os.path.join(ROOT, 'config', 'rmp_driver.yaml')
+PROBE = os.path.join(ROOT, 'test', 'rmp_probe.py')
+TOOL = 'region_tracking.tools.topic'
+EMULATOR = 'region_tracking.tools.rmp_emulator'
+DRIVER = 'region_tracking.nodes.rmp_driver_node'
+NS = '/robot1'
+
+
+def json_lines(proc):
+    """Parse the JSON lines a topic echo printed so far."""
+    out = []
+    for line in list(proc.lines):
+        if line.startswith('{'):
+            try:
+                out.append(json.loads(line))
+            except ValueError:
+                pass
+    return out
+
+
+def wait_message(proc, predicate, timeout=60.0, after=0):
+    """Wait for an echoed message (index >= after) satisfying predicate; return it."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        msgs = json_lines(proc)[after:]
+        for msg in msgs:
+            if predicate(msg):
+                return msg
+        if not proc.alive():
+            break
+        time.sleep(0.1)
+    tail = '\n'.join(proc.lines[-5:])
+    raise AssertionError(f'no matching message within {timeout} s; last lines:\n{tail}')
+
+
+def echo(ros_env, topic, type_name, *extra):
+    """Start an echo of NS/topic."""
+    return ros_env.start_module(TOOL, 'echo', topic if topic.startswith('/') else
+                                f'{NS}/{topic}', type_name, *extra, name=f'echo {topic}')
+
+
+def start_driver(ros_env, *params):
+    """Start rmp_driver in NS with the shipped config plus -p overrides."""
+    args = ['--ros-args', '-r', f'__ns:={NS}', '--params-file', CONFIG]
+    for p in params:
+        args += ['-p', p]
+    return ros_env.start_module(DRIVER, *args, name='rmp_driver')
+
+
+def diag_values(msg):
+    """Return the key/value pairs of the rmp_driver status in a DiagnosticArray dict."""
+    for status in msg['status']:
+        if status['name'].startswith('rmp_driver'):
+            return {kv['key']: kv['value'] for kv in status['values']}, status
+    return None, None
+
+
+def state_lines(proc):
+    """Return the emulator's state lines parsed into dicts."""
+    out = []
+    for line in list(proc.lines):
+        if ' state ' in line:
+            out.append(dict(re.findall(r'(\w+)=(\S+)', line)))
+    return out
+
+
+def probe(ros_env, *args):
+    """Run test/rmp_probe.py; return its RESULT dict."""
+    proc = ros_env.start([PROBE] + list(args), name='probe')
+    assert proc.wait_exit(timeout=90) == 0, proc.output
+    line = [x for x in proc.lines if x.startswith('RESULT ')][-1]
+    return json.loads(line[len('RESULT '):])
+
+
+def test_serial_motion_timeout_garbage_and_bad_input(ros_env, tmp_path):
+    tty = str(tmp_path / 'ttyRMP')
+    emu = ros_env.start_module(EMULATOR, '--link', tty, '--report', '0.25',
+                               '--garbage-every', '7', name='emulator')
+    emu.wait_for('ready on serial /dev/', timeout=60)
+    driver = start_driver(ros_env, f'port:={tty}')
+    driver.wait_for('RMP status streaming', timeout=60)
+    emu.wait_for(r'config: max velocity scale 16/16', timeout=60)   # applied at start
+    emu.wait_for(r'config: gain schedule light', timeout=60)
+
+    odom = echo(ros_env, 'odom', 'nav_msgs/msg/Odometry')
+    cmd = ros_env.start_module(TOOL, 'pub', f'{NS}/cmd_vel', 'geometry_msgs/msg/Twist',
+                               '{"linear": {"x": 0.5}}', '--rate', '10', name='cmd_vel')
+    moving = wait_message(odom, lambda m: m['twist']['twist']['linear']['x'] > 0.49)
+    assert moving['header']['frame_id'] == 'odom'
+    assert moving['child_frame_id'] == 'base_link'
+    later = wait_message(odom, lambda m: m['pose']['pose']['position']['x']
+                         > moving['pose']['pose']['position']['x'] + 0.2)
+    assert abs(later['pose']['pose']['position']['y']) < 0.01
+    # the RMP was commanded 166 counts = 0.5 m/s
+    assert any(abs(float(s.get('cmd_v', 0)) - 0.5) < 0.002 for s in state_lines(emu))
+
+    cmd.stop()                                             # cmd_vel stops
+    seen = len(json_lines(odom))
+    wait_message(odom, lambda m: abs(m['twist']['twist']['linear']['x']) < 1e-6, after=seen)
+    # The zero came from the driver's motor_timeout (commands keep flowing, cmd_v=0), not
+    # from the RMP's own watchdog.
+    n_state = len(state_lines(emu))
+    emu.wait_for(r'state v=0\.000 .*cmd_v=0\.000', timeout=30)
+    deadline = time.monotonic() + 30
+    while len(state_lines(emu)) < n_state + 3 and time.monotonic() < deadline:
+        time.sleep(0.1)
+    last = state_lines(emu)[-1]
+    assert last['watchdog_trips'] == '0' and last['watchdog'] == '0', last
+    assert int(last['commands']) > 0
+
+    # Bad input: NaN cmd_vel is dropped with a warning, nothing moves.
+    nan = ros_env.start_module(TOOL, 'pub', f'{NS}/cmd_vel', 'geometry_msgs/msg/Twist',
+                               '{"linear": {"x": NaN}, "angular": {"z": 0.3}}', '--rate', '10',
+                               name='nan')
+    driver.wait_for('cmd_vel dropped: non-finite', timeout=60)
+    n_state = len(state_lines(emu))
+    deadline = time.monotonic() + 30
+    while len(state_lines(emu)) < n_state + 4 and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert all(s['cmd_v'] == '0.000' and s['cmd_w'] == '0.000'
+               for s in state_lines(emu)[n_state:]), state_lines(emu)[n_state:]
+    nan.stop()
+
+    # Garbage on the line was survived and counted; diagnostics, battery and rmp/imu flow.
+    diag = echo(ros_env, '/diagnostics', 'diagnostic_msgs/msg/DiagnosticArray', '--reliable')
+    msg = wait_message(diag, lambda m: diag_values(m)[0] is not None
+                       and int(diag_values(m)[0]['bad_checksum']) > 0)
+    values, status = diag_values(msg)
+    assert status['level'] == [0], status                  # OK (a byte field echoes as [n])
+    assert int(values['garbage_bytes']) > 0
+    assert float(values['powerbase_battery_voltage']) == 72.0
+    assert values['operational_mode'] == 'tractor' and values['motors_enabled'] == 'True'
+    assert values['losses'] == '0'
+    battery = echo(ros_env, 'battery', 'sensor_msgs/msg/BatteryState', '--count', '1')
+    bat = wait_message(battery, lambda m: True)
+    assert bat['voltage'] == 72.0 and abs(bat['percentage'] - 0.6) < 1e-6
+    assert all(math.isfinite(bat[k]) for k in ('current', 'charge', 'capacity', 'temperature'))
+    imu = echo(ros_env, 'rmp/imu', 'sensor_msgs/msg/Imu', '--count', '1')
+    m = wait_message(imu, lambda m: True)
+    assert m['header']['frame_id'] == 'base_link'
+    assert abs(m['orientation']['w'] - 1.0) < 1e-6
+    assert m['linear_acceleration_covariance'][0] == -1.0
+    assert driver.alive() and 'Traceback' not in driver.output
+    assert driver.stop() == 0
+
+
+def test_services_parameters_and_reconnect(ros_env, tmp_path):
+    tty = str(tmp_path / 'ttyRMP')
+    emu = ros_env.start_module(EMULATOR, '--link', tty, '--report', '0.25', name='emulator')
+    emu.wait_for('ready on serial /dev/', timeout=60)
+    driver = start_driver(ros_env, f'port:={tty}', 'max_linear_velocity:=2.0')
+    driver.wait_for('RMP status streaming', timeout=60)
+    odom = echo(ros_env, 'odom', 'nav_msgs/msg/Odometry')
+    ros_env.start_module(TOOL, 'pub', f'{NS}/cmd_vel', 'geometry_msgs/msg/Twist',
+                         '{"linear": {"x": 0.8}}', '--rate', '10', name='cmd_vel')
+    wait_message(odom, lambda m: m['twist']['twist']['linear']['x'] > 0.79)
+
+    # Run-time configuration: velocity_scale 0.5 -> config command 10 with 8/16.
+    res = probe(ros_env, 'param', f'{NS}/rmp_driver', 'velocity_scale', '0.5')
+    assert res['success'], res
+    emu.wait_for(r'config: max velocity scale 8/16', timeout=60)
+    res = probe(ros_env, 'param', f'{NS}/rmp_driver', 'velocity_scale', '1.5')
+    assert not res['success'] and 'velocity_scale' in res['message']
+
+    # ~/stop: zero although cmd_vel keeps coming; ~/enable brings motion back.
+    res = probe(ros_env, 'trigger', f'{NS}/rmp_driver/stop')
+    assert res['success'], res
+    seen = len(json_lines(odom))
+    wait_message(odom, lambda m: abs(m['twist']['twist']['linear']['x']) < 1e-6, after=seen)
+    driver.wait_for('cmd_vel dropped: the base is disabled', timeout=60)
+    res = probe(ros_env, 'setbool', f'{NS}/rmp_driver/enable', 'true')
+    assert res['success'], res
+    seen = len(json_lines(odom))
+    wait_message(odom, lambda m: m['twist']['twist']['linear']['x'] > 0.79, after=seen)
+
+    # ~/reset_integrators: the RMP gets config 50 (0x0F) and odometry restarts near zero.
+    res = probe(ros_env, 'trigger', f'{NS}/rmp_driver/reset_integrators')
+    assert res['success'], res
+    emu.wait_for(r'config: reset integrators 0x0f', timeout=60)
+    seen = len(json_lines(odom))
+    wait_message(odom, lambda m: m['pose']['pose']['position']['x'] < 0.5, after=seen)
+
+    # The port closes (emulator gone) and comes back on the same path: recovered.
+    assert emu.stop() == 0
+    driver.wait_for('RMP link lost', timeout=60)
+    driver.wait_for('RMP not reachable', timeout=60)
+    emu2 = ros_env.start_module(EMULATOR, '--link', tty, '--report', '0.25', name='emulator2')
+    emu2.wait_for('ready on serial /dev/', timeout=60)
+    emu2.wait_for('command stream started', timeout=60)
+    emu2.wait_for(r'config: max velocity scale 8/16', timeout=60)   # re-applied on reconnect
+    deadline = time.monotonic() + 60
+    while driver.output.count('RMP status streaming') < 2 and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert driver.output.count('RMP status streaming') >= 2, driver.output[-3000:]
+    seen = len(json_lines(odom))
+    wait_message(odom, lambda m: m['twist']['twist']['linear']['x'] > 0.79, after=seen)
+    assert driver.alive() and 'Traceback' not in driver.output
+    assert driver.stop() == 0
+
+
+def test_can_udp_multicast_motion(ros_env):
+    port = str(30000 + (ros_env.domain_id * 97 + os.getpid()) % 20000)
+    emu = ros_env.start_module(EMULATOR, '--interface', 'can', '--can-interface',
+                               'udp_multicast', '--can-port', port, '--report', '0.25',
+                               '--garbage-every', '5', name='emulator')
+    emu.wait_for('ready on CAN udp_multicast', timeout=60)
+    driver = start_driver(ros_env, 'interface:=can', 'can_interface:=udp_multicast',
+                          'can_channel:=239.74.163.2', f'can_port:={port}')
+    driver.wait_for('RMP status streaming on CAN udp_multicast', timeout=60)
+    odom = echo(ros_env, 'odom', 'nav_msgs/msg/Odometry')
+    cmd = ros_env.start_module(TOOL, 'pub', f'{NS}/cmd_vel', 'geometry_msgs/msg/Twist',
+                               '{"linear": {"x": 0.5}, "angular": {"z": 0.3}}', '--rate', '10',
+                               name='cmd_vel')
+    m = wait_message(odom, lambda m: m['twist']['twist']['linear']['x'] > 0.49
+                     and m['twist']['twist']['angular']['z'] > 0.29)
+    assert m['header']['frame_id'] == 'odom'
+    wait_message(odom, lambda m: m['pose']['pose']['position']['y'] > 0.05)   # CCW: left
+    cmd.stop()
+    seen = len(json_lines(odom))
+    wait_message(odom, lambda m: abs(m['twist']['twist']['linear']['x']) < 1e-6, after=seen)
+    assert driver.alive() and 'Traceback' not in driver.output
+    assert driver.stop() == 0
