@@ -26,6 +26,10 @@ from region_tracking.core.planner import Plan, PlannerConfig, RegionPlanner, STR
 from region_tracking.core.team import merge_targets, TeamState
 from region_tracking.core.urgency import travel_cost, urgency
 
+#: The paper's strategies (this file tests these; others may add more to STRATEGIES).
+PAPER_STRATEGIES = ('global_max', 'local_gradient', 'cog_following')
+assert set(PAPER_STRATEGIES) <= set(STRATEGIES)
+
 MODELS = [('gaussian', 'gaussian', 'gaussian'), ('delta', 'delta', 'binary'),
           ('gaussian', 'gaussian', 'binary'), ('delta', 'delta', 'gaussian')]
 
@@ -71,7 +75,7 @@ def test_api_defaults_validate():
         PlannerConfig(strategy='nope').validate()
     with pytest.raises(ValueError, match='regularisation'):
         PlannerConfig(regularisation=0.0).validate()
-    for strategy in STRATEGIES:
+    for strategy in PAPER_STRATEGIES:
         plan = RegionPlanner(PlannerConfig(strategy=strategy, bounds=(0, 0, 100, 100))).plan(
             'r1', paper_team(), 10.0)
         assert plan.goal.is_finite()
@@ -228,7 +232,7 @@ def test_cog_following_uses_only_own_targets():
     assert math.dist((plan.goal.x, plan.goal.y), (20.0, 80.0)) > 50.0
 
 
-@pytest.mark.parametrize('strategy', STRATEGIES)
+@pytest.mark.parametrize('strategy', PAPER_STRATEGIES)
 def test_nothing_to_track_explores_and_never_freezes(strategy):
     config = PlannerConfig(strategy=strategy, bounds=(0.0, 0.0, 50.0, 50.0))
     planner = RegionPlanner(config)
@@ -317,3 +321,18 @@ def test_grid_layout():
     assert not grid.contains(math.nan, 1.0)
     with pytest.raises(ValueError):
         Grid(0.0, 0.0, 0.0, 1.0)
+
+
+def test_plan_leaves_out_what_is_outside_the_bounds():
+    team = TeamState()                       # no bounds: the planner's bounds apply
+    team.update_pose('me', Pose2D(-20.0, 25.0), None, 0.0)
+    team.update_targets('me', np.array([[10.0, 10.0], [80.0, 10.0]]), 0.0)
+    team.update_pose('out', Pose2D(60.0, 60.0), None, 0.0)
+    team.update_targets('out', np.array([[40.0, 40.0]]), 0.0)
+    for strategy in PAPER_STRATEGIES:
+        planner = RegionPlanner(PlannerConfig(strategy=strategy, bounds=(0.0, 0.0, 50.0, 50.0)))
+        plan = planner.plan('me', team, 0.0)
+        assert plan.goal.is_finite()
+        assert 0.0 <= plan.goal.x <= 50.0 and 0.0 <= plan.goal.y <= 50.0
+        assert plan.targets == 1 and plan.robots == 1
+    assert (plan.goal.x, plan.goal.y) == (10.0, 10.0)

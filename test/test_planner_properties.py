@@ -25,6 +25,10 @@ from region_tracking.core.geometry import Pose2D
 from region_tracking.core.planner import PlannerConfig, RegionPlanner, STRATEGIES
 from region_tracking.core.team import merge_targets, TeamState
 
+#: The paper's strategies (this file tests these; others may add more to STRATEGIES).
+PAPER_STRATEGIES = ('global_max', 'local_gradient', 'cog_following')
+assert set(PAPER_STRATEGIES) <= set(STRATEGIES)
+
 MODELS = [('gaussian', 'gaussian', 'gaussian'), ('delta', 'delta', 'binary'),
           ('gaussian', 'gaussian', 'binary'), ('delta', 'delta', 'gaussian'),
           ('delta', 'gaussian', 'binary'), ('gaussian', 'delta', 'gaussian')]
@@ -84,7 +88,7 @@ def test_more_robots_never_raise_urgency(models, robots, targets, extra):
 
 
 @SETTINGS
-@given(models=model, strategy=st.sampled_from(STRATEGIES),
+@given(models=model, strategy=st.sampled_from(PAPER_STRATEGIES),
        robots=st.lists(point, min_size=1, max_size=5),
        targets=st.lists(points, min_size=5, max_size=5),
        order=st.permutations(range(5)))
@@ -110,7 +114,7 @@ def test_result_does_not_depend_on_teammate_order(models, strategy, robots, targ
 
 
 @SETTINGS
-@given(models=model, strategy=st.sampled_from(STRATEGIES),
+@given(models=model, strategy=st.sampled_from(PAPER_STRATEGIES),
        robots=st.lists(point, min_size=1, max_size=4), targets=points)
 def test_goal_always_finite_inside_bounds_and_deterministic(models, strategy, robots, targets):
     planner = planner_for(models, strategy)

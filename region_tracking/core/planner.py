@@ -189,12 +189,14 @@ class RegionPlanner:
         """
         Return the goal of robot self_name at time now.
 
-        comm_range and peer_timeout are those of this planner's config, applied relative to
-        self_name's pose at now (team is not modified). Raises LookupError when self_name has
-        no fresh pose in team: there is nothing to plan from.
+        comm_range, peer_timeout, merge_radius and bounds are those of this planner's config,
+        applied relative to self_name's pose at now (team is not modified): teammates and
+        targets outside the bounds are left out; self_name may be outside (its goal is
+        clamped into the bounds). Raises LookupError when self_name has no fresh pose in
+        team: there is nothing to plan from.
         """
         scoped = TeamState(self.config.peer_timeout, self.config.merge_radius,
-                           self.config.comm_range)
+                           self.config.comm_range, bounds=self.config.bounds)
         scoped.entries = team.entries
         view = scoped.view(self_name, now)
         me = team.entries[self_name].pose

@@ -249,14 +249,30 @@ class TeamState:
                 names.append(name)
         return names
 
+    def _in_bounds(self, xy: np.ndarray) -> np.ndarray:
+        if self.bounds is None or len(xy) == 0:
+            return xy
+        xmin, ymin, xmax, ymax = self.bounds
+        keep = ((xy[:, 0] >= xmin) & (xy[:, 0] <= xmax)
+                & (xy[:, 1] >= ymin) & (xy[:, 1] <= ymax))
+        return xy[keep]
+
     def view(self, self_name: str, now: float) -> TeamView:
-        """Return the team as self_name sees it at now (raises LookupError without its pose)."""
+        """
+        Return the team as self_name sees it at now (raises LookupError without its pose).
+
+        With bounds, teammates and targets outside them are left out (entries stored before
+        the bounds were set included); self_name itself always counts.
+        """
         names = self.in_range(self_name, now)
         if not names:
             raise LookupError(f'no fresh pose of {self_name!r}: cannot plan')
-        names = sorted(names)
+        names = sorted(n for n in names
+                       if n == self_name or self._inside(self.entries[n].pose.x,
+                                                         self.entries[n].pose.y))
         positions = np.array([[self.entries[n].pose.x, self.entries[n].pose.y] for n in names])
         covariances = [self.entries[n].covariance_xy for n in names]
-        targets = merge_targets([self.targets_of(n, now) for n in names], self.merge_radius)
+        targets = merge_targets([self._in_bounds(self.targets_of(n, now)) for n in names],
+                                self.merge_radius)
         return TeamView(self_name, names, positions, covariances, targets,
-                        self.targets_of(self_name, now))
+                        self._in_bounds(self.targets_of(self_name, now)))

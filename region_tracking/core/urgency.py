@@ -46,14 +46,16 @@ def urgency(target_density: np.ndarray, robot_density: np.ndarray, region_peak: 
         raise ValueError(f'regularisation must be finite and > 0, got {regularisation}')
     if not (math.isfinite(region_peak) and region_peak > 0.0):
         raise ValueError(f'region peak must be finite and > 0, got {region_peak}')
-    return target_density / (robot_density + regularisation * region_peak)
+    out = np.add(robot_density, regularisation * region_peak)
+    return np.divide(target_density, out, out=out)
 
 
 def distance_field(grid: Grid, x: float, y: float) -> np.ndarray:
     """Return the straight-line distance from (x, y) to every cell centre, shape grid.shape."""
     dx = grid.xs() - x
     dy = grid.ys() - y
-    return np.sqrt(dy[:, None] ** 2 + dx[None, :] ** 2)
+    out = np.add((dy * dy)[:, None], (dx * dx)[None, :])
+    return np.sqrt(out, out=out)
 
 
 def travel_cost(distance: np.ndarray, cost_scale: float) -> np.ndarray:
@@ -66,4 +68,9 @@ def travel_cost(distance: np.ndarray, cost_scale: float) -> np.ndarray:
 def utility(urgency_field: np.ndarray, grid: Grid, x: float, y: float,
             cost_scale: float) -> np.ndarray:
     """Return U = u / c_r for the robot at (x, y) (Eq. 11)."""
-    return urgency_field / travel_cost(distance_field(grid, x, y), cost_scale)
+    if not (math.isfinite(cost_scale) and cost_scale > 0.0):
+        raise ValueError(f'cost_scale must be finite and > 0, got {cost_scale}')
+    cost = distance_field(grid, x, y)
+    cost *= 1.0 / cost_scale
+    cost += 1.0
+    return np.divide(urgency_field, cost, out=cost)
