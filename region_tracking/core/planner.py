@@ -29,6 +29,9 @@ local_gradient     end of a hill climb on the utility from the robot's cell, at 
                    gradient_horizon metres; on a flat (zero) utility, a step of
                    gradient_horizon towards the utility peak; at a local maximum, stay
 cog_following      centre of the targets this robot itself reports (no communication)
+acmommt            A-CMOMMT force law (Parker 2002), see core/acmommt.py
+region_plus        Global Max with teammates' goals, lost-target memory and an
+                   exploration prior (each switchable), see core/strategies_plus.py
 =================  ====================================================================
 
 Nothing to track (no target known to global_max / local_gradient, none in view for
@@ -46,14 +49,14 @@ from typing import Optional
 
 import numpy as np
 
-from region_tracking.core import strategies
+from region_tracking.core import acmommt, strategies, strategies_plus
 from region_tracking.core.density import density, POINT_MODELS, Region, REGION_MODELS
 from region_tracking.core.geometry import Pose2D
 from region_tracking.core.grid import Grid
 from region_tracking.core.team import TeamState, TeamView
 from region_tracking.core.urgency import urgency, utility
 
-STRATEGIES = ('global_max', 'local_gradient', 'cog_following')
+STRATEGIES = ('global_max', 'local_gradient', 'acmommt', 'region_plus', 'cog_following')
 #: Largest grid the planner accepts (cells), so a typo in bounds cannot exhaust memory.
 MAX_CELLS = 25_000_000
 
@@ -84,6 +87,26 @@ class PlannerConfig:
     regularisation: float = 0.05          # u = Dt / (Dr + regularisation * R(0))
     gradient_horizon: float = 5.0         # m, longest local_gradient climb / explore step
     gaussian_cutoff: float = 5.0          # sigmas at which Gaussian stamps are truncated
+    # acmommt (core/acmommt.py): Parker's ranges (m), weights and goal step.
+    acmommt_do1: float = 1.0
+    acmommt_do2: float = 4.0
+    acmommt_do3: float = 8.0
+    acmommt_do4: float = 16.0
+    acmommt_dr1: float = 4.0
+    acmommt_dr2: float = 12.0
+    acmommt_robot_weight: float = 1.0
+    acmommt_weighting: str = 'inverse'    # inverse | fixed | none
+    acmommt_observed_weight: float = 0.5
+    acmommt_step: float = 5.0
+    # region_plus (core/strategies_plus.py): ablation switches and their parameters.
+    plus_goals: bool = True
+    plus_memory: bool = True
+    plus_prior: bool = True
+    sensing_range: float = 8.0            # m
+    target_speed: float = 0.5             # m/s
+    memory_horizon: float = 30.0          # s
+    prior_weight: float = 0.01            # fraction of R(0)
+    prior_tau: float = 60.0               # s
 
     def validate(self) -> None:
         """Raise ValueError with a clear reason when a value is unusable."""
@@ -122,6 +145,21 @@ class PlannerConfig:
         if self.gradient_horizon < self.grid_resolution:
             raise ValueError(f'gradient_horizon ({self.gradient_horizon} m) must be at least '
                              f'grid_resolution ({self.grid_resolution} m)')
+        self.acmommt_config().validate()
+        self.plus_config().validate()
+
+    def acmommt_config(self) -> acmommt.AcmommtConfig:
+        """Return the acmommt_* fields as an AcmommtConfig."""
+        return acmommt.AcmommtConfig(
+            self.acmommt_do1, self.acmommt_do2, self.acmommt_do3, self.acmommt_do4,
+            self.acmommt_dr1, self.acmommt_dr2, self.acmommt_robot_weight,
+            self.acmommt_weighting, self.acmommt_observed_weight, self.acmommt_step)
+
+    def plus_config(self) -> strategies_plus.PlusConfig:
+        """Return the region_plus fields as a PlusConfig."""
+        return strategies_plus.PlusConfig(
+            self.plus_goals, self.plus_memory, self.plus_prior, self.sensing_range,
+            self.target_speed, self.memory_horizon, self.prior_weight, self.prior_tau)
 
     def with_changes(self, **changes) -> 'PlannerConfig':
         """Return a validated copy with some fields changed."""
@@ -160,6 +198,8 @@ class RegionPlanner:
         self.grid = Grid.from_bounds(config.bounds, config.grid_resolution)
         self.region = Region(config.region_model, float(config.region_radius),
                              float(config.region_sigma))
+        #: region_plus memory, one per robot planned for (a planner may serve several).
+        self.plus_memory: dict[str, strategies_plus.PlusMemory] = {}
 
     # Fields --------------------------------------------------------------------------------
     def robot_density(self, view: TeamView) -> np.ndarray:
@@ -203,6 +243,10 @@ class RegionPlanner:
         strategy = self.config.strategy
         if strategy == 'cog_following':
             return self._cog(view, me)
+        if strategy == 'acmommt':
+            return self._acmommt(scoped, view, me, now)
+        if strategy == 'region_plus':
+            return self._region_plus(view, me, now)
         u, d_r, d_t = self.urgency(view)
         big_u = utility(u, self.grid, me.x, me.y, self.config.cost_scale)
         plan = Plan(goal=me, strategy=strategy, reason='', urgency=u, utility=big_u,
@@ -245,6 +289,75 @@ class RegionPlanner:
         return Plan(self._pose(me, goal), 'cog_following',
                     'no target in view: exploring the farthest point', exploring=True,
                     robots=1, targets=0)
+
+    def _acmommt(self, scoped: TeamState, view: TeamView, me: Pose2D, now: float) -> Plan:
+        cfg = self.config.acmommt_config()
+        others = [n for n in view.names if n != view.self_name]
+        counts = acmommt.observer_counts(view.targets_xy,
+                                         [scoped.targets_of(n, now) for n in others],
+                                         max(self.config.merge_radius, 1e-3))
+        weights = acmommt.target_weights(counts, cfg)
+        others_xy = np.delete(view.positions, view.self_index, axis=0)
+        force, contributors = acmommt.resultant((me.x, me.y), view.targets_xy, weights,
+                                                others_xy, cfg)
+        plan = Plan(goal=me, strategy='acmommt', reason='', robots=len(view.names),
+                    targets=len(view.targets_xy))
+        if contributors == 0:
+            goal = strategies.explore_goal(self.grid, view.positions, view.self_index)
+            goal = strategies.limit_step((me.x, me.y), goal, cfg.step)
+            plan.exploring = True
+            plan.reason = 'no target within do4 nor teammate within dr2: exploring'
+        else:
+            goal = acmommt.goal_from_force((me.x, me.y), force, cfg, self.grid.bounds)
+            plan.reason = (f'resultant |F| = {float(np.hypot(*force)):.2f} of '
+                           f'{contributors} bodies')
+        plan.goal = self._pose(me, goal)
+        return plan
+
+    def _region_plus(self, view: TeamView, me: Pose2D, now: float) -> Plan:
+        cfg, plus = self.config, self.config.plus_config()
+        memory = self.plus_memory.setdefault(view.self_name, strategies_plus.PlusMemory())
+        d_t = self.target_density(view.targets_xy)
+        lost = 0
+        if plus.memory:
+            lost_xy, lost_age = strategies_plus.update_memory(
+                memory, view.targets_xy, view.positions, now, plus,
+                max(cfg.merge_radius, self.grid.resolution))
+            lost = len(lost_xy)
+            d_t = d_t + strategies_plus.lost_density(self.grid, self.region, lost_xy, lost_age,
+                                                     plus, cfg.target_sigma,
+                                                     cfg.gaussian_cutoff)
+        if plus.prior:
+            d_t = d_t + strategies_plus.prior_density(memory, self.grid, self.region,
+                                                      view.positions, now, plus)
+        fields_, at = strategies_plus.robot_fields(self.grid, self.region, view,
+                                                   cfg.robot_model, cfg.robot_sigma,
+                                                   cfg.gaussian_cutoff)
+        d_r = self.robot_density(view)
+        u = urgency(d_t, d_r, self.region.peak(), cfg.regularisation)
+        big_u = utility(u, self.grid, me.x, me.y, cfg.cost_scale)
+        plan = Plan(goal=me, strategy='region_plus', reason='', robots=len(view.names),
+                    targets=len(view.targets_xy), robot_density=d_r, target_density=d_t)
+        if not float(d_t.max()) > 0.0:
+            goal = strategies.explore_goal(self.grid, view.positions, view.self_index)
+            plan.exploring = True
+            plan.reason = (f'no targets known: exploring the far side of own Voronoi cell '
+                           f'({len(view.names)} robot(s) known)')
+        else:
+            if plus.goals:
+                goal, u, big_u = strategies_plus.place_team(
+                    self.grid, d_t, fields_, at, view.positions, view.self_index,
+                    self.region.peak(), cfg.regularisation, cfg.cost_scale)
+                plan.reason = f'own place in the team placement ({lost} lost target(s) kept)'
+            else:
+                goal = self.grid.centre(*strategies.global_max(big_u))
+                plan.reason = f'peak of utility ({lost} lost target(s) kept)'
+            if len(view.targets_xy) == 0 and lost == 0:
+                plan.exploring = True
+                plan.reason = 'no target known: exploring unseen space; ' + plan.reason
+        plan.urgency, plan.utility = u, big_u
+        plan.goal = self._pose(me, goal)
+        return plan
 
     def _pose(self, me: Pose2D, goal: tuple) -> Pose2D:
         x, y = self.grid.clamp(*goal)

@@ -1,0 +1,208 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+Region Plus: the Region-based Approach with three additions, each switchable (ablation).
+
+Still distributed, without negotiation, and densities only: a robot uses exactly what Global
+Max uses (teammates' poses and targets in radio range) plus its own memory of them.
+
+``goals`` (teammates' goals in the robot density). Global Max robots with the same picture
+all see the same urgency peak and converge on it. Here each robot re-enacts the choices of
+the whole team it knows: in rounds, every robot not yet placed takes the peak of its own
+utility (Eq. 11) under a robot density made of the goals of the robots already placed and
+the current positions of the others *except itself* (a robot does not count as covering the
+place it is choosing from); the robot with the highest peak is placed at it, and its density
+moves from its position to its goal. The robot stops at its own round and drives to its
+goal. Robots with the same picture compute the same placement, so they stop converging on
+one peak, without a message more.
+
+``memory`` (recently lost targets). A target that drops out of the team's view (it walked out
+of sensing range, or the teammate that saw it went out of radio range) stays in the target
+density for ``memory_horizon`` s, at its last position, as a Gaussian whose sigma grows as
+``target_speed * age`` and whose mass fades linearly to 0 at the horizon. It is forgotten
+when a target is seen again within its uncertainty (it was re-found) or when the whole of
+its uncertainty disk lies inside the sensing range of a known robot (the place is watched
+and it is not there).
+
+``prior`` (exploration). A weak target density over space not seen lately: every cell gets
+``prior_weight * R(0) * min(1, (now - last_seen) / prior_tau)``, where last_seen is the last
+time a known robot had the cell within ``sensing_range`` (never seen: the full prior). With
+the default 0.01 an unwatched, long unseen cell is 100 times less urgent than an unwatched
+target; it only decides where idle robots go.
+
+With all three off, Region Plus is Global Max exactly (same goal). Pure numpy.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+import math
+from typing import Optional
+
+import numpy as np
+
+from region_tracking.core import strategies
+from region_tracking.core.density import density, Region
+from region_tracking.core.grid import Grid
+from region_tracking.core.team import TeamView
+from region_tracking.core.urgency import urgency, utility
+
+
+@dataclass(frozen=True)
+class PlusConfig:
+    """Switches and parameters of Region Plus (see the module docstring)."""
+
+    goals: bool = True
+    memory: bool = True
+    prior: bool = True
+    sensing_range: float = 8.0        # m
+    target_speed: float = 0.5         # m/s, growth of a lost target's sigma
+    memory_horizon: float = 30.0      # s
+    prior_weight: float = 0.01        # fraction of R(0)
+    prior_tau: float = 60.0           # s until unseen space reaches the full prior
+
+    def validate(self) -> None:
+        """Raise ValueError for unusable values."""
+        for name in ('sensing_range', 'memory_horizon', 'prior_tau'):
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0.0):
+                raise ValueError(f'{name} must be a finite number > 0, got {value!r}')
+        for name in ('target_speed', 'prior_weight'):
+            value = getattr(self, name)
+            if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0.0):
+                raise ValueError(f'{name} must be a finite number >= 0, got {value!r}')
+        for name in ('goals', 'memory', 'prior'):
+            if not isinstance(getattr(self, name), bool):
+                raise ValueError(f'{name} must be true or false, got {getattr(self, name)!r}')
+
+
+@dataclass
+class PlusMemory:
+    """What one robot remembers between plans: lost targets and when cells were last seen."""
+
+    targets_xy: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+    stamps: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    last_seen: Optional[np.ndarray] = None
+    last_now: float = -math.inf
+
+
+def _min_distance(points: np.ndarray, others: np.ndarray) -> np.ndarray:
+    if len(others) == 0:
+        return np.full(len(points), np.inf)
+    d2 = ((points[:, None, :] - others[None, :, :]) ** 2).sum(axis=2)
+    return np.sqrt(d2.min(axis=1))
+
+
+def update_memory(memory: PlusMemory, targets_xy: np.ndarray, robots_xy: np.ndarray,
+                  now: float, config: PlusConfig, gate: float) -> tuple[np.ndarray, np.ndarray]:
+    """
+    Fold the targets in view now into memory; return the lost targets kept (xy, age).
+
+    gate (m) is added to the uncertainty radius when matching a remembered target with a
+    target in view. Time going backwards (a clock reset) clears the memory.
+    """
+    if now < memory.last_now:
+        memory.targets_xy, memory.stamps = np.zeros((0, 2)), np.zeros(0)
+        memory.last_seen = None
+    memory.last_now = now
+    current = np.asarray(targets_xy, dtype=float).reshape(-1, 2)
+    robots = np.asarray(robots_xy, dtype=float).reshape(-1, 2)
+    old, stamps = memory.targets_xy, memory.stamps
+    age = now - stamps
+    spread = config.target_speed * age
+    keep = age <= config.memory_horizon
+    keep &= _min_distance(old, current) > spread + gate
+    keep &= ~(_min_distance(old, robots) + spread < config.sensing_range - gate)
+    lost_xy, lost_age = old[keep], age[keep]
+    memory.targets_xy = np.vstack([lost_xy, current])
+    memory.stamps = np.concatenate([stamps[keep], np.full(len(current), float(now))])
+    return lost_xy, lost_age
+
+
+def lost_density(grid: Grid, region: Region, lost_xy: np.ndarray, lost_age: np.ndarray,
+                 config: PlusConfig, target_sigma: float, cutoff: float) -> np.ndarray:
+    """Return the density of remembered targets (growing sigma, fading mass)."""
+    field_ = grid.zeros()
+    for (x, y), age in zip(lost_xy, lost_age):
+        weight = max(0.0, 1.0 - age / config.memory_horizon)
+        if weight <= 0.0:
+            continue
+        sigma2 = target_sigma ** 2 + (config.target_speed * age) ** 2
+        field_ += weight * density(grid, np.array([[x, y]]), region, np.eye(2) * sigma2, cutoff)
+    return field_
+
+
+def prior_density(memory: PlusMemory, grid: Grid, region: Region, robots_xy: np.ndarray,
+                  now: float, config: PlusConfig) -> np.ndarray:
+    """Mark the cells the known robots see now; return the prior over unseen space."""
+    if memory.last_seen is None or memory.last_seen.shape != grid.shape:
+        memory.last_seen = np.full(grid.shape, -math.inf)
+    xs, ys = grid.xs(), grid.ys()
+    r2 = config.sensing_range ** 2
+    for x, y in np.asarray(robots_xy, dtype=float).reshape(-1, 2):
+        seen = (ys[:, None] - y) ** 2 + (xs[None, :] - x) ** 2 <= r2
+        memory.last_seen[seen] = now
+    age = np.clip((now - memory.last_seen) / config.prior_tau, 0.0, 1.0)
+    return config.prior_weight * region.peak() * age
+
+
+def place_team(grid: Grid, target_field: np.ndarray, robot_fields: list, goal_fields,
+               positions: np.ndarray, self_index: int, region_peak: float,
+               regularisation: float, cost_scale: float):
+    """
+    Re-enact the team's placement (see ``goals``); return (goal, u, U) of robot self_index.
+
+    robot_fields[k] is robot k's density at its position; goal_fields(k, xy) returns its
+    density at xy. Ties between robots go to the lower index (the names are sorted).
+    """
+    count = len(positions)
+    placed = grid.zeros()
+    unplaced = list(range(count))
+    base = np.sum(robot_fields, axis=0) if count else grid.zeros()
+    while True:
+        best = None
+        for k in unplaced:
+            d_r = placed + base - robot_fields[k]
+            np.maximum(d_r, 0.0, out=d_r)
+            u = urgency(target_field, d_r, region_peak, regularisation)
+            big_u = utility(u, grid, positions[k, 0], positions[k, 1], cost_scale)
+            cell = strategies.global_max(big_u)
+            value = float(big_u[cell])
+            if best is None or value > best[2]:
+                best = (k, cell, value, u, big_u)
+        k, cell, _, u, big_u = best
+        goal = grid.centre(*cell)
+        if k == self_index:
+            return goal, u, big_u
+        unplaced.remove(k)
+        base = base - robot_fields[k]
+        placed = placed + goal_fields(k, goal)
+
+
+def robot_fields(grid: Grid, region: Region, view: TeamView, robot_model: str,
+                 robot_sigma: float, cutoff: float):
+    """Return (per-robot density fields at the positions, goal_fields(k, xy) function)."""
+    covs = []
+    for cov in view.covariances:
+        if robot_model != 'gaussian':
+            covs.append(None)
+        else:
+            covs.append(np.eye(2) * robot_sigma ** 2 if cov is None else cov)
+
+    def at(k: int, xy) -> np.ndarray:
+        return density(grid, np.asarray(xy, dtype=float).reshape(1, 2), region,
+                       None if covs[k] is None else covs[k][None], cutoff)
+
+    return [at(k, view.positions[k]) for k in range(len(view.positions))], at
