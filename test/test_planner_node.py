@@ -137,12 +137,14 @@ def test_malformed_messages_dropped_and_parameters(ros_env):
         {'name': '/r7', 'pose': [10, 10], 'targets': [[12, 12]], 'targets_frame': 'base_link'},
         {'name': '/r8', 'pose': [90, 10], 'targets': [[nan, 3.0]]},
         {'name': '/r9', 'pose': [500, 10], 'targets': []},
+        {'name': '/r10', 'pose': [40, 40], 'cov': -1.0, 'targets': []},
     ])
     planner.wait_for(r'dropped team/pose of /r5: non-finite pose')
     planner.wait_for(r"dropped team/pose of /r6: frame 'odom'")
     planner.wait_for(r"dropped team/targets of /r7: frame 'base_link'")
     planner.wait_for(r'dropped team/targets of /r8: non-finite target')
     planner.wait_for(r'dropped team/pose of /r9: pose \(500.00, 10.00\) outside bounds')
+    planner.wait_for(r'dropped team/pose of /r10: xy covariance is not symmetric positive')
     # Only the sound reports count: self, /r1 and /r7/r8 (valid poses); one target at (60, 60).
     planner.wait_for(r'goal \(59.50, 60.50\) \[global_max: peak of utility; 4 robot\(s\), '
                      r'1 target\(s\)\]')

@@ -44,7 +44,7 @@ from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
 from region_tracking.core.geometry import Pose2D, quaternion_from_yaw, yaw_from_quaternion
 from region_tracking.core.planner import PlannerConfig, RegionPlanner, STRATEGIES
-from region_tracking.core.team import TeamState
+from region_tracking.core.team import TeamState, valid_covariance
 from region_tracking.nodes.common import (declare_parameters, float_list, in_range, one_of,
                                           Param, ParameterError, positive, RELIABLE_QOS,
                                           run_node, SENSOR_QOS)
@@ -239,11 +239,14 @@ class PlannerNode(Node):
             return
         if not cov.any():
             cov = None          # an all-zero covariance means "not given" (REP 145 style)
+        elif not valid_covariance(cov):
+            self._warn(f'dropped {source} of {name}: xy covariance is not symmetric positive '
+                       f'semi-definite')
+            return
         pose2d = Pose2D(float(p.x), float(p.y), yaw_from_quaternion(q.x, q.y, q.z, q.w))
         if not self.team.update_pose(name, pose2d, cov, self._now()):
             self._warn(f'dropped {source} of {name}: pose ({p.x:.2f}, {p.y:.2f}) outside bounds '
-                       f'{list(self.planner.config.bounds)} or bad covariance',
-                       key=f'{source} {name} bounds')
+                       f'{list(self.planner.config.bounds)}', key=f'{source} {name} bounds')
 
     def _on_odometry(self, msg: Odometry) -> None:
         self._pose_in(self.self_name, msg.header.frame_id, msg.pose.pose, msg.pose.covariance,
