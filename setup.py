@@ -43,6 +43,7 @@ console_scripts = [
     'report = region_tracking.tools.report:main',
     'sim_team = region_tracking.tools.sim_team:main',
     'sim_world = region_tracking.nodes.sim_world_node:main',
+    'experiment = region_tracking.experiments.cli:main',
 ]
 
 setup(

@@ -66,13 +66,10 @@ def drive_towards_many(poses: np.ndarray, goals_xy: np.ndarray, max_speed: float
     dist = np.hypot(dx, dy)
     err = np.arctan2(dy, dx) - poses[:, 2]
     err = (err + math.pi) % (2.0 * math.pi) - math.pi
-    w = np.clip(heading_gain * err, -max_turn_rate, max_turn_rate)
-    align = np.clip(1.0 - np.abs(err) / turn_in_place, 0.0, 1.0)
-    approach = np.clip(dist / slow_radius, 0.0, 1.0) if slow_radius > 0.0 else 1.0
+    w = np.minimum(np.maximum(heading_gain * err, -max_turn_rate), max_turn_rate)
+    align = np.maximum(1.0 - np.abs(err) / turn_in_place, 0.0)
+    approach = np.minimum(dist / slow_radius, 1.0) if slow_radius > 0.0 else 1.0
     v = max_speed * align * approach
-    arrived = dist < goal_tolerance
-    bad = ~(np.all(np.isfinite(poses), axis=1) & np.all(np.isfinite(goals), axis=1))
-    stop = arrived | bad
-    v = np.where(stop, 0.0, v)
-    w = np.where(stop, 0.0, w)
-    return v, w
+    # NaN compares False: a non-finite pose or goal never counts as "still to go"
+    go = (dist >= goal_tolerance) & np.isfinite(dist) & np.isfinite(err)
+    return np.where(go, v, 0.0), np.where(go, w, 0.0)

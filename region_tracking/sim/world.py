@@ -317,29 +317,33 @@ class World:
         cfg = self.config
         if not self._names:
             return
-        fresh = (self.time - self._cmd_time) <= cfg.cmd_timeout + 1e-9
-        cmd = np.where(fresh[:, None], self._cmd, 0.0)
-        v_cmd = np.clip(cmd[:, 0], -cfg.robot_max_speed, cfg.robot_max_speed)
-        w_cmd = np.clip(cmd[:, 1], -cfg.robot_max_turn_rate, cfg.robot_max_turn_rate)
+        stale = (self.time - self._cmd_time) > cfg.cmd_timeout + 1e-9
+        v_cmd = np.minimum(np.maximum(self._cmd[:, 0], -cfg.robot_max_speed),
+                           cfg.robot_max_speed)
+        w = np.minimum(np.maximum(self._cmd[:, 1], -cfg.robot_max_turn_rate),
+                       cfg.robot_max_turn_rate)
+        if stale.any():
+            v_cmd[stale] = 0.0
+            w[stale] = 0.0
         dv_max = cfg.robot_max_accel * dt
-        v = self._vel[:, 0] + np.clip(v_cmd - self._vel[:, 0], -dv_max, dv_max)
-        w = w_cmd
+        v_old = self._vel[:, 0]
+        v = v_old + np.minimum(np.maximum(v_cmd - v_old, -dv_max), dv_max)
         yaw_mid = self._poses[:, 2] + 0.5 * w * dt
         new = self._poses.copy()
         new[:, 0] += v * dt * np.cos(yaw_mid)
         new[:, 1] += v * dt * np.sin(yaw_mid)
         new[:, 2] = (new[:, 2] + w * dt + math.pi) % (2.0 * math.pi) - math.pi
         moved = v != 0.0
-        if np.any(moved):
+        if moved.any():
             blocked = np.zeros(len(new), dtype=bool)
             blocked[moved] = self._collides(new[moved, :2])
-            new[blocked, :2] = self._poses[blocked, :2]
-            v = np.where(blocked, 0.0, v)
-        self._accel[:, 0] = (v - self._vel[:, 0]) / dt
+            if blocked.any():
+                new[blocked, :2] = self._poses[blocked, :2]
+                v = np.where(blocked, 0.0, v)
+        self._accel[:, 0] = (v - v_old) / dt
         self._accel[:, 1] = v * w
         self._poses = new
-        self._vel[:, 0] = v
-        self._vel[:, 1] = w
+        self._vel = np.column_stack([v, w])
 
     def _step_targets(self, dt: float) -> None:
         if len(self._tid) == 0:
@@ -355,9 +359,10 @@ class World:
     def _step_random(self, dt: float) -> None:
         cfg, rng = self.config, self.target_rng
         n = len(self._tid)
-        change = rng.random(n) < -math.expm1(-cfg.heading_change_rate * dt)
-        fresh = rng.uniform(-math.pi, math.pi, n)
-        self._thead = np.where(change, fresh, self._thead)
+        change = np.flatnonzero(rng.random(n) < -math.expm1(-cfg.heading_change_rate * dt))
+        if len(change):
+            self._thead = self._thead.copy()
+            self._thead[change] = rng.uniform(-math.pi, math.pi, len(change))
         step = cfg.target_speed * dt
         new = self._txy + step * np.column_stack([np.cos(self._thead), np.sin(self._thead)])
         new, self._thead = self._reflect(new, self._thead)
@@ -483,6 +488,8 @@ class World:
         r = self.config.target_radius
         lo_x, hi_x, lo_y, hi_y = x0 + r, x1 - r, y0 + r, y1 - r
         x, y = xy[:, 0].copy(), xy[:, 1].copy()
+        if x.min() >= lo_x and x.max() <= hi_x and y.min() >= lo_y and y.max() <= hi_y:
+            return xy, heading
         heading = heading.copy()
         over = x > hi_x
         x[over] = 2.0 * hi_x - x[over]

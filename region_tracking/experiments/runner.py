@@ -1,0 +1,146 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+One experiment run in-process: the world model and the very planner code the node runs.
+
+No DDS: every plan period each robot "broadcasts" its true pose and the targets its sensor
+sees (map frame), and every robot's own :class:`~region_tracking.core.team.TeamState`
+receives every broadcast; the :class:`~region_tracking.core.planner.RegionPlanner` keeps only
+the teammates within comm_range (and cog_following uses none), exactly as in the planner
+node. Between plans each robot drives to its goal with
+:func:`~region_tracking.core.motion.drive_towards`. The Observation (Eq. 1) is sampled at every
+world step from the true positions.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+import math
+import time
+from typing import Optional
+
+import numpy as np
+from region_tracking.core.geometry import Pose2D, to_global
+from region_tracking.core.metrics import observed_mask
+from region_tracking.core.motion import drive_towards_many
+from region_tracking.core.planner import RegionPlanner
+from region_tracking.core.team import TeamState
+from region_tracking.experiments.scenario import planner_range, range_label, Scenario
+from region_tracking.sim.world import World
+
+
+@dataclass
+class RunResult:
+    """The outcome of one run (one CSV row)."""
+
+    scenario: str
+    strategy: str
+    comm_range: object     # 'inf' or metres
+    run: int
+    seed: int
+    observation: float     # Eq. 1, percent
+    sim_time: float        # s simulated
+    wall_time: float       # s of wall clock
+    plans: int             # planner calls
+    exploring: float       # fraction of plans with nothing to track
+
+    def as_row(self) -> dict:
+        """Return the result as a flat dict."""
+        return dict(self.__dict__)
+
+
+def build_world(scenario: Scenario, seed: int) -> World:
+    """Return the scenario's world for seed: robots r1..rM and the targets at random."""
+    world = World(scenario.world_config(), scenario.obstacle_map(), seed=seed)
+    for i in range(scenario.robots):
+        world.add_robot(f'robot{i + 1}')
+    world.add_targets(scenario.targets)
+    return world
+
+
+def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
+             run: int = 0, trace: Optional[list] = None) -> RunResult:
+    """
+    Simulate one run of scenario with one strategy and one comm range (m, inf = unlimited).
+
+    trace, when given, receives one dict per plan period (time, robot poses, goals, targets,
+    n(t)) for plots and replays.
+    """
+    start = time.perf_counter()
+    world = build_world(scenario, seed)
+    config = scenario.planner_config(strategy, comm_range)
+    planner = RegionPlanner(config)
+    sensor = scenario.sensor_model()
+    sense_rng = np.random.default_rng(np.random.SeedSequence(seed).spawn(4)[3])
+    names = world.robot_names
+    teams = {n: TeamState(config.peer_timeout, config.merge_radius,
+                          planner_range(comm_range), config.bounds) for n in names}
+    wcfg = world.config
+    dt = float(scenario.dt)
+    steps = int(round(scenario.duration / dt))
+    plan_every = max(1, int(round(1.0 / (scenario.plan_rate * dt))))
+    goals = world.robot_poses()[:, :2]
+    weighted = 0.0
+    plans = exploring = 0
+    sensing = sensor.max_range
+    for k in range(steps):
+        if k % plan_every == 0:
+            now = world.time
+            poses = world.robot_poses()
+            targets = world.targets_xy()
+            reports = []
+            for i, name in enumerate(names):
+                pose = Pose2D(*poses[i])
+                local = sensor.detect(pose, targets, sense_rng, world.obstacles)
+                reports.append((name, pose, to_global(pose, local)))
+            for name in names:
+                team = teams[name]
+                for other, pose, seen in reports:
+                    team.update_pose(other, pose, None, now)
+                    team.update_targets(other, seen, now)
+            for i, name in enumerate(names):
+                plan = planner.plan(name, teams[name], now)
+                goals[i] = (plan.goal.x, plan.goal.y)
+                plans += 1
+                exploring += plan.exploring
+            if trace is not None:
+                trace.append({'time': now, 'robots': poses.copy(), 'goals': goals.copy(),
+                              'targets': targets.copy(),
+                              'observed': int(observed_mask(poses[:, :2], targets,
+                                                            sensing).sum())})
+        v, w = drive_towards_many(world.robot_poses(), goals, wcfg.robot_max_speed,
+                                  wcfg.robot_max_turn_rate)
+        world.command_all(v, w)
+        world.step(dt)
+        targets = world.targets_xy()
+        if len(targets):
+            seen = observed_mask(world.robot_poses()[:, :2], targets, sensing)
+            weighted += float(np.count_nonzero(seen)) / len(targets)
+    return RunResult(scenario.name, strategy, range_label(comm_range), run, seed,
+                     100.0 * weighted / steps if steps else 0.0, steps * dt,
+                     time.perf_counter() - start, plans,
+                     exploring / plans if plans else 0.0)
+
+
+def run_job(job: tuple) -> dict:
+    """Run one (scenario, strategy, comm_range, run, seed) job; return its CSV row."""
+    scenario, strategy, comm_range, run, seed = job
+    return run_once(scenario, strategy, comm_range, seed, run).as_row()
+
+
+def is_finite_row(row: dict) -> bool:
+    """Return True when a result row holds a finite Observation in [0, 100]."""
+    value = row.get('observation')
+    return isinstance(value, float) and math.isfinite(value) and 0.0 <= value <= 100.0

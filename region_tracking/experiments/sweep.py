@@ -1,0 +1,189 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+A sweep: every strategy x comm range x run of a scenario, spread over worker processes.
+
+Outputs in the output directory: ``runs.csv`` (one row per run, with its seed),
+``summary.csv`` and ``summary.md`` (mean and standard deviation of the Observation per
+strategy and range), ``<name>.png`` (the paper's Figure 3 style: Observation vs comm range,
+one line per strategy, standard-deviation error bars), ``scenario.yaml`` (what ran) and
+``meta.json`` (wall time, workers, machine).
+"""
+
+from __future__ import annotations
+
+import csv
+import datetime
+import json
+import math
+import multiprocessing
+import os
+import platform
+import time
+from typing import Callable, Optional
+
+import numpy as np
+from region_tracking.experiments.runner import run_job
+from region_tracking.experiments.scenario import dump, parse_range, range_label, Scenario
+
+LABELS = {'global_max': 'Global Max', 'local_gradient': 'Local Gradient',
+          'cog_following': 'COG Following'}
+CSV_FIELDS = ['scenario', 'strategy', 'comm_range', 'run', 'seed', 'observation', 'sim_time',
+              'wall_time', 'plans', 'exploring']
+
+
+def jobs(scenario: Scenario) -> list[tuple]:
+    """Return every (scenario, strategy, comm_range, run, seed) job of the sweep."""
+    return [(scenario, strategy, comm, run, seed)
+            for strategy in scenario.strategies
+            for comm in scenario.comm_ranges
+            for run, seed in enumerate(scenario.seeds())]
+
+
+def run_sweep(scenario: Scenario, workers: Optional[int] = None, progress: bool = True,
+              on_row: Optional[Callable[[dict], None]] = None) -> tuple[list[dict], float]:
+    """Run every job (on workers processes; 1 = in this process); return (rows, wall s)."""
+    todo = jobs(scenario)
+    workers = max(1, min(workers or scenario.workers, len(todo)))
+    start = time.perf_counter()
+    rows: list[dict] = []
+    bar = None
+    if progress:
+        from tqdm import tqdm
+        bar = tqdm(total=len(todo), desc=scenario.name, unit='run', smoothing=0.1)
+    try:
+        if workers == 1:
+            results = map(run_job, todo)
+            pool = None
+        else:
+            pool = multiprocessing.get_context('fork').Pool(workers)
+            # long jobs first keeps the two workers busy to the end
+            results = pool.imap_unordered(run_job, sorted(todo, key=_cost, reverse=True))
+        for row in results:
+            rows.append(row)
+            if on_row is not None:
+                on_row(row)
+            if bar is not None:
+                bar.update(1)
+        if pool is not None:
+            pool.close()
+            pool.join()
+    finally:
+        if bar is not None:
+            bar.close()
+    rows.sort(key=lambda r: (scenario.strategies.index(r['strategy']),
+                             scenario.comm_ranges.index(parse_range(r['comm_range'])),
+                             r['run']))
+    return rows, time.perf_counter() - start
+
+
+def _cost(job: tuple) -> float:
+    return 0.5 if job[1] == 'cog_following' else 1.0
+
+
+def summarise(rows: list[dict], scenario: Scenario) -> list[dict]:
+    """Return mean and std (population, as over the 10 runs) per strategy and range."""
+    table = []
+    for strategy in scenario.strategies:
+        for comm in scenario.comm_ranges:
+            label = range_label(comm)
+            values = [r['observation'] for r in rows
+                      if r['strategy'] == strategy and r['comm_range'] == label]
+            if not values:
+                continue
+            table.append({'strategy': strategy, 'comm_range': label, 'runs': len(values),
+                          'mean': float(np.mean(values)), 'std': float(np.std(values)),
+                          'min': float(np.min(values)), 'max': float(np.max(values))})
+    return table
+
+
+def markdown(summary: list[dict], scenario: Scenario) -> str:
+    """Return the summary as a Markdown table: one row per strategy, one column per range."""
+    labels = [range_label(c) for c in scenario.comm_ranges]
+    head = '| strategy | ' + ' | '.join(
+        'unlimited' if lab == 'inf' else f'{lab} m' for lab in labels) + ' |'
+    lines = [head, '|---' * (len(labels) + 1) + '|']
+    for strategy in scenario.strategies:
+        cells = []
+        for lab in labels:
+            hit = [s for s in summary if s['strategy'] == strategy and s['comm_range'] == lab]
+            cells.append(f"{hit[0]['mean']:.1f} ± {hit[0]['std']:.1f}" if hit else '')
+        lines.append(f'| {LABELS.get(strategy, strategy)} | ' + ' | '.join(cells) + ' |')
+    return '\n'.join(lines) + '\n'
+
+
+def plot(summary: list[dict], scenario: Scenario, path: str) -> None:
+    """Draw Observation (%) vs comm range, one line per strategy, std error bars (Fig. 3)."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    labels = [range_label(c) for c in scenario.comm_ranges]
+    xs = np.arange(len(labels))
+    fig, ax = plt.subplots(figsize=(6.4, 4.4), dpi=100)
+    markers = {'global_max': 'o', 'local_gradient': 's', 'cog_following': '^'}
+    for k, strategy in enumerate(scenario.strategies):
+        mean, std = [], []
+        for lab in labels:
+            hit = [s for s in summary if s['strategy'] == strategy and s['comm_range'] == lab]
+            mean.append(hit[0]['mean'] if hit else math.nan)
+            std.append(hit[0]['std'] if hit else math.nan)
+        ax.errorbar(xs + (k - 1) * 0.06, mean, yerr=std, marker=markers.get(strategy, 'o'),
+                    capsize=4, label=LABELS.get(strategy, strategy))
+    ax.set_xticks(xs)
+    ax.set_xticklabels(['Inf' if lab == 'inf' else str(lab) for lab in labels])
+    ax.set_xlabel('Communication range (m)')
+    ax.set_ylabel('Observation (%)')
+    ax.set_title(f'{scenario.robots} robots, {scenario.targets} targets, '
+                 f'{scenario.runs} runs x {scenario.duration / 60:g} min')
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc='best')
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def write_outputs(rows: list[dict], scenario: Scenario, out_dir: str, wall: float,
+                  workers: int) -> dict:
+    """Write runs.csv, summary.csv, summary.md, the plot, scenario.yaml, meta.json."""
+    os.makedirs(out_dir, exist_ok=True)
+    paths = {name: os.path.join(out_dir, name) for name in
+             ('runs.csv', 'summary.csv', 'summary.md', 'scenario.yaml', 'meta.json')}
+    paths['plot'] = os.path.join(out_dir, f'{scenario.name}.png')
+    with open(paths['runs.csv'], 'w', newline='', encoding='utf-8') as handle:
+        writer = csv.DictWriter(handle, fieldnames=CSV_FIELDS)
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({k: row[k] for k in CSV_FIELDS})
+    summary = summarise(rows, scenario)
+    with open(paths['summary.csv'], 'w', newline='', encoding='utf-8') as handle:
+        writer = csv.DictWriter(handle, fieldnames=['strategy', 'comm_range', 'runs', 'mean',
+                                                    'std', 'min', 'max'])
+        writer.writeheader()
+        writer.writerows(summary)
+    with open(paths['summary.md'], 'w', encoding='utf-8') as handle:
+        handle.write(f'Observation (%, Eq. 1), mean ± standard deviation over '
+                     f'{scenario.runs} runs of {scenario.duration:g} s; scenario '
+                     f'`{scenario.name}`, seeds {scenario.seed}..'
+                     f'{scenario.seed + scenario.runs - 1}.\n\n')
+        handle.write(markdown(summary, scenario))
+    plot(summary, scenario, paths['plot'])
+    dump(scenario, paths['scenario.yaml'])
+    meta = {'date': datetime.datetime.now(datetime.timezone.utc).isoformat(timespec='seconds'),
+            'wall_time_s': wall, 'workers': workers, 'cpus': os.cpu_count(),
+            'runs': len(rows), 'sim_time_s': float(sum(r['sim_time'] for r in rows)),
+            'python': platform.python_version(), 'machine': platform.machine()}
+    with open(paths['meta.json'], 'w', encoding='utf-8') as handle:
+        json.dump(meta, handle, indent=2)
+    return {'paths': paths, 'summary': summary, 'meta': meta}
