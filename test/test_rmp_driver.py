@@ -24,7 +24,21 @@ import json
 import math
 import os
 import re
+import threading
 import time
+import uuid
+
+from geometry_msgs.msg import Twist
+from nav_msgs.msg import Odometry
+import pytest
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.parameter import Parameter
+from region_tracking.core import rmp_protocol as rp
+from region_tracking.nodes.common import RELIABLE_QOS, SENSOR_QOS
+from region_tracking.nodes.rmp_driver_node import RmpDriverNode
+from region_tracking.sim.rmp_emulator import RmpEmulator
+from region_tracking.tools.rmp_emulator import CanEmulator
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CONFIG = os.path.join(ROOT, 'config', 'rmp_driver.yaml')
@@ -249,3 +263,55 @@ def test_can_udp_multicast_motion(ros_env):
     wait_message(odom, lambda m: abs(m['twist']['twist']['linear']['x']) < 1e-6, after=seen)
     assert driver.alive() and 'Traceback' not in driver.output
     assert driver.stop() == 0
+
+
+def test_in_process_node_on_virtual_can(ros_env, monkeypatch):
+    """RmpDriverNode(**kwargs) built in this process, on a python-can virtual bus."""
+    for key in ('ROS_HOME', 'ROS_LOG_DIR', 'ROS_AUTOMATIC_DISCOVERY_RANGE'):
+        monkeypatch.setenv(key, ros_env.env[key])
+    channel = f'rmp_node_{uuid.uuid4().hex[:8]}'
+    emu = CanEmulator(RmpEmulator(rp.rmp_type('rmp100')), 'virtual', channel).start()
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=ros_env.domain_id)
+    executor = SingleThreadedExecutor(context=context)
+    node = probe_node = None
+    try:
+        node = RmpDriverNode(context=context, parameter_overrides=[
+            Parameter('interface', value='can'), Parameter('can_interface', value='virtual'),
+            Parameter('can_channel', value=channel), Parameter('rmp_type', value='rmp100'),
+            Parameter('max_linear_acceleration', value=0.5)])
+        assert node.get_name() == 'rmp_driver'
+        probe_node = rclpy.create_node('rmp_test_probe', context=context)
+        odoms = []
+        probe_node.create_subscription(Odometry, 'odom', odoms.append, SENSOR_QOS)
+        cmd = probe_node.create_publisher(Twist, 'cmd_vel', RELIABLE_QOS)
+        executor.add_node(node)
+        executor.add_node(probe_node)
+        spinner = threading.Thread(target=executor.spin, daemon=True)
+        spinner.start()
+        twist = Twist()
+        twist.linear.x = 0.6
+        deadline = time.monotonic() + 60
+        peak = 0.0
+        target = 241 / 401                                   # 0.6 m/s on an RMP 100
+        while time.monotonic() < deadline and emu.emu.velocity < target - 1e-9:
+            cmd.publish(twist)
+            peak = max(peak, emu.emu.commanded[0])
+            time.sleep(0.05)
+        assert emu.emu.velocity == pytest.approx(target)
+        assert peak <= target + 1e-9                         # never beyond the request
+        assert emu.emu.events.config_commands >= 6
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and not (
+                odoms and odoms[-1].twist.twist.linear.x > 0.59):
+            cmd.publish(twist)
+            time.sleep(0.05)
+        assert odoms and odoms[-1].twist.twist.linear.x > 0.59
+        assert odoms[-1].pose.pose.position.x > 0.0
+    finally:
+        executor.shutdown()
+        for n in (node, probe_node):
+            if n is not None:
+                n.destroy_node()
+        rclpy.try_shutdown(context=context)
+        emu.stop()

@@ -42,12 +42,17 @@ class RmpLink:
                  on_status: Callable[[RmpStatus], None], zero_message: CanMessage,
                  log: Optional[LogFn] = None, backoff: Optional[Backoff] = None,
                  status_timeout: float = 1.0, poll: float = 0.05,
-                 on_connect: Optional[Callable[[], None]] = None):
-        """Link transport; zero_message is what is sent when the link is found lost."""
+                 on_streaming: Optional[Callable[[], None]] = None):
+        """
+        Link transport; zero_message is what is sent when the link is found lost.
+
+        on_streaming is called (from the link thread) each time status starts to arrive
+        after a (re)connection: the moment to (re)send configuration.
+        """
         self.transport = transport
         self.decoder = decoder
         self.on_status = on_status
-        self.on_connect = on_connect or (lambda: None)
+        self.on_streaming = on_streaming or (lambda: None)
         self.zero_message = zero_message
         self.log = log or (lambda level, text, throttled: None)
         self.backoff = backoff or Backoff()
@@ -147,7 +152,6 @@ class RmpLink:
         self._opened_at = now
         self._last_status = now
         self.log('info', f'opened {self.transport.description}; waiting for RMP status', False)
-        self.on_connect()
 
     def _service(self) -> None:
         try:
@@ -166,6 +170,7 @@ class RmpLink:
                 self.backoff.reset()
                 self.log('info', f'RMP status streaming on {self.transport.description}',
                          False)
+                self.on_streaming()
             self.on_status(status)
         if self._send_error is not None:
             self._lose(self._send_error)

@@ -188,7 +188,8 @@ class RmpDriverNode(Node):
         self.link = RmpLink(transport, decoder, self._statuses.append,
                             rp.command_message(0.0, 0.0, self.rmp), log=self._link_log,
                             backoff=Backoff(p['reconnect_initial'], p['reconnect_max']),
-                            status_timeout=p['status_timeout'], on_connect=self._queue_config)
+                            status_timeout=p['status_timeout'],
+                            on_streaming=self._queue_config)
 
         self.odom_pub = self.create_publisher(Odometry, 'odom', SENSOR_QOS)
         self.imu_pub = self.create_publisher(Imu, 'rmp/imu', SENSOR_QOS)
@@ -235,8 +236,9 @@ class RmpDriverNode(Node):
         return out
 
     def _queue_config(self) -> None:
-        """Queue every configuration command (at start and on each reconnect)."""
-        self._config_queue.extend(self._config_commands(CONFIG_PARAMS))
+        """Queue every configuration command (when status starts to flow, after each connect)."""
+        if len(self._config_queue) < 4 * len(CONFIG_PARAMS):
+            self._config_queue.extend(self._config_commands(CONFIG_PARAMS))
 
     def _on_params(self, changed: dict) -> None:
         if any(name in SHAPER_PARAMS for name in changed):
@@ -269,10 +271,16 @@ class RmpDriverNode(Node):
             self.get_logger().warning(f'cmd_vel dropped: {reason}', throttle_duration_sec=5.0)
 
     def _on_keepalive(self) -> None:
+        if not self.link.streaming:
+            # A base we do not hear from gets only zero (keepalive); motion restarts from
+            # zero, ramped, with the next cmd_vel once status flows again.
+            self.shaper.stop()
+            self._last_shaped = self.shaper.step(self._now())
+            if self.link.is_open:
+                self.link.send(rp.command_message(0.0, 0.0, self.rmp))
+            return
         shaped = self.shaper.step(self._now())
         self._last_shaped = shaped
-        if not self.link.is_open:
-            return
         config_id, config_param = (self._config_queue.popleft() if self._config_queue
                                    else (rp.CFG_NONE, 0))
         try:
@@ -302,7 +310,7 @@ class RmpDriverNode(Node):
         return response
 
     def _on_reset_integrators(self, request, response):
-        if not self.link.is_open:
+        if not self.link.streaming:
             response.success = False
             response.message = 'RMP link is down: integrators not reset'
             return response
