@@ -1,0 +1,263 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+The `tracker_adapter` node: what this robot tells its team, in the map frame.
+
+Subscribes to `odometry/filtered` (nav_msgs/Odometry, frame `map`) and `detections`
+(geometry_msgs/PoseArray from any external tracker, SENSOR_QOS). Detections in frame `map`
+are already global; any other frame is robot-relative (the sensor sits at `sensor_offset` on
+the robot) and is transformed with the robot's pose at the detection's stamp, interpolated
+in a `history_duration` s pose history (older detections are dropped with a warning).
+Non-finite targets and targets outside `bounds` are dropped; at most `max_targets` (the
+nearest to the robot) are kept. Each message is the tracker's whole current set.
+
+Publishes at `broadcast_rate` (RELIABLE_QOS, frame `map`, stamped now): `team/pose`
+(geometry_msgs/PoseWithCovarianceStamped, from the latest odometry/filtered, only while it
+is younger than `pose_timeout`) and `team/targets` (geometry_msgs/PoseArray; empty when the
+latest set is older than `detection_timeout` or there is none, so teammates know).
+"""
+
+from __future__ import annotations
+
+import math
+import re
+import sys
+import time
+from typing import Optional
+
+from geometry_msgs.msg import Pose, PoseArray, PoseWithCovarianceStamped
+from nav_msgs.msg import Odometry
+import numpy as np
+from rclpy.node import Node
+from rclpy.time import Time
+
+from region_tracking.core import pose_history as ph
+from region_tracking.core.detections import detections_to_targets, TargetSet, valid_bounds
+from region_tracking.core.geometry import Pose2D, quaternion_from_yaw, yaw_from_quaternion
+from region_tracking.core.pose_history import PoseHistory
+from region_tracking.nodes.common import (declare_parameters, float_list, in_range, Param,
+                                          positive, RELIABLE_QOS, run_node, SENSOR_QOS)
+
+MAP_FRAME = 'map'
+#: Repeats of one kind of warning are logged at most this often, s (steady time).
+WARN_PERIOD = 5.0
+_NUMBERS = re.compile(r'[-+]?\d[\d.e+-]*')
+
+
+def _bounds(value) -> Optional[str]:
+    reason = float_list(4)(value)
+    if reason:
+        return reason
+    if not valid_bounds(value):
+        return f'must be [xmin, ymin, xmax, ymax] with xmin < xmax, ymin < ymax, got {value!r}'
+    return None
+
+
+def _max_targets(value) -> Optional[str]:
+    if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= 10000:
+        return f'must be an integer in [0, 10000], got {value!r}'
+    return None
+
+
+PARAMS = [
+    Param('broadcast_rate', 5.0, 'Rate of team/pose and team/targets, Hz.',
+          in_range(0.1, 100.0)),
+    Param('bounds', [0.0, 0.0, 50.0, 50.0],
+          'Environment [xmin, ymin, xmax, ymax] in the map frame (m); targets outside are '
+          'dropped (default: the sim world).', _bounds),
+    Param('max_targets', 50, 'At most this many targets per team/targets (the nearest).',
+          _max_targets),
+    Param('sensor_offset', [0.0, 0.0, 0.0],
+          'Pose [x m, y m, yaw rad] of the sensor frame of the tracker on the robot.',
+          float_list(3)),
+    Param('history_duration', 5.0,
+          'Pose history kept to place detections at their stamp, s; older ones are dropped.',
+          in_range(0.1, 600.0)),
+    Param('max_pose_extrapolation', 0.25,
+          'A detection stamped up to this long after the newest pose uses that pose, s.',
+          in_range(0.0, 10.0)),
+    Param('detection_timeout', 1.0,
+          'Targets older than this (s, by their stamp) are no longer broadcast.', positive),
+    Param('pose_timeout', 1.0,
+          'team/pose is not broadcast while odometry/filtered is older than this, s.',
+          positive),
+]
+
+
+def _seconds(stamp) -> float:
+    return Time.from_msg(stamp).nanoseconds * 1e-9
+
+
+def _pose_yaw(pose) -> float:
+    """Yaw of a geometry_msgs/Pose orientation, NaN when it is not a usable quaternion."""
+    q = pose.orientation
+    norm = math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w)
+    if not math.isfinite(norm) or abs(norm - 1.0) > 0.1:
+        return math.nan
+    return yaw_from_quaternion(q.x / norm, q.y / norm, q.z / norm, q.w / norm)
+
+
+class TrackerAdapterNode(Node):
+    """Bridge of one robot's tracker to the team: team/pose and team/targets in map."""
+
+    def __init__(self, **kwargs):
+        super().__init__('tracker_adapter', **kwargs)
+        self._warned: dict = {}
+        self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
+        self.history = PoseHistory(self.params['history_duration'],
+                                   self.params['max_pose_extrapolation'])
+        self.targets = TargetSet(self.params['detection_timeout'])
+        self._odometry: Optional[Odometry] = None
+        self._odometry_t = -math.inf
+        self._pub_pose = self.create_publisher(PoseWithCovarianceStamped, 'team/pose',
+                                               RELIABLE_QOS)
+        self._pub_targets = self.create_publisher(PoseArray, 'team/targets', RELIABLE_QOS)
+        self.create_subscription(Odometry, 'odometry/filtered', self._on_odometry, SENSOR_QOS)
+        self.create_subscription(PoseArray, 'detections', self._on_detections, SENSOR_QOS)
+        self._timer = self.create_timer(1.0 / self.params['broadcast_rate'], self._broadcast)
+        self.get_logger().info(f'tracker_adapter up: broadcasting at '
+                               f'{self.params["broadcast_rate"]} Hz')
+
+    def _on_params(self, changed: dict) -> None:
+        if 'history_duration' in changed:
+            self.history.duration = float(changed['history_duration'])
+        if 'max_pose_extrapolation' in changed:
+            self.history.max_extrapolation = float(changed['max_pose_extrapolation'])
+        if 'detection_timeout' in changed:
+            self.targets.timeout = float(changed['detection_timeout'])
+        if 'broadcast_rate' in changed:
+            self._timer.cancel()
+            self.destroy_timer(self._timer)
+            self._timer = self.create_timer(1.0 / changed['broadcast_rate'], self._broadcast)
+
+    def _warn(self, text: str) -> None:
+        """Log a warning at most once per WARN_PERIOD per kind (the text without numbers)."""
+        key = _NUMBERS.sub('#', text)
+        now = time.monotonic()
+        if now - self._warned.get(key, -math.inf) >= WARN_PERIOD:
+            self._warned[key] = now
+            self.get_logger().warning(text)
+
+    def _now(self) -> float:
+        return self.get_clock().now().nanoseconds * 1e-9
+
+    def _stamp(self, header) -> float:
+        if header.stamp.sec == 0 and header.stamp.nanosec == 0:
+            return self._now()
+        return _seconds(header.stamp)
+
+    # ------------------------------------------------------------------ callbacks
+    def _on_odometry(self, msg: Odometry) -> None:
+        try:
+            if msg.header.frame_id != MAP_FRAME:
+                self._warn(f'odometry/filtered in frame {msg.header.frame_id!r}, not '
+                           f'{MAP_FRAME!r}: dropped')
+                return
+            p = msg.pose.pose.position
+            yaw = _pose_yaw(msg.pose.pose)
+            pose = Pose2D(p.x, p.y, yaw)
+            covariance = np.asarray(msg.pose.covariance, dtype=float)
+            if not pose.is_finite() or not np.all(np.isfinite(covariance)):
+                self._warn('odometry/filtered with non-finite pose or covariance: dropped')
+                return
+            t = self._stamp(msg.header)
+            latest = self.history.latest
+            if latest is not None and t < latest[0] - self.history.duration:
+                self.get_logger().warning('odometry/filtered went back in time: pose history '
+                                          'cleared')
+                self.history.clear()
+                self.targets.clear()
+                self._odometry_t = -math.inf
+            self.history.add(t, pose)
+            if t >= self._odometry_t:
+                self._odometry, self._odometry_t = msg, t
+        except Exception as error:  # noqa: B902 - a callback must never die on input
+            self._warn(f'odometry/filtered: could not use the message ({error!r}): dropped')
+
+    def _on_detections(self, msg: PoseArray) -> None:
+        try:
+            t = self._stamp(msg.header)
+            robot = None
+            if msg.header.frame_id != MAP_FRAME:
+                robot, reason = self.history.lookup(t)
+                if robot is None:
+                    self._warn(self._lookup_failure(reason, t, msg.header.frame_id))
+                    return
+            points = np.array([[p.position.x, p.position.y, _pose_yaw(p)] for p in msg.poses],
+                              dtype=float).reshape(-1, 3)
+            latest = self.history.latest
+            reference = None if latest is None else (latest[1].x, latest[1].y)
+            offset = Pose2D(*[float(v) for v in self.params['sensor_offset']])
+            result = detections_to_targets(points, robot, self.params['bounds'],
+                                           self.params['max_targets'], offset, reference)
+            if result.non_finite or result.out_of_bounds:
+                self._warn(f'detections: dropped {result.non_finite} non-finite and '
+                           f'{result.out_of_bounds} out-of-bounds targets')
+            if result.over_cap:
+                self._warn(f'detections: {result.over_cap} targets over max_targets dropped')
+            if not self.targets.update(t, result.targets):
+                self._warn('detections older than the current set: dropped')
+        except Exception as error:  # noqa: B902 - a callback must never die on input
+            self._warn(f'detections: could not use the message ({error!r}): dropped')
+
+    def _lookup_failure(self, reason: str, t: float, frame: str) -> str:
+        if reason == ph.EMPTY:
+            return f'detections in frame {frame!r} but no robot pose yet: dropped'
+        latest = self.history.latest
+        age = (latest[0] - t) if latest else math.nan
+        if reason == ph.TOO_OLD:
+            return (f'detections {age:.2f} s older than the newest pose, beyond the '
+                    f'{self.history.duration} s pose history: dropped')
+        return (f'detections {-age:.2f} s newer than the newest pose (max '
+                f'{self.history.max_extrapolation} s): dropped')
+
+    # ------------------------------------------------------------------ output
+    def _broadcast(self) -> None:
+        now = self.get_clock().now()
+        if now.nanoseconds == 0:
+            return
+        now_s = now.nanoseconds * 1e-9
+        stamp = now.to_msg()
+        odometry = self._odometry
+        if odometry is not None and now_s - self._odometry_t <= self.params['pose_timeout']:
+            msg = PoseWithCovarianceStamped()
+            msg.header.stamp = stamp
+            msg.header.frame_id = MAP_FRAME
+            msg.pose.pose = odometry.pose.pose
+            msg.pose.covariance = odometry.pose.covariance
+            self._pub_pose.publish(msg)
+        elif odometry is not None:
+            self._warn(f'odometry/filtered is {now_s - self._odometry_t:.1f} s old: '
+                       'team/pose not broadcast')
+        targets = PoseArray()
+        targets.header.stamp = stamp
+        targets.header.frame_id = MAP_FRAME
+        for x, y, yaw in self.targets.current(now_s):
+            pose = Pose()
+            pose.position.x, pose.position.y = float(x), float(y)
+            qx, qy, qz, qw = quaternion_from_yaw(float(yaw))
+            pose.orientation.x, pose.orientation.y = qx, qy
+            pose.orientation.z, pose.orientation.w = qz, qw
+            targets.poses.append(pose)
+        self._pub_targets.publish(targets)
+
+
+def main(args=None):
+    """Run the tracker_adapter node."""
+    return run_node(TrackerAdapterNode, args)
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,42 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+Probe: the localizer and the tracker adapter in ONE process, on one executor (spin_nodes).
+
+    python test/localizer_pair.py --ros-args -r __ns:=/robot1 --params-file ...
+
+The ROS arguments apply to both nodes, as in the per-robot `robot` executable.
+"""
+
+import sys
+
+import rclpy
+
+from region_tracking.nodes.common import spin_nodes
+from region_tracking.nodes.localizer_node import LocalizerNode
+from region_tracking.nodes.tracker_adapter_node import TrackerAdapterNode
+
+
+def main() -> int:
+    """Build both nodes in this process and spin them together until SIGINT."""
+    rclpy.init(args=sys.argv)
+    nodes = [LocalizerNode(), TrackerAdapterNode()]
+    print('PAIR UP ' + ' '.join(n.get_fully_qualified_name() for n in nodes), flush=True)
+    spin_nodes(nodes)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

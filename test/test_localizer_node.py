@@ -1,0 +1,120 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+The localizer node over real DDS, with a probe process standing in for the sensors.
+
+The probe (test/localizer_scenario.py) drives a figure eight and publishes gps/fix (1 m
+noise), imu/data and odom, plus garbage (NaN and NO_FIX fixes, NaN IMU and odometry) when
+asked; odometry/filtered is compared with the closed-form truth at its stamps.
+"""
+
+import json
+import math
+import os
+import statistics
+
+from localizer_scenario import DATUM, truth
+
+from region_tracking.core.geometry import wrap_angle, yaw_from_quaternion
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCENARIO = os.path.join(ROOT, 'test', 'localizer_scenario.py')
+TOOL = 'region_tracking.tools.topic'
+NS = '/robot1'
+DATUM_ARG = f'datum:=[{DATUM.latitude}, {DATUM.longitude}, {DATUM.altitude}]'
+
+
+def start_scenario(ros_env, *args):
+    """Start the sensor stand-in in /robot1; return (process, its trajectory time 0)."""
+    proc = ros_env.start([SCENARIO, *args, '--ros-args', '-r', f'__ns:={NS}'],
+                         name='scenario', env={'PYTHONPATH': ROOT})
+    t0 = float(proc.wait_for(r'START (\S+)', timeout=60).group(1))
+    return proc, t0
+
+
+def json_lines(proc):
+    return [json.loads(line) for line in proc.lines if line.startswith('{')]
+
+
+def test_odometry_filtered_follows_the_truth_despite_garbage(ros_env):
+    localizer = ros_env.start_module(
+        'region_tracking.nodes.localizer_node', '--ros-args', '-r', f'__ns:={NS}',
+        '--params-file', os.path.join(ROOT, 'config', 'localizer.yaml'), '-p', DATUM_ARG)
+    echo = ros_env.start_module(TOOL, 'echo', f'{NS}/odometry/filtered',
+                                'nav_msgs/msg/Odometry', '--count', '80')
+    scenario, t0 = start_scenario(ros_env, '--bad')
+    assert echo.wait_exit(timeout=120) == 0, echo.output + localizer.output
+    messages = json_lines(echo)
+    assert len(messages) == 80
+    errors, yaw_errors = [], []
+    for msg in messages:
+        assert msg['header']['frame_id'] == 'map'
+        assert msg['child_frame_id'] == 'base_link'
+        flat = [msg['pose']['pose']['position'][k] for k in 'xyz'] + msg['pose']['covariance'] \
+            + msg['twist']['covariance'] + [msg['twist']['twist']['linear']['x']]
+        assert all(math.isfinite(v) for v in flat)
+        cov = msg['pose']['covariance']
+        assert cov[0] > 0.0 and cov[7] > 0.0 and cov[35] > 0.0
+        assert cov[1] == cov[6] and cov[5] == cov[30]
+        assert msg['twist']['covariance'][0] > 0.0 and msg['twist']['covariance'][35] > 0.0
+        stamp = msg['header']['stamp']['sec'] + msg['header']['stamp']['nanosec'] * 1e-9
+        x, y, yaw, v, _ = truth(stamp - t0)
+        pos = msg['pose']['pose']['position']
+        q = msg['pose']['pose']['orientation']
+        errors.append(math.hypot(pos['x'] - x, pos['y'] - y))
+        yaw_errors.append(abs(wrap_angle(yaw_from_quaternion(q['x'], q['y'], q['z'], q['w'])
+                                         - yaw)))
+    late = errors[40:]
+    print(f'odometry/filtered error: median {statistics.median(late):.2f} m, '
+          f'max {max(late):.2f} m; yaw median {statistics.median(yaw_errors[40:]):.3f} rad')
+    assert statistics.median(late) < 1.0      # raw fixes: 1 m per axis
+    assert max(late) < 3.0
+    assert statistics.median(yaw_errors[40:]) < 0.15
+    assert localizer.alive() and scenario.alive()
+    localizer.wait_for('NO_FIX', timeout=30)
+    localizer.wait_for(r'non-finite|bad latitude|not a unit quaternion', timeout=30)
+    assert 'Traceback' not in localizer.output
+
+
+def test_nothing_published_before_a_fix_and_datum_from_first_fix(ros_env):
+    localizer = ros_env.start_module(
+        'region_tracking.nodes.localizer_node', '--ros-args', '-r', f'__ns:={NS}',
+        '-p', 'use_fixed_datum:=false', '-p', 'publish_rate:=10.0')
+    localizer.wait_for('localizer up', timeout=60)
+    echo = ros_env.start_module(TOOL, 'echo', f'{NS}/odometry/filtered',
+                                'nav_msgs/msg/Odometry', '--count', '5')
+    localizer.wait_for('waiting for a GPS fix', timeout=60)
+    assert not json_lines(echo)
+    _, t0 = start_scenario(ros_env)
+    assert echo.wait_exit(timeout=120) == 0, echo.output + localizer.output
+    localizer.wait_for('datum set from the first fix', timeout=10)
+    first = json_lines(echo)[-1]
+    stamp = first['header']['stamp']['sec'] + first['header']['stamp']['nanosec'] * 1e-9
+    # the map origin is the first fix: positions are relative to where the robot started
+    x0, y0 = truth(0.0)[:2]
+    x, y = truth(stamp - t0)[:2]
+    pos = first['pose']['pose']['position']
+    assert math.hypot(pos['x'] - (x - x0), pos['y'] - (y - y0)) < 4.0
+
+
+def test_bad_parameter_refused_with_reason(ros_env):
+    localizer = ros_env.start_module('region_tracking.nodes.localizer_node', '--ros-args',
+                                     '-p', 'publish_rate:=-5.0')
+    assert localizer.wait_exit(timeout=60) == 2
+    assert 'publish_rate' in localizer.output
+    bad_datum = ros_env.start_module('region_tracking.nodes.localizer_node', '--ros-args',
+                                     '-p', 'datum:=[95.0, 0.0, 0.0]')
+    assert bad_datum.wait_exit(timeout=60) == 2
+    assert 'latitude' in bad_datum.output
