@@ -29,13 +29,11 @@ import os
 import sys
 import time
 
-import numpy as np
-
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
                                 'test'))
 
 from localizer_scenario import measurements, SensorModel, truth  # noqa: E402
-
+import numpy as np  # noqa: E402
 from region_tracking.core import ekf as core  # noqa: E402
 from region_tracking.core.ekf import (EkfConfig, GpsMeasurement, ImuMeasurement,  # noqa: E402
                                       SpeedMeasurement, UnicycleEkf)
@@ -63,7 +61,7 @@ def _speed_rows():
         'GPS update': [first] + [m for m in mixed[1:] if isinstance(m, GpsMeasurement)],
         'IMU update (yaw + gyro)': [first] + [m for m in mixed if isinstance(m, ImuMeasurement)],
         'odometry update (speed)': [first] + [m for m in mixed
-                                             if isinstance(m, SpeedMeasurement)],
+                                              if isinstance(m, SpeedMeasurement)],
     }
     rate = _rate(mixed)
     # one robot: 5 + 50 + 20 = 75 measurements/s; the goal leaves room for 10 robots' worth
