@@ -241,14 +241,15 @@ def test_services_parameters_and_reconnect(ros_env, tmp_path):
     assert driver.stop() == 0
 
 
-def test_can_udp_multicast_motion(ros_env):
+def test_can_udp_multicast_motion_with_stalled_sim_clock(ros_env):
     port = str(30000 + (ros_env.domain_id * 97 + os.getpid()) % 20000)
     emu = ros_env.start_module(EMULATOR, '--interface', 'can', '--can-interface',
                                'udp_multicast', '--can-port', port, '--report', '0.25',
                                '--garbage-every', '5', name='emulator')
     emu.wait_for('ready on CAN udp_multicast', timeout=60)
     driver = start_driver(ros_env, 'interface:=can', 'can_interface:=udp_multicast',
-                          'can_channel:=239.74.163.2', f'can_port:={port}')
+                          'can_channel:=239.74.163.2', f'can_port:={port}',
+                          'use_sim_time:=true')   # no /clock: keepalive and timeout still run
     driver.wait_for('RMP status streaming on CAN udp_multicast', timeout=60)
     odom = echo(ros_env, 'odom', 'nav_msgs/msg/Odometry')
     cmd = ros_env.start_module(TOOL, 'pub', f'{NS}/cmd_vel', 'geometry_msgs/msg/Twist',

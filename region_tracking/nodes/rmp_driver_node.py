@@ -30,10 +30,12 @@ import collections
 import math
 import sys
 import threading
+import time
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from region_tracking.core import rmp_protocol as rp
 from region_tracking.core.geometry import quaternion_from_yaw
@@ -199,9 +201,13 @@ class RmpDriverNode(Node):
         self.create_service(Trigger, '~/stop', self._on_stop)
         self.create_service(SetBool, '~/enable', self._on_enable)
         self.create_service(Trigger, '~/reset_integrators', self._on_reset_integrators)
-        self.create_timer(1.0 / p['keepalive_rate'], self._on_keepalive)
-        self.create_timer(1.0 / p['publish_rate'], self._on_publish)
-        self.create_timer(p['diagnostics_period'], self._on_diagnostics)
+        # Timers run on the steady clock: the base must hear from us every 10-300 ms and its
+        # data comes at its own pace, whatever /clock does under use_sim_time. Message stamps
+        # use ROS time.
+        steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self.create_timer(1.0 / p['keepalive_rate'], self._on_keepalive, clock=steady)
+        self.create_timer(1.0 / p['publish_rate'], self._on_publish, clock=steady)
+        self.create_timer(p['diagnostics_period'], self._on_diagnostics, clock=steady)
         self.get_logger().info(
             f'RMP driver ({p["rmp_type"]}) on {transport.description}; keepalive '
             f'{p["keepalive_rate"]:.0f} Hz, motor_timeout {p["motor_timeout"]} s')
@@ -261,8 +267,11 @@ class RmpDriverNode(Node):
             logger.error(text)
 
     # -- commands ---------------------------------------------------------------------------
-    def _now(self) -> float:
-        return self.get_clock().now().nanoseconds * 1e-9
+    @staticmethod
+    def _now() -> float:
+        # motor_timeout and the acceleration limits run on the steady clock, not ROS time:
+        # a paused or stalled /clock must never keep a real base moving. Stamps use ROS time.
+        return time.monotonic()
 
     def _on_cmd_vel(self, msg: Twist) -> None:
         reason = self.shaper.request(msg.linear.x, msg.angular.z, self._now())
