@@ -19,6 +19,7 @@
     regularisation: 0.05        # u = Dt / (Dr + regularisation * R(0))
     gradient_horizon: 5.0       # m
     gaussian_cutoff: 5.0        # sigmas
+    explore_spacing: 10.0       # m, patrol tour lattice when nothing is tracked
     update_rate: 2.0            # Hz, goal_pose
     map_rate: 0.5               # Hz, planner/urgency and planner/utility
     discovery_period: 1.0       # s

@@ -23,6 +23,7 @@ from region_tracking.core.density import density, direct_density, rasterise, Reg
 from region_tracking.core.geometry import Pose2D
 from region_tracking.core.grid import Grid
 from region_tracking.core.planner import Plan, PlannerConfig, RegionPlanner, STRATEGIES
+from region_tracking.core.strategies import limit_step, patrol_goal, patrol_tour
 from region_tracking.core.team import merge_targets, TeamState
 from region_tracking.core.urgency import travel_cost, urgency
 
@@ -228,36 +229,47 @@ def test_cog_following_uses_only_own_targets():
     assert (plan.goal.x, plan.goal.y) == pytest.approx(tuple(own.mean(axis=0)))
     assert plan.urgency is None and plan.robots == 1
     plan = planner.plan('r3', team, 10.0)   # r3 sees nothing: explores, never freezes
-    assert plan.exploring and plan.goal.is_finite()
-    assert math.dist((plan.goal.x, plan.goal.y), (20.0, 80.0)) > 50.0
+    assert plan.exploring and plan.goal.is_finite() and 'patrol waypoint' in plan.reason
+    assert math.dist((plan.goal.x, plan.goal.y), (20.0, 80.0)) > 1.0
 
 
 @pytest.mark.parametrize('strategy', PAPER_STRATEGIES)
 def test_nothing_to_track_explores_and_never_freezes(strategy):
-    config = PlannerConfig(strategy=strategy, bounds=(0.0, 0.0, 50.0, 50.0))
-    planner = RegionPlanner(config)
+    planner = RegionPlanner(PlannerConfig(strategy=strategy, bounds=(0.0, 0.0, 50.0, 50.0)))
     team = TeamState()
-    position = (25.0, 25.0)
-    visited = []
-    for step in range(30):
+    position = (25.0, 25.0)                 # the centre: every direction ties
+    cells = set()
+    for step in range(300):                 # the robot drives 1 m towards each goal
         team.update_pose('me', Pose2D(*position), None, float(step))
         team.update_targets('me', np.zeros((0, 2)), float(step))
         plan = planner.plan('me', team, float(step))
         assert plan.exploring and plan.goal.is_finite() and 'no target' in plan.reason
         assert math.dist((plan.goal.x, plan.goal.y), position) > 1.0
-        position = (plan.goal.x, plan.goal.y)
-        visited.append(position)
-    assert len(set(visited)) >= 2
+        position = limit_step(position, (plan.goal.x, plan.goal.y), 1.0)
+        cells.add((int(position[0] // 10), int(position[1] // 10)))
+    # No dithering: within one lap of the patrol tour it has been in (almost) every 10 m cell.
+    assert len(cells) >= 20
 
 
-def test_exploring_team_spreads_out():
+def test_patrol_tour_is_a_closed_lattice_cycle():
+    for bounds, spacing in (((0.0, 0.0, 50.0, 50.0), 10.0), ((-5.0, 0.0, 5.0, 3.0), 10.0),
+                            ((0.0, 0.0, 1000.0, 300.0), 25.0)):
+        grid = Grid.from_bounds(bounds, 1.0)
+        tour = patrol_tour(grid, spacing)
+        assert len(np.unique(tour, axis=0)) == len(tour) >= 4
+        steps = np.linalg.norm(np.diff(np.vstack([tour, tour[:1]]), axis=0), axis=1)
+        assert steps.max() <= 1.5 * spacing + 1e-9
+        assert grid.contains_points(tour).all()
+        index, goal = patrol_goal(tour, *tour[3])
+        assert index == 4 % len(tour) and goal == tuple(tour[index])
+
+
+def test_two_idle_robots_do_not_share_a_goal():
     planner = RegionPlanner(PlannerConfig(bounds=(0.0, 0.0, 50.0, 50.0)))
     team = TeamState()
-    team.update_pose('a', Pose2D(20.0, 25.0), None, 0.0)
-    team.update_pose('b', Pose2D(30.0, 25.0), None, 0.0)
-    goal_a = planner.plan('a', team, 0.0).goal
-    goal_b = planner.plan('b', team, 0.0).goal
-    assert goal_a.x < 25.0 < goal_b.x
+    team.update_pose('a', Pose2D(10.0, 10.0), None, 0.0)
+    team.update_pose('b', Pose2D(40.0, 40.0), None, 0.0)
+    assert planner.plan('a', team, 0.0).goal != planner.plan('b', team, 0.0).goal
 
 
 def test_team_expiry_range_and_merging():
@@ -298,7 +310,8 @@ def test_plan_applies_its_own_comm_range_and_timeout():
 
 
 def test_config_validation_reasons():
-    cases = {'robot_model': 'point', 'region_model': 'square', 'region_radius': 0.5,
+    cases = {'explore_spacing': 0.0, 'robot_model': 'point', 'region_model': 'square',
+             'region_radius': 0.5,
              'grid_resolution': -1.0, 'comm_range': 0.0, 'peer_timeout': math.nan,
              'merge_radius': -1.0, 'cost_scale': 0.0, 'gradient_horizon': 0.1,
              'gaussian_cutoff': 1.0, 'bounds': (0.0, 0.0, -1.0, 5.0)}

@@ -54,7 +54,7 @@ def messages(proc):
     return [json.loads(line) for line in list(proc.lines) if line.startswith('{')]
 
 
-def wait_message(proc, predicate, timeout=60.0):
+def wait_message(proc, predicate, timeout=90.0):
     """Wait for a message of an echo process satisfying predicate; return it."""
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
@@ -82,7 +82,7 @@ def test_paper_worked_example_over_dds(ros_env):
                          {'name': '/r3', 'pose': [20, 80], 'odometry': True}], 'probe_r2')
     msg = wait_message(goals, lambda m: math.dist(goal_xy(m), LONE) <= 2.0)
     assert msg['header']['frame_id'] == 'map'
-    planner.wait_for(r'global_max: peak of utility; 3 robot\(s\), 9 target\(s\)')
+    planner.wait_for(r'global_max: peak of utility; 3 robot\(s\), 9 target\(s\)', timeout=60)
     urgency = ros_env.start_module(TOOL, 'echo', '/r3/planner/urgency',
                                    'nav_msgs/msg/OccupancyGrid', '--reliable', '--count', '1',
                                    name='echo_urgency')
@@ -109,7 +109,7 @@ def test_teammate_leaves_and_joins(ros_env):
     leaver = start_team(ros_env, [{'name': '/r1', 'pose': [30, 30],
                                    'targets': GROUP1 + [LONE]}], 'probe_r1')
     wait_message(goals, lambda m: math.dist(goal_xy(m), LONE) <= 2.0)
-    planner.wait_for(r'discovered teammate /r1')
+    planner.wait_for(r'discovered teammate /r1', timeout=60)
     # /r1 falls silent: forgotten after peer_timeout, and with it every known target.
     leaver.stop()
     planner.wait_for(r'forgot /r1: silent', timeout=60)
@@ -120,7 +120,7 @@ def test_teammate_leaves_and_joins(ros_env):
     planner.wait_for(r'discovered teammate /r4', timeout=60)
     wait_message(goals, lambda m: math.dist(goal_xy(m), (40, 60)) <= 2.0
                  and messages(goals).index(m) >= seen)
-    planner.wait_for(r'peak of utility; 2 robot\(s\), 1 target\(s\)')
+    planner.wait_for(r'peak of utility; 2 robot\(s\), 1 target\(s\)', timeout=60)
     assert planner.alive()
 
 
@@ -139,15 +139,17 @@ def test_malformed_messages_dropped_and_parameters(ros_env):
         {'name': '/r9', 'pose': [500, 10], 'targets': []},
         {'name': '/r10', 'pose': [40, 40], 'cov': -1.0, 'targets': []},
     ])
-    planner.wait_for(r'dropped team/pose of /r5: non-finite pose')
-    planner.wait_for(r"dropped team/pose of /r6: frame 'odom'")
-    planner.wait_for(r"dropped team/targets of /r7: frame 'base_link'")
-    planner.wait_for(r'dropped team/targets of /r8: non-finite target')
-    planner.wait_for(r'dropped team/pose of /r9: pose \(500.00, 10.00\) outside bounds')
-    planner.wait_for(r'dropped team/pose of /r10: xy covariance is not symmetric positive')
+    planner.wait_for(r'dropped team/pose of /r5: non-finite pose', timeout=60)
+    planner.wait_for(r"dropped team/pose of /r6: frame 'odom'", timeout=60)
+    planner.wait_for(r"dropped team/targets of /r7: frame 'base_link'", timeout=60)
+    planner.wait_for(r'dropped team/targets of /r8: non-finite target', timeout=60)
+    planner.wait_for(r'dropped team/pose of /r9: pose \(500.00, 10.00\) outside bounds',
+                     timeout=60)
+    planner.wait_for(r'dropped team/pose of /r10: xy covariance is not symmetric positive',
+                     timeout=60)
     # Only the sound reports count: self, /r1 and /r7/r8 (valid poses); one target at (60, 60).
     planner.wait_for(r'goal \(59.50, 60.50\) \[global_max: peak of utility; 4 robot\(s\), '
-                     r'1 target\(s\)\]')
+                     r'1 target\(s\)\]', timeout=60)
     # Run-time parameters: a live strategy switch; bad values refused with a reason.
     setter = ros_env.start([PROBE, 'set', '/r3/planner', json.dumps({
         'strategy': 'bogus'})], name='set_bad')

@@ -35,10 +35,10 @@ region_plus        Global Max with teammates' goals, lost-target memory and an
 =================  ====================================================================
 
 Nothing to track (no target known to global_max / local_gradient, none in view for
-cog_following): the goal is the farthest point of the robot's own Voronoi cell among the
-robots it knows (cog_following knows only itself), a step of at most gradient_horizon towards
-it for local_gradient. The goal is always finite and inside the bounds; the same inputs give
-the same goal.
+cog_following): the robot explores along a closed patrol tour over the bounds (lattice of
+explore_spacing metres): the goal is the tour waypoint after the one nearest the robot (a
+step of at most gradient_horizon towards it for local_gradient), so it keeps sweeping.
+The goal is always finite and inside the bounds; the same inputs give the same goal.
 """
 
 from __future__ import annotations
@@ -87,6 +87,7 @@ class PlannerConfig:
     regularisation: float = 0.05          # u = Dt / (Dr + regularisation * R(0))
     gradient_horizon: float = 5.0         # m, longest local_gradient climb / explore step
     gaussian_cutoff: float = 5.0          # sigmas at which Gaussian stamps are truncated
+    explore_spacing: float = 10.0         # m, lattice of the patrol tour used to explore
     # acmommt (core/acmommt.py): Parker's ranges (m), weights and goal step.
     acmommt_do1: float = 1.0
     acmommt_do2: float = 4.0
@@ -142,6 +143,7 @@ class PlannerConfig:
         if self.region_radius < self.grid_resolution:
             raise ValueError(f'region_radius ({self.region_radius} m) must be at least '
                              f'grid_resolution ({self.grid_resolution} m)')
+        _positive('explore_spacing', self.explore_spacing)
         if self.gradient_horizon < self.grid_resolution:
             raise ValueError(f'gradient_horizon ({self.gradient_horizon} m) must be at least '
                              f'grid_resolution ({self.grid_resolution} m)')
@@ -198,6 +200,7 @@ class RegionPlanner:
         self.grid = Grid.from_bounds(config.bounds, config.grid_resolution)
         self.region = Region(config.region_model, float(config.region_radius),
                              float(config.region_sigma))
+        self.tour = strategies.patrol_tour(self.grid, float(config.explore_spacing))
         #: region_plus memory, one per robot planned for (a planner may serve several).
         self.plus_memory: dict[str, strategies_plus.PlusMemory] = {}
 
@@ -253,12 +256,10 @@ class RegionPlanner:
                     robots=len(view.names), targets=len(view.targets_xy),
                     robot_density=d_r, target_density=d_t)
         if len(view.targets_xy) == 0 or not float(big_u.max()) > 0.0:
-            goal = strategies.explore_goal(self.grid, view.positions, view.self_index)
+            goal, plan.reason = self._explore(me, 'no targets known')
             plan.exploring = True
             if strategy == 'local_gradient':
                 goal = strategies.limit_step((me.x, me.y), goal, self.config.gradient_horizon)
-            plan.reason = (f'no targets known: exploring the far side of own Voronoi cell '
-                           f'({len(view.names)} robot(s) known)')
         elif strategy == 'global_max':
             goal = self.grid.centre(*strategies.global_max(big_u))
             plan.reason = 'peak of utility'
@@ -285,10 +286,13 @@ class RegionPlanner:
             goal = self.grid.clamp(*strategies.centre_of_targets(own))
             return Plan(self._pose(me, goal), 'cog_following',
                         f'centre of {len(own)} own target(s)', robots=1, targets=len(own))
-        goal = strategies.explore_goal(self.grid, np.array([[me.x, me.y]]), 0)
-        return Plan(self._pose(me, goal), 'cog_following',
-                    'no target in view: exploring the farthest point', exploring=True,
+        goal, reason = self._explore(me, 'no target in view')
+        return Plan(self._pose(me, goal), 'cog_following', reason, exploring=True,
                     robots=1, targets=0)
+
+    def _explore(self, me: Pose2D, why: str) -> tuple:
+        index, goal = strategies.patrol_goal(self.tour, me.x, me.y)
+        return goal, f'{why}: exploring, patrol waypoint {index + 1} of {len(self.tour)}'
 
     def _acmommt(self, scoped: TeamState, view: TeamView, me: Pose2D, now: float) -> Plan:
         cfg = self.config.acmommt_config()

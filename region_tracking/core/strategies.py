@@ -20,10 +20,13 @@ Motion strategies over a utility field (paper Section 3.3) and the fall-backs th
   robot's cell, step to the best of the 8 neighbours while that is strictly higher, at most
   `steps` times; the goal is where the climb ends.
 - :func:`centre_of_targets`: the COG Following baseline, the mean of the robot's own targets.
-- :func:`explore_goal`: where to go when there is nothing to track: the point of the robot's
-  own Voronoi cell (cells nearer to it than to any known teammate) farthest from it. A lone
-  robot patrols between far corners; a team spreads out. Never the robot's own position, so
-  an idle robot never stands still for ever.
+- :func:`patrol_tour` + :func:`patrol_goal`: where to go when there is nothing to track: a
+  closed tour over the bounds (a serpentine over a lattice of about `spacing` metres, closed
+  by a return lane), and on it the waypoint after the one nearest the robot. As the robot
+  moves the goal only ever advances along the tour, so an idle robot sweeps the whole area
+  and never stands still (nor dithers) for ever; the planner's explore fall-back.
+- :func:`explore_goal`: the point of the robot's own Voronoi cell farthest from it (kept
+  for callers that want it; as a per-step goal it can dither between equally far points).
 - :func:`limit_step`: cut a goal back to at most a given distance from the robot.
 
 Everything is deterministic: ties are broken by array order, never at random.
@@ -96,6 +99,35 @@ def explore_goal(grid: Grid, positions: np.ndarray, self_index: int,
         # Degenerate (every cell nearer to a teammate at the same spot): farthest point at all.
         row, col = divmod(int(np.argmax(d_self)), d_self.shape[1])
     return grid.clamp(xs[col], ys[row])
+
+
+def patrol_tour(grid: Grid, spacing: float) -> np.ndarray:
+    """
+    Return the (N, 2) waypoints of a closed tour over the bounds, about spacing m apart.
+
+    The lattice has an even number of rows (>= 2) and >= 2 columns; the tour runs the rows
+    as a serpentine from the top row down over columns 1.., then back up column 0, and
+    closes on its start: every lattice point once, consecutive points adjacent.
+    """
+    width, height = grid.xmax - grid.xmin, grid.ymax - grid.ymin
+    cols = max(2, int(round(width / spacing)))
+    rows = max(2, int(round(height / spacing)))
+    rows += rows % 2
+    xs = grid.xmin + (np.arange(cols) + 0.5) * width / cols
+    ys = grid.ymin + (np.arange(rows) + 0.5) * height / rows
+    tour = []
+    for k, row in enumerate(range(rows - 1, -1, -1)):
+        columns = range(1, cols) if k % 2 == 0 else range(cols - 1, 0, -1)
+        tour.extend((xs[c], ys[row]) for c in columns)
+    tour.extend((xs[0], ys[row]) for row in range(rows))
+    return np.array(tour, dtype=float)
+
+
+def patrol_goal(tour: np.ndarray, x: float, y: float) -> tuple[int, tuple[float, float]]:
+    """Return (index, waypoint) of the tour waypoint after the one nearest (x, y)."""
+    d2 = (tour[:, 0] - x) ** 2 + (tour[:, 1] - y) ** 2
+    index = (int(np.argmin(d2)) + 1) % len(tour)
+    return index, (float(tour[index, 0]), float(tour[index, 1]))
 
 
 def limit_step(start: tuple[float, float], goal: tuple[float, float],

@@ -108,6 +108,9 @@ PARAMS = [
           'Urgency regularisation: u = Dt / (Dr + regularisation * R(0)), > 0.', positive),
     Param('gradient_horizon', _DEFAULTS.gradient_horizon,
           'Longest local_gradient climb (and explore step), m (>= grid_resolution).', positive),
+    Param('explore_spacing', _DEFAULTS.explore_spacing,
+          'Lattice spacing of the patrol tour followed when there is nothing to track, m.',
+          positive),
     Param('gaussian_cutoff', _DEFAULTS.gaussian_cutoff,
           'Gaussian stamps are truncated at this many sigmas.', in_range(2.0, 10.0)),
     Param('update_rate', 2.0, 'Rate of planning and of goal_pose, Hz.', in_range(0.01, 100.0)),
@@ -336,8 +339,9 @@ class PlannerNode(Node):
         o = msg.pose.orientation
         o.x, o.y, o.z, o.w = qx, qy, qz, qw
         self.goal_pub.publish(msg)
-        if plan.reason != self.last_reason:
-            self.last_reason = plan.reason
+        summary = (plan.strategy, plan.reason, plan.robots, plan.targets)
+        if summary != self.last_reason:
+            self.last_reason = summary
             self.get_logger().info(
                 f'goal ({goal.x:.2f}, {goal.y:.2f}) [{plan.strategy}: {plan.reason}; '
                 f'{plan.robots} robot(s), {plan.targets} target(s)]')
