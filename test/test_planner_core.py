@@ -349,3 +349,10 @@ def test_plan_leaves_out_what_is_outside_the_bounds():
         assert 0.0 <= plan.goal.x <= 50.0 and 0.0 <= plan.goal.y <= 50.0
         assert plan.targets == 1 and plan.robots == 1
     assert (plan.goal.x, plan.goal.y) == (10.0, 10.0)
+
+
+def test_reports_from_the_future_expire_after_a_clock_jump():
+    team = TeamState(peer_timeout=2.0)
+    team.update_pose('a', Pose2D(1.0, 1.0), None, 100.0)
+    assert team.pose_of('a', 101.5) is not None and team.pose_of('a', 98.5) is not None
+    assert team.expire(5.0) == ['a']        # clock reset to 5 s: the report is not current

@@ -23,6 +23,9 @@ unlimited) with a fresh pose, and their targets with duplicates merged (targets 
 different robots closer than merge_radius count once, at their mean). A teammate whose pose
 is unknown or stale contributes nothing (its range cannot be checked).
 
+A report stamped more than peer_timeout after `now` also counts as stale (the clock jumped
+back, e.g. a restarted simulation), so nothing lingers after a clock reset.
+
 Inputs are checked: NaN or infinite values, malformed arrays, covariances that are not
 symmetric positive semi-definite, and (when bounds are given) positions outside the bounds are
 refused; nothing unchecked reaches the planner.
@@ -202,7 +205,9 @@ class TeamState:
         self.entries.pop(name, None)
 
     def _fresh(self, stamp: float, now: float) -> bool:
-        return now - stamp <= self.peer_timeout
+        # A report more than peer_timeout in the future is stale too: the clock jumped back
+        # (a restarted simulation with use_sim_time), so it cannot be trusted to be current.
+        return abs(now - stamp) <= self.peer_timeout
 
     def expire(self, now: float) -> list[str]:
         """Drop parts older than peer_timeout at now; return the names forgotten entirely."""
