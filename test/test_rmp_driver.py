@@ -117,8 +117,10 @@ def probe(ros_env, *args):
 
 def test_serial_motion_timeout_garbage_and_bad_input(ros_env, tmp_path):
     tty = str(tmp_path / 'ttyRMP')
+    # Integrators start 3647 counts below the int32 wrap: odom runs through it at 0.5 m/s.
     emu = ros_env.start_module(EMULATOR, '--link', tty, '--report', '0.25',
-                               '--garbage-every', '7', name='emulator')
+                               '--garbage-every', '7', '--initial-counts', '2147480000',
+                               name='emulator')
     emu.wait_for('ready on serial /dev/', timeout=60)
     driver = start_driver(ros_env, f'port:={tty}')
     driver.wait_for('RMP status streaming', timeout=60)
@@ -134,6 +136,9 @@ def test_serial_motion_timeout_garbage_and_bad_input(ros_env, tmp_path):
     later = wait_message(odom, lambda m: m['pose']['pose']['position']['x']
                          > moving['pose']['pose']['position']['x'] + 0.2)
     assert abs(later['pose']['pose']['position']['y']) < 0.01
+    xs = [m['pose']['pose']['position']['x'] for m in json_lines(odom)]
+    assert all(b >= a - 1e-9 for a, b in zip(xs, xs[1:]))  # monotonic through the wrap
+    assert xs[-1] < 5.0
     # the RMP was commanded 166 counts = 0.5 m/s
     assert any(abs(float(s.get('cmd_v', 0)) - 0.5) < 0.002 for s in state_lines(emu))
 
@@ -174,6 +179,7 @@ def test_serial_motion_timeout_garbage_and_bad_input(ros_env, tmp_path):
     assert float(values['powerbase_battery_voltage']) == 72.0
     assert values['operational_mode'] == 'tractor' and values['motors_enabled'] == 'True'
     assert values['losses'] == '0'
+    assert values['odometry_rebaselines'] == '0'           # the wrap was not a jump
     battery = echo(ros_env, 'battery', 'sensor_msgs/msg/BatteryState', '--count', '1')
     bat = wait_message(battery, lambda m: True)
     assert bat['voltage'] == 72.0 and abs(bat['percentage'] - 0.6) < 1e-6
