@@ -21,7 +21,8 @@ DDS, publishing gps/fix, imu/data, odom and detections of one fixed target in re
 
     python test/localizer_scenario.py --ros-args -r __ns:=/robot1
 
-It prints ``START <t0>`` (the ROS time of trajectory time 0), then runs until stopped.
+It prints ``START <t0>`` (the ROS time of trajectory time 0) and ``FIRST FIX <t>`` (the
+stamp of its first fix), then runs until stopped.
 """
 
 from __future__ import annotations
@@ -148,6 +149,8 @@ def main(argv=None) -> int:
                         help='also publish garbage: NaN and NO_FIX fixes, NaN IMU and odom, '
                              'non-finite detections')
     parser.add_argument('--seed', type=int, default=1)
+    parser.add_argument('--gps-delay', type=float, default=0.0,
+                        help='publish no fix during the first S seconds (IMU, odom only)')
     args = parser.parse_args(rclpy.utilities.remove_ros_args(argv)[1:])
     datum = Datum(*args.datum)
     rng = np.random.default_rng(args.seed)
@@ -161,6 +164,7 @@ def main(argv=None) -> int:
     t0 = node.get_clock().now().nanoseconds * 1e-9
     print(f'START {t0:.9f}', flush=True)
     tick = [0]
+    first_fix = []
 
     def publish():
         now = node.get_clock().now()
@@ -183,7 +187,10 @@ def main(argv=None) -> int:
         odom.twist.twist.linear.x = v + rng.normal(0, 0.02)
         odom.twist.covariance[0] = 0.0004
         pub_odom.publish(odom)
-        if tick[0] % args.gps_every == 0:
+        if tick[0] % args.gps_every == 0 and t >= args.gps_delay:
+            if not first_fix:
+                first_fix.append(t)
+                print(f'FIRST FIX {t0 + t:.9f}', flush=True)
             fix = NavSatFix()
             fix.header.stamp, fix.header.frame_id = stamp, 'gps'
             fix.status.status = NavSatStatus.STATUS_FIX

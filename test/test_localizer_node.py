@@ -44,6 +44,10 @@ def start_scenario(ros_env, *args):
     return proc, t0
 
 
+def stamp_of(msg):
+    return msg['header']['stamp']['sec'] + msg['header']['stamp']['nanosec'] * 1e-9
+
+
 def json_lines(proc):
     return [json.loads(line) for line in proc.lines if line.startswith('{')]
 
@@ -69,8 +73,7 @@ def test_odometry_filtered_follows_the_truth_despite_garbage(ros_env):
         assert cov[0] > 0.0 and cov[7] > 0.0 and cov[35] > 0.0
         assert cov[1] == cov[6] and cov[5] == cov[30]
         assert msg['twist']['covariance'][0] > 0.0 and msg['twist']['covariance'][35] > 0.0
-        stamp = msg['header']['stamp']['sec'] + msg['header']['stamp']['nanosec'] * 1e-9
-        x, y, yaw, v, _ = truth(stamp - t0)
+        x, y, yaw, v, _ = truth(stamp_of(msg) - t0)
         pos = msg['pose']['pose']['position']
         q = msg['pose']['pose']['orientation']
         errors.append(math.hypot(pos['x'] - x, pos['y'] - y))
@@ -95,17 +98,21 @@ def test_nothing_published_before_a_fix_and_datum_from_first_fix(ros_env):
     localizer.wait_for('localizer up', timeout=60)
     echo = ros_env.start_module(TOOL, 'echo', f'{NS}/odometry/filtered',
                                 'nav_msgs/msg/Odometry', '--count', '5')
-    localizer.wait_for('waiting for a GPS fix', timeout=60)
-    assert not json_lines(echo)
-    _, t0 = start_scenario(ros_env)
+    # IMU and odometry for 4 s, then GPS: no odometry/filtered may come before the fix
+    scenario, t0 = start_scenario(ros_env, '--gps-delay', '4.0')
+    first_fix = float(scenario.wait_for(r'FIRST FIX (\S+)', timeout=60).group(1))
     assert echo.wait_exit(timeout=120) == 0, echo.output + localizer.output
+    messages = json_lines(echo)
+    assert min(stamp_of(m) for m in messages) >= first_fix
+    # the heading at the first fix came from the IMU seen before it
+    start_yaw = float(localizer.wait_for(r'filter started at .* yaw (\S+) rad', 10).group(1))
+    assert abs(wrap_angle(start_yaw - truth(first_fix - t0)[2])) < 0.15
     localizer.wait_for('datum set from the first fix', timeout=10)
-    first = json_lines(echo)[-1]
-    stamp = first['header']['stamp']['sec'] + first['header']['stamp']['nanosec'] * 1e-9
-    # the map origin is the first fix: positions are relative to where the robot started
-    x0, y0 = truth(0.0)[:2]
-    x, y = truth(stamp - t0)[:2]
-    pos = first['pose']['pose']['position']
+    # the map origin is the first fix: positions are relative to where GPS first saw it
+    last = messages[-1]
+    x0, y0 = truth(first_fix - t0)[:2]
+    x, y = truth(stamp_of(last) - t0)[:2]
+    pos = last['pose']['pose']['position']
     assert math.hypot(pos['x'] - (x - x0), pos['y'] - (y - y0)) < 4.0
 
 
