@@ -307,10 +307,8 @@ class RegionPlanner:
         plan = Plan(goal=me, strategy='acmommt', reason='', robots=len(view.names),
                     targets=len(view.targets_xy))
         if contributors == 0:
-            goal = strategies.explore_goal(self.grid, view.positions, view.self_index)
-            goal = strategies.limit_step((me.x, me.y), goal, cfg.step)
+            goal, plan.reason = self._explore(me, 'no target within do4, no teammate within dr2')
             plan.exploring = True
-            plan.reason = 'no target within do4 nor teammate within dr2: exploring'
         else:
             goal = acmommt.goal_from_force((me.x, me.y), force, cfg, self.grid.bounds)
             plan.reason = (f'resultant |F| = {float(np.hypot(*force)):.2f} of '
@@ -343,10 +341,8 @@ class RegionPlanner:
         plan = Plan(goal=me, strategy='region_plus', reason='', robots=len(view.names),
                     targets=len(view.targets_xy), robot_density=d_r, target_density=d_t)
         if not float(d_t.max()) > 0.0:
-            goal = strategies.explore_goal(self.grid, view.positions, view.self_index)
+            goal, plan.reason = self._explore(me, 'no targets known')
             plan.exploring = True
-            plan.reason = (f'no targets known: exploring the far side of own Voronoi cell '
-                           f'({len(view.names)} robot(s) known)')
         else:
             if plus.goals:
                 goal, u, big_u = strategies_plus.place_team(
