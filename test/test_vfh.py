@@ -58,18 +58,21 @@ def test_grid_hits_clears_and_scrolls():
     p = VfhParams()
     grid = CertaintyGrid(p)
     robot = Pose2D(0.05, 0.05, 0.0)
-    grid.add_scan(robot, [0.0], [2.0], 0.05, 10.0)
+    grid.add_scan(robot, [0.0], [1.2], 0.05, 10.0)
     cells, c = grid.occupied()
-    np.testing.assert_allclose(cells, [[2.05, 0.05]])
+    np.testing.assert_allclose(cells, [[1.25, 0.05]])
     assert c.tolist() == [p.hit_increment]
     # a later beam that passes through the cell clears it, HIMM style
     for _ in range(5):
         grid.add_scan(robot, [0.0], [math.inf], 0.05, 10.0)
     assert len(grid.occupied()[0]) == 0
-    grid.add_scan(robot, [0.0], [2.0], 0.05, 10.0)
+    grid.add_scan(robot, [0.0], [1.2], 0.05, 10.0)
     # the robot moves 1 m: the cell stays where it is in the world
     grid.recentre(1.05, 0.05)
-    np.testing.assert_allclose(grid.occupied()[0], [[2.05, 0.05]])
+    np.testing.assert_allclose(grid.occupied()[0], [[1.25, 0.05]])
+    # a hit beyond the active window is not stored
+    grid.add_scan(robot, [0.5], [3.0], 0.05, 10.0)
+    assert len(grid.occupied()[0]) == 1
     grid.recentre(100.0, 0.0)
     assert len(grid.occupied()[0]) == 0
 
@@ -85,15 +88,19 @@ def test_grid_ignores_garbage_beams():
 
 def test_primary_histogram_enlargement_and_magnitude():
     p = VfhParams()
-    hp, d, beta = primary_histogram([[2.0, 0.0]], [15.0], (0.0, 0.0), p)
-    gamma = math.degrees(math.asin(p.enlarged_radius / 2.0))
+    hp, d, beta = primary_histogram([[1.2, 0.0]], [15.0], (0.0, 0.0), p)
+    gamma = math.degrees(math.asin(p.enlarged_radius / 1.2))
     covered = np.flatnonzero(hp > 0) * p.sector_deg
     covered = np.where(covered > 180, covered - 360, covered)
     assert max(abs(covered)) <= gamma and max(abs(covered)) > gamma - p.sector_deg
-    assert hp.max() == pytest.approx(15.0 ** 2 * (p.magnitude_a - p.magnitude_b * 4.0))
-    # a cell inside r_rs blocks the whole half plane towards it
+    assert hp.max() == pytest.approx(15.0 ** 2 * (p.magnitude_a - p.magnitude_b * 1.44))
+    # a cell inside the hard radius (robot radius + half a cell diagonal) blocks the half plane
     hp, _, _ = primary_histogram([[0.0, 0.3]], [15.0], (0.0, 0.0), p)
     assert np.count_nonzero(hp) == 37
+    # a cell in the safety margin blocks only what the robot's own disc would hit
+    hp, _, _ = primary_histogram([[0.0, 0.55]], [15.0], (0.0, 0.0), p)
+    half = math.degrees(math.asin((p.robot_radius + math.sqrt(0.5) * p.cell_size) / 0.55))
+    assert np.count_nonzero(hp) == 2 * int(half // p.sector_deg) + 1
     assert primary_histogram(np.zeros((0, 2)), np.zeros(0), (0, 0), p)[0].sum() == 0.0
 
 
@@ -158,13 +165,13 @@ def test_free_space_drives_straight_at_goal():
 
 
 def test_obstacle_ahead_turns_aside_and_goal_stops():
-    world = ObstacleMap([Circle(2.0, 0.0, 0.5)])
+    world = ObstacleMap([Circle(1.5, 0.0, 0.4)])
     nav = VfhPlus()
     pose = Pose2D(0.0, 0.0, 0.0)
     nav.set_goal(6.0, 0.0, 0.0)
     nav.add_scan(pose, ANGLES, scan(world, pose), 0.05, 10.0)
     cmd = nav.compute(pose, 0.0, 0.0)
-    blocked_half = math.asin((0.5 + 0.6) / 2.0)
+    blocked_half = math.asin((0.4 + 0.6) / 1.5)
     assert abs(cmd.direction) > blocked_half - math.radians(5.0)
     assert nav.masked[0]                               # straight ahead is blocked
     at_goal = Pose2D(5.8, 0.1, 1.0)

@@ -79,7 +79,7 @@ class VfhParams:
     max_turn_rate: float = _p(1.2, 'top turn rate (rad/s)', 0.01, 10.0)
     # certainty grid / active window
     cell_size: float = _p(0.1, 'certainty grid cell size (m)', 0.01, 1.0)
-    window_cells: int = _p(61, 'active window width w_s in cells (odd)', 11, 401)
+    window_cells: int = _p(31, 'active window width w_s in cells (odd)', 11, 401)
     certainty_max: int = _p(15, 'largest certainty value c_max of a cell', 1, 1000)
     hit_increment: int = _p(15, 'certainty added to a cell a beam ends in', 1, 1000)
     miss_decrement: int = _p(3, 'certainty removed from a cell a beam passes through', 0, 1000)
@@ -288,7 +288,10 @@ def primary_histogram(cells_xy: np.ndarray, certainty: np.ndarray, robot_xy,
 
     cells_xy (K, 2) and certainty (K,) are the occupied cells of the active window.
     H^p_k sums m = c^2 (a - b d^2) over cells whose enlarged span beta +- gamma,
-    gamma = asin(r_rs / d) (pi / 2 when d <= r_rs), contains k alpha.
+    gamma = asin(r_rs / d), contains k alpha. A cell already inside r_rs (the robot is in its
+    safety margin) is enlarged by the robot radius plus half a cell diagonal only, so that the
+    directions that lead out of the margin stay open (the paper's gamma would block the
+    whole half plane and, in a corner, everything); inside that hard radius gamma = pi / 2.
     """
     n = params.sectors
     cells_xy = np.asarray(cells_xy, dtype=float).reshape(-1, 2)
@@ -301,8 +304,10 @@ def primary_histogram(cells_xy: np.ndarray, certainty: np.ndarray, robot_xy,
     m = np.asarray(certainty, dtype=float) ** 2 * np.maximum(
         params.magnitude_a - params.magnitude_b * d ** 2, 0.0)
     r_rs = params.enlarged_radius
+    r_hard = params.robot_radius + math.sqrt(0.5) * params.cell_size
     with np.errstate(divide='ignore', invalid='ignore'):
-        gamma = np.where(d > r_rs, np.arcsin(np.clip(r_rs / d, 0.0, 1.0)), math.pi / 2)
+        gamma = np.where(d > r_rs, np.arcsin(np.clip(r_rs / d, 0.0, 1.0)),
+                         np.arcsin(np.clip(r_hard / d, 0.0, 1.0)))
     centres = np.arange(n) * params.alpha
     diff = np.abs(np.mod(centres[None, :] - beta[:, None] + math.pi, TWO_PI) - math.pi)
     covered = diff <= gamma[:, None] + 1e-12
