@@ -131,6 +131,7 @@ def test_malformed_messages_dropped_and_parameters(ros_env):
     nan = float('nan')
     start_team(ros_env, [
         {'name': '/r3', 'pose': [20, 80], 'odometry': True},
+        {'name': '/r3', 'pose': [20, 80], 'targets': []},     # own team topics = itself
         {'name': '/r1', 'pose': [30, 30], 'targets': [[60, 60]]},
         {'name': '/r5', 'pose': [nan, 10], 'targets': []},
         {'name': '/r6', 'pose': [50, 50], 'frame': 'odom', 'targets': []},
@@ -147,7 +148,9 @@ def test_malformed_messages_dropped_and_parameters(ros_env):
                      timeout=60)
     planner.wait_for(r'dropped team/pose of /r10: xy covariance is not symmetric positive',
                      timeout=60)
-    # Only the sound reports count: self, /r1 and /r7/r8 (valid poses); one target at (60, 60).
+    planner.wait_for(r'discovered teammate /r3: subscribed to /r3/team/pose', timeout=60)
+    # Only the sound reports count: self (once, though heard on odometry and on its own team
+    # topics), /r1 and /r7, /r8 (valid poses); one target, at (60, 60).
     planner.wait_for(r'goal \(59.50, 60.50\) \[global_max: peak of utility; 4 robot\(s\), '
                      r'1 target\(s\)\]', timeout=60)
     # Run-time parameters: a live strategy switch; bad values refused with a reason.
@@ -165,6 +168,7 @@ def test_malformed_messages_dropped_and_parameters(ros_env):
     assert 'set strategy ok' in setter.output
     planner.wait_for(r'cog_following: no target in view: exploring', timeout=60)
     assert planner.alive()
+    assert '5 robot(s)' not in planner.output     # own team topics never made a 5th robot
     assert all(math.isfinite(v) for m in messages(goals) for v in goal_xy(m))
 
 
