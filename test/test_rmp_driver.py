@@ -176,6 +176,7 @@ def test_serial_motion_timeout_garbage_and_bad_input(ros_env, tmp_path):
     values, status = diag_values(msg)
     assert status['level'] == [0], status                  # OK (a byte field echoes as [n])
     assert int(values['garbage_bytes']) > 0
+    driver.wait_for(r'line errors on serial .* bad frames', timeout=30)
     assert float(values['powerbase_battery_voltage']) == 72.0
     assert values['operational_mode'] == 'tractor' and values['motors_enabled'] == 'True'
     assert values['losses'] == '0'

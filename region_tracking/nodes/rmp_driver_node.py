@@ -179,6 +179,7 @@ class RmpDriverNode(Node):
         self._lock = threading.Lock()
         self._dropped_cmds = 0
         self._last_shaped = None
+        self._reported_errors = (0, 0, 0)
 
         if p['interface'] == 'serial':
             transport = SerialTransport(p['port'], p['baud'])
@@ -392,6 +393,7 @@ class RmpDriverNode(Node):
         stamp = self.get_clock().now().to_msg()
         s = self._last_status
         stats = self.link.stats()
+        self._log_line_errors(stats)
         status = DiagnosticStatus()
         status.name = 'rmp_driver: Segway RMP base'
         status.hardware_id = self.link.transport.description
@@ -431,6 +433,18 @@ class RmpDriverNode(Node):
         self.diag_pub.publish(array)
         if s is not None and stats['streaming']:
             self.battery_pub.publish(self._battery_msg(s, stamp))
+
+    def _log_line_errors(self, stats: dict) -> None:
+        """Warn (throttled) when bad frames, stray bytes or incomplete cycles were seen."""
+        errors = (stats.get('bad_checksum', 0) + stats.get('bad_channel', 0)
+                  + stats.get('bad_frames', 0), stats.get('garbage_bytes', 0),
+                  stats.get('incomplete_cycles', 0))
+        if any(now > before for now, before in zip(errors, self._reported_errors)):
+            self.get_logger().warning(
+                f'line errors on {self.link.transport.description}: {errors[0]} bad frames, '
+                f'{errors[1]} stray bytes, {errors[2]} incomplete status cycles so far '
+                '(dropped; see /diagnostics)', throttle_duration_sec=10.0)
+        self._reported_errors = errors
 
     def _battery_msg(self, s: rp.RmpStatus, stamp) -> BatteryState:
         p = self.params
