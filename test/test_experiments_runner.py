@@ -144,3 +144,21 @@ def test_world_of_a_scenario_has_its_robots_and_targets():
     world = build_world(small(robots=4, targets=5), seed=1)
     assert world.robot_names == ['robot1', 'robot2', 'robot3', 'robot4']
     assert len(world.target_ids) == 5
+
+
+def test_track_memory_keeps_lost_targets_for_a_while():
+    from region_tracking.experiments.runner import _remembered
+    memory = {}
+    ids = np.array([0, 1])
+    robot = np.array([0.0, 0.0])
+    seen = _remembered(memory, ids, np.array([[3.0, 0.0], [20.0, 0.0]]), robot, 8.0, 0.0, 5.0)
+    assert seen.tolist() == [[3.0, 0.0]]
+    # target 0 walked out of view: still reported where it was last seen, until 5 s passed
+    seen = _remembered(memory, ids, np.array([[9.0, 0.0], [20.0, 0.0]]), robot, 8.0, 4.0, 5.0)
+    assert seen.tolist() == [[3.0, 0.0]]
+    seen = _remembered(memory, ids, np.array([[9.0, 0.0], [20.0, 0.0]]), robot, 8.0, 5.5, 5.0)
+    assert seen.shape == (0, 2)
+    with pytest.raises(ValueError, match='perfect sensor'):
+        small(track_memory=5.0, sensor={'max_range': 8.0, 'noise_std': 0.1})
+    result = run_once(small(track_memory=20.0), 'global_max', 8.0, 1)
+    assert 0.0 <= result.observation <= 100.0

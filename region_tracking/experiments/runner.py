@@ -95,6 +95,8 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
     weighted = 0.0
     plans = exploring = 0
     sensing = sensor.max_range
+    memory = float(scenario.track_memory)
+    last_seen = {n: {} for n in names}   # track_memory: target id -> (time, xy)
     for k in range(steps):
         if k % plan_every == 0:
             now = world.time
@@ -103,8 +105,13 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
             reports = []
             for i, name in enumerate(names):
                 pose = Pose2D(*poses[i])
-                local = sensor.detect(pose, targets, sense_rng, world.obstacles)
-                reports.append((name, pose, to_global(pose, local)))
+                if memory > 0.0:
+                    seen = _remembered(last_seen[name], world.target_ids, targets,
+                                       poses[i, :2], sensing, now, memory)
+                else:
+                    local = sensor.detect(pose, targets, sense_rng, world.obstacles)
+                    seen = to_global(pose, local)
+                reports.append((name, pose, seen))
             for name in names:
                 team = teams[name]
                 for other, pose, seen in reports:
@@ -132,6 +139,20 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
                      100.0 * weighted / steps if steps else 0.0, steps * dt,
                      time.perf_counter() - start, plans,
                      exploring / plans if plans else 0.0)
+
+
+def _remembered(memory: dict, ids: np.ndarray, targets: np.ndarray, robot_xy: np.ndarray,
+                sensing: float, now: float, keep: float) -> np.ndarray:
+    """Update one robot's coasting tracks; return what it reports (map frame, (K, 2))."""
+    d = np.hypot(targets[:, 0] - robot_xy[0], targets[:, 1] - robot_xy[1])
+    for tid, xy in zip(ids[d <= sensing], targets[d <= sensing]):
+        memory[int(tid)] = (now, xy.copy())
+    alive = {int(t) for t in ids}
+    for tid in [t for t, (stamp, _) in memory.items() if now - stamp > keep or t not in alive]:
+        del memory[tid]
+    if not memory:
+        return np.zeros((0, 2))
+    return np.array([xy for _, xy in memory.values()])
 
 
 def run_job(job: tuple) -> dict:

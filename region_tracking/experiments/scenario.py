@@ -32,6 +32,7 @@ A scenario file (config/experiments/<name>.yaml) looks like::
     plan_rate: 1.0      # Hz, every robot plans this often
     seed: 1000          # run i uses seed + i, the same for every strategy and range
     workers: 2
+    track_memory: 0.0   # s a robot keeps reporting a target it lost (0 = only what it sees)
 
 Every key is optional (defaults: the paper's Section 4.1 study). Unknown keys are refused,
 so a typo does not silently run the default.
@@ -82,6 +83,9 @@ class Scenario:
     plan_rate: float = 1.0
     seed: int = 1000
     workers: int = 2
+    #: s; > 0: each robot keeps reporting a target it lost for this long, at the last place it
+    #: saw it (a coasting tracker; needs the perfect sensor). 0 = report what is in view now.
+    track_memory: float = 0.0
 
     def __post_init__(self) -> None:
         """Normalise the ranges (inf / -1 / 'inf' = unlimited) and validate everything."""
@@ -100,6 +104,14 @@ class Scenario:
             value = float(getattr(self, name))
             if not (math.isfinite(value) and value > 0.0):
                 raise ValueError(f'{name} must be finite and > 0, got {value!r}')
+        memory = float(self.track_memory)
+        if not (math.isfinite(memory) and memory >= 0.0):
+            raise ValueError(f'track_memory must be finite and >= 0, got {memory!r}')
+        if memory > 0.0:
+            perfect = self.sensor_model()
+            if perfect.noise_std or perfect.miss_prob or perfect.false_alarm_rate:
+                raise ValueError('track_memory needs the perfect sensor (no noise, misses or '
+                                 'false alarms): it follows targets by their true identity')
         if self.plan_rate * self.dt > 1.0 + 1e-9:
             raise ValueError('plan_rate must be at most 1 / dt (one plan per world step)')
         if not self.strategies or any(s not in STRATEGIES for s in self.strategies):

@@ -31,6 +31,7 @@ import math
 import multiprocessing
 import os
 import platform
+import resource
 import time
 from typing import Callable, Optional
 
@@ -180,8 +181,12 @@ def write_outputs(rows: list[dict], scenario: Scenario, out_dir: str, wall: floa
         handle.write(markdown(summary, scenario))
     plot(summary, scenario, paths['plot'])
     dump(scenario, paths['scenario.yaml'])
+    usage = [resource.getrusage(who) for who in (resource.RUSAGE_SELF,
+                                                 resource.RUSAGE_CHILDREN)]
     meta = {'date': datetime.datetime.now(datetime.timezone.utc).isoformat(timespec='seconds'),
             'wall_time_s': wall, 'workers': workers, 'cpus': os.cpu_count(),
+            'cpu_time_s': float(sum(u.ru_utime + u.ru_stime for u in usage)),
+            'load_average': os.getloadavg(),
             'runs': len(rows), 'sim_time_s': float(sum(r['sim_time'] for r in rows)),
             'python': platform.python_version(), 'machine': platform.machine()}
     with open(paths['meta.json'], 'w', encoding='utf-8') as handle:

@@ -311,7 +311,7 @@ class World:
             raise ValueError(f'dt must be finite and > 0, got {dt!r}')
         self._step_robots(dt)
         self._step_targets(dt)
-        self.time += dt
+        self.time = round(self.time + dt, 9)  # ns resolution, like ROS time; no drift
 
     def _step_robots(self, dt: float) -> None:
         cfg = self.config
