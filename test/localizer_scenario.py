@@ -133,6 +133,7 @@ def main(argv=None) -> int:
     from nav_msgs.msg import Odometry
     import rclpy
     from rclpy.executors import ExternalShutdownException
+    from rclpy.time import Time
     from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 
     from region_tracking.nodes.common import SENSOR_QOS
@@ -151,6 +152,13 @@ def main(argv=None) -> int:
     parser.add_argument('--seed', type=int, default=1)
     parser.add_argument('--gps-delay', type=float, default=0.0,
                         help='publish no fix during the first S seconds (IMU, odom only)')
+    parser.add_argument('--gps-latency', type=float, default=0.0,
+                        help='fixes arrive S seconds late (stamped when they were taken)')
+    parser.add_argument('--outage', type=float, nargs=2, action='append', default=[],
+                        metavar=('START', 'END'), help='no fixes in [START, END) s')
+    parser.add_argument('--jump', type=float, nargs=3, action='append', default=[],
+                        metavar=('START', 'END', 'DX'),
+                        help='fixes displaced DX m east in [START, END) s (multipath)')
     args = parser.parse_args(rclpy.utilities.remove_ros_args(argv)[1:])
     datum = Datum(*args.datum)
     rng = np.random.default_rng(args.seed)
@@ -187,21 +195,27 @@ def main(argv=None) -> int:
         odom.twist.twist.linear.x = v + rng.normal(0, 0.02)
         odom.twist.covariance[0] = 0.0004
         pub_odom.publish(odom)
-        if tick[0] % args.gps_every == 0 and t >= args.gps_delay:
+        taken = t - args.gps_latency
+        if (tick[0] % args.gps_every == 0 and taken >= args.gps_delay
+                and not _in(args.outage, taken)):
             if not first_fix:
-                first_fix.append(t)
-                print(f'FIRST FIX {t0 + t:.9f}', flush=True)
+                first_fix.append(taken)
+                print(f'FIRST FIX {t0 + taken:.9f}', flush=True)
             fix = NavSatFix()
-            fix.header.stamp, fix.header.frame_id = stamp, 'gps'
+            fix.header.stamp = Time(seconds=t0 + taken).to_msg() if args.gps_latency else stamp
+            fix.header.frame_id = 'gps'
             fix.status.status = NavSatStatus.STATUS_FIX
             fix.status.service = NavSatStatus.SERVICE_GPS
-            lat, lon, _ = geodetic_from_enu(datum, x + rng.normal(0, args.gps_stddev),
-                                            y + rng.normal(0, args.gps_stddev))
+            fx, fy = truth(taken)[:2]
+            fx += sum(dx for start, end, dx in args.jump if start <= taken < end)
+            lat, lon, _ = geodetic_from_enu(datum, fx + rng.normal(0, args.gps_stddev),
+                                            fy + rng.normal(0, args.gps_stddev))
             fix.latitude, fix.longitude, fix.altitude = lat, lon, math.nan
             fix.position_covariance = [args.gps_stddev ** 2, 0, 0, 0, args.gps_stddev ** 2, 0,
                                        0, 0, 4.0 * args.gps_stddev ** 2]
             fix.position_covariance_type = NavSatFix.COVARIANCE_TYPE_DIAGONAL_KNOWN
             pub_fix.publish(fix)
+        if tick[0] % args.gps_every == 0:
             det = PoseArray()
             det.header.stamp, det.header.frame_id = stamp, 'base_link'
             (lx, ly), = to_local(Pose2D(x, y, yaw), [TARGET])
@@ -221,7 +235,7 @@ def main(argv=None) -> int:
                 pub_fix.publish(far)
                 nan_fix = NavSatFix()
                 nan_fix.header.stamp = stamp
-                nan_fix.latitude, nan_fix.longitude = math.nan, lon
+                nan_fix.latitude, nan_fix.longitude = math.nan, datum.longitude
                 pub_fix.publish(nan_fix)
                 nan_imu = Imu()
                 nan_imu.header.stamp = stamp

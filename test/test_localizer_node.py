@@ -24,6 +24,7 @@ import json
 import math
 import os
 import statistics
+import time
 
 from localizer_scenario import DATUM, truth
 
@@ -125,3 +126,50 @@ def test_bad_parameter_refused_with_reason(ros_env):
                                      '-p', 'datum:=[95.0, 0.0, 0.0]')
     assert bad_datum.wait_exit(timeout=60) == 2
     assert 'latitude' in bad_datum.output
+
+
+def wait_until(predicate, timeout, what):
+    """Poll predicate() every 0.1 s until it is true; fail after timeout s."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if predicate():
+            return
+        time.sleep(0.1)
+    raise AssertionError(f'timed out after {timeout} s waiting for {what}')
+
+
+def test_multipath_jump_outage_and_late_fixes(ros_env):
+    localizer = ros_env.start_module(
+        'region_tracking.nodes.localizer_node', '--ros-args', '-r', f'__ns:={NS}',
+        '--params-file', os.path.join(ROOT, 'config', 'localizer.yaml'), '-p', DATUM_ARG)
+    echo = ros_env.start_module(TOOL, 'echo', f'{NS}/odometry/filtered',
+                                'nav_msgs/msg/Odometry')
+    # every fix 0.3 s late; a 20 m multipath jump in [6, 9) s; no GPS in [11, 19) s
+    _, t0 = start_scenario(ros_env, '--gps-latency', '0.3', '--jump', '6', '9', '20',
+                           '--outage', '11', '19')
+
+    def rel(msg):
+        return stamp_of(msg) - t0
+
+    wait_until(lambda: any(rel(m) > 23.0 for m in json_lines(echo)), 120,
+               'odometry/filtered 23 s into the run')
+    rows = []
+    for msg in json_lines(echo):
+        pos, cov = msg['pose']['pose']['position'], msg['pose']['covariance']
+        assert all(math.isfinite(v) for v in [pos['x'], pos['y']] + cov)
+        x, y = truth(rel(msg))[:2]
+        rows.append((rel(msg), math.hypot(pos['x'] - x, pos['y'] - y),
+                     math.sqrt(cov[0] + cov[7])))
+    during_jump = [e for t, e, _ in rows if 6.5 <= t < 9.0]
+    outage = [(t, e, s) for t, e, s in rows if 11.5 <= t < 19.0]
+    after = [e for t, e, _ in rows if t >= 21.0]
+    print(f'jump: worst {max(during_jump):.2f} m; outage: worst {max(e for _, e, _ in outage):.2f}'
+          f' m, sigma {outage[0][2]:.3f} -> {outage[-1][2]:.3f} m; after: worst {max(after):.2f}')
+    assert during_jump and max(during_jump) < 1.5       # the jump was not followed
+    assert len(outage) > 40                               # dead reckoning kept publishing
+    assert max(e for _, e, _ in outage) < 2.0
+    assert outage[-1][2] > 1.1 * outage[0][2]             # and said it was less sure
+    assert after and max(after) < 1.0
+    localizer.wait_for('outside the Mahalanobis gate', timeout=10)
+    assert 'gps/fix older than' not in localizer.output   # 0.3 s late is replayed, not lost
+    assert 'Traceback' not in localizer.output
