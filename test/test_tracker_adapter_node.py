@@ -32,6 +32,7 @@ import pytest
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SCENARIO = os.path.join(ROOT, 'test', 'localizer_scenario.py')
 PAIR = os.path.join(ROOT, 'test', 'localizer_pair.py')
+SET_PARAM = os.path.join(ROOT, 'test', 'localizer_set_param.py')
 TOOL = 'region_tracking.tools.topic'
 ADAPTER = 'region_tracking.nodes.tracker_adapter_node'
 NS = '/robot1'
@@ -164,3 +165,45 @@ def test_sensors_to_team_topics(ros_env, layout):
     assert math.hypot(position['x'] - x, position['y'] - y) < 1.5
     assert pose['pose']['covariance'][0] > 0.0
     assert all(p.alive() for p in processes)
+
+
+def set_param(ros_env, node, name, value):
+    """Set a parameter of a running node through its parameter service; return the result."""
+    probe = ros_env.start([SET_PARAM, node, name, json.dumps(value)], name='set_param',
+                          env={'PYTHONPATH': ROOT})
+    assert probe.wait_exit(timeout=90) == 0, probe.output
+    return probe.wait_for(r'RESULT (.*)', timeout=5).group(1)
+
+
+def test_parameters_change_at_run_time_and_bad_values_are_refused(ros_env):
+    adapter = ros_env.start_module(ADAPTER, '--ros-args', '-r', f'__ns:={NS}')
+    localizer = ros_env.start_module('region_tracking.nodes.localizer_node', '--ros-args',
+                                     '-r', f'__ns:={NS}')
+    targets = echo(ros_env, 'team/targets', 'geometry_msgs/msg/PoseArray')
+    pub(ros_env, 'odometry/filtered', 'nav_msgs/msg/Odometry', ODOM, '20')
+    in_map = {'header': {'frame_id': 'map'},
+              'poses': [{'position': {'x': 40.0, 'y': 40.0}}, {'position': {'x': 12.0, 'y': 1.0}},
+                        {'position': {'x': 20.0, 'y': 20.0}}]}
+    pub(ros_env, 'detections', 'geometry_msgs/msg/PoseArray', in_map, '5')
+    assert len(json.loads(wait_new_line(targets, '"poses": [{', 0, 60))['poses']) == 3
+    result = set_param(ros_env, f'{NS}/tracker_adapter', 'max_targets', -1)
+    assert result.startswith('refused') and 'max_targets' in result
+    result = set_param(ros_env, f'{NS}/tracker_adapter', 'bounds', [0.0, 0.0, -5.0, 50.0])
+    assert result.startswith('refused') and 'bounds' in result
+    assert set_param(ros_env, f'{NS}/tracker_adapter', 'max_targets', 1) == 'ok'
+    one = json.loads(wait_new_line(targets, '"poses": [{"position": {"x": 12.0', len(
+        targets.lines), 60))
+    assert len(one['poses']) == 1
+    # shrinking the bounds drops the remaining target: the broadcast becomes empty
+    assert set_param(ros_env, f'{NS}/tracker_adapter', 'bounds', [30.0, 30.0, 50.0, 50.0]) \
+        == 'ok'
+    assert set_param(ros_env, f'{NS}/tracker_adapter', 'max_targets', 5) == 'ok'
+    only_far = json.loads(wait_new_line(targets, '"poses": [{"position": {"x": 40.0',
+                                        len(targets.lines), 60))
+    assert len(only_far['poses']) == 1
+    # the localizer refuses nonsense too, and keeps read-only ones
+    result = set_param(ros_env, f'{NS}/localizer', 'gps_gate', -3.0)
+    assert result.startswith('refused') and 'gps_gate' in result
+    assert set_param(ros_env, f'{NS}/localizer', 'gps_gate', 9.2) == 'ok'
+    assert set_param(ros_env, f'{NS}/localizer', 'datum', [1.0, 2.0, 3.0]).startswith('refused')
+    assert adapter.alive() and localizer.alive()
