@@ -333,6 +333,17 @@ class RmpDriverNode(Node):
         return response
 
     # -- status -----------------------------------------------------------------------------
+    def _publish(self, publisher, msg) -> None:
+        """Publish, unless the context is going down (SIGINT can land mid-callback)."""
+        if not self.context.ok():
+            return
+        try:
+            publisher.publish(msg)
+        except Exception as error:  # noqa: B902 - rclpy raises RCLError (private type)
+            if self.context.ok():
+                self.get_logger().error(f'publish on {publisher.topic_name} failed: {error}',
+                                        throttle_duration_sec=5.0)
+
     def _on_publish(self) -> None:
         latest = None
         while self._statuses:
@@ -347,8 +358,8 @@ class RmpDriverNode(Node):
             return
         self._last_status = latest
         stamp = self.get_clock().now().to_msg()
-        self.odom_pub.publish(self._odometry_msg(latest, stamp))
-        self.imu_pub.publish(self._imu_msg(latest, stamp))
+        self._publish(self.odom_pub, self._odometry_msg(latest, stamp))
+        self._publish(self.imu_pub, self._imu_msg(latest, stamp))
 
     def _odometry_msg(self, s: rp.RmpStatus, stamp) -> Odometry:
         msg = Odometry()
@@ -430,9 +441,9 @@ class RmpDriverNode(Node):
         array = DiagnosticArray()
         array.header.stamp = stamp
         array.status = [status]
-        self.diag_pub.publish(array)
+        self._publish(self.diag_pub, array)
         if s is not None and stats['streaming']:
-            self.battery_pub.publish(self._battery_msg(s, stamp))
+            self._publish(self.battery_pub, self._battery_msg(s, stamp))
 
     def _log_line_errors(self, stats: dict) -> None:
         """Warn (throttled) when bad frames, stray bytes or incomplete cycles were seen."""
