@@ -6,5 +6,7 @@
   ros__parameters:
     # Also run the Segway RMP driver in this process (a real robot). Simulation: false.
     with_driver: false
+    # Team nodes to run in this process; drop navigator when Nav2 follows goal_pose.
+    nodes: [localizer, tracker_adapter, planner, navigator]
     # Directory of the per-node defaults; '' = the package's config/ directory.
     config_dir: ''

@@ -167,6 +167,12 @@ def spin_nodes(nodes: Sequence[Node]) -> None:
         executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except RuntimeError:
+        # SIGINT/SIGTERM shut the context down while a callback was publishing or the
+        # executor was taking a message (RCLError: context invalid): that is a normal stop.
+        # The same error while the context is still valid is a real fault: raise it.
+        if rclpy.ok():
+            raise
     finally:
         for node in nodes:
             node.destroy_node()

@@ -48,9 +48,22 @@ TEAM_NODES = (
 #: The Segway RMP driver, for real robots only.
 DRIVER_NODE = ('rmp_driver', 'region_tracking.nodes.rmp_driver_node', 'RmpDriverNode')
 
+TEAM_NAMES = [exe for exe, _, _ in TEAM_NODES]
+
+
+def _team_subset(value) -> Optional[str]:
+    items = list(value) if not isinstance(value, str) else None
+    if items is None or not items or not set(items) <= set(TEAM_NAMES) or \
+            len(set(items)) != len(items):
+        return f'must be a non-empty list without repeats from {TEAM_NAMES}, got {value!r}'
+    return None
+
+
 PARAMS = [
     Param('with_driver', False, 'Also run the Segway RMP driver in this process (real robot).',
           read_only=True),
+    Param('nodes', TEAM_NAMES, 'Team nodes to run here (e.g. without navigator when Nav2 '
+          'drives the robot from goal_pose).', _team_subset, read_only=True),
     Param('config_dir', '', "Directory of the per-node defaults <executable>.yaml; '' = the "
           "package's config/ directory.", read_only=True),
 ]
@@ -93,7 +106,9 @@ class RobotNode(Node):
 def build_nodes(robot: RobotNode, with_driver: bool, user_ros_args: list[str]) -> list[Node]:
     """Construct the robot's team nodes (and driver); each reads its own config file first."""
     config_dir = robot.params['config_dir'] or default_config_dir()
-    specs = ((DRIVER_NODE,) if with_driver else ()) + TEAM_NODES
+    chosen = set(robot.params['nodes'])
+    specs = ((DRIVER_NODE,) if with_driver else ()) + tuple(
+        spec for spec in TEAM_NODES if spec[0] in chosen)
     nodes: list[Node] = []
     try:
         for exe, module, class_name in specs:
