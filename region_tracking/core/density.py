@@ -132,38 +132,46 @@ def density(grid: Grid, points: np.ndarray, region: Region,
     xs, ys = grid.xs(), grid.ys()
     res = grid.resolution
     s2r = region.sigma * region.sigma
-    for index, (px, py) in enumerate(pts):
-        if region.model == 'binary':
-            reach_x = reach_y = region.radius
-        elif covs is None:
-            reach_x = reach_y = cutoff * region.sigma
-            sxx, syy, sxy = s2r, s2r, 0.0
-        else:
-            cov = covs[index]
-            sxx, syy = cov[0, 0] + s2r, cov[1, 1] + s2r
-            sxy = 0.5 * (cov[0, 1] + cov[1, 0])
-            reach_x, reach_y = cutoff * math.sqrt(sxx), cutoff * math.sqrt(syy)
-        c0, c1 = _window(xs, grid.xmin, res, px - reach_x, px + reach_x, grid.nx)
-        r0, r1 = _window(ys, grid.ymin, res, py - reach_y, py + reach_y, grid.ny)
-        if c0 >= c1 or r0 >= r1:
+    count = len(pts)
+    # Per-point parameters and windows, vectorised; the loop below only stamps.
+    if region.model == 'binary':
+        sxx = syy = sxy = np.zeros(count)
+        reach_x = reach_y = np.full(count, float(region.radius))
+    elif covs is None:
+        sxx = syy = np.full(count, s2r)
+        sxy = np.zeros(count)
+        reach_x = reach_y = np.full(count, cutoff * region.sigma)
+    else:
+        sxx, syy = covs[:, 0, 0] + s2r, covs[:, 1, 1] + s2r
+        sxy = 0.5 * (covs[:, 0, 1] + covs[:, 1, 0])
+        reach_x, reach_y = cutoff * np.sqrt(sxx), cutoff * np.sqrt(syy)
+    c0 = np.clip(np.ceil((pts[:, 0] - reach_x - grid.xmin) / res - 0.5), 0, grid.nx)
+    c1 = np.clip(np.floor((pts[:, 0] + reach_x - grid.xmin) / res - 0.5) + 1, 0, grid.nx)
+    r0 = np.clip(np.ceil((pts[:, 1] - reach_y - grid.ymin) / res - 0.5), 0, grid.ny)
+    r1 = np.clip(np.floor((pts[:, 1] + reach_y - grid.ymin) / res - 0.5) + 1, 0, grid.ny)
+    det = sxx * syy - sxy * sxy
+    with np.errstate(divide='ignore'):
+        coef = 1.0 / (2.0 * math.pi * np.sqrt(det))
+    r2 = region.radius * region.radius
+    rows = zip(pts[:, 0].tolist(), pts[:, 1].tolist(), c0.astype(int).tolist(),
+               c1.astype(int).tolist(), r0.astype(int).tolist(), r1.astype(int).tolist(),
+               sxx.tolist(), syy.tolist(), sxy.tolist(), det.tolist(), coef.tolist())
+    for px, py, a0, a1, b0, b1, vxx, vyy, vxy, dt, k in rows:
+        if a0 >= a1 or b0 >= b1:
             continue
-        dx = xs[c0:c1] - px
-        dy = ys[r0:r1] - py
+        dx = xs[a0:a1] - px
+        dy = ys[b0:b1] - py
+        window = field[b0:b1, a0:a1]
         if region.model == 'binary':
-            stamp = (dy[:, None] ** 2 + dx[None, :] ** 2) < region.radius * region.radius
-            field[r0:r1, c0:c1] += stamp
-            continue
-        det = sxx * syy - sxy * sxy
-        coef = 1.0 / (2.0 * math.pi * math.sqrt(det))
-        if sxy == 0.0:
-            gx = np.exp(-0.5 * dx * dx / sxx)
-            gy = np.exp(-0.5 * dy * dy / syy)
-            field[r0:r1, c0:c1] += coef * np.outer(gy, gx)
+            window += (dy * dy)[:, None] + (dx * dx)[None, :] < r2
+        elif vxy == 0.0:
+            gy = np.exp(dy * dy * (-0.5 / vyy))
+            gy *= k
+            window += gy[:, None] * np.exp(dx * dx * (-0.5 / vxx))[None, :]
         else:
-            ixx, iyy, ixy = syy / det, sxx / det, -sxy / det
-            quad = (ixx * dx[None, :] ** 2 + 2.0 * ixy * dx[None, :] * dy[:, None]
-                    + iyy * dy[:, None] ** 2)
-            field[r0:r1, c0:c1] += coef * np.exp(-0.5 * quad)
+            quad = ((vyy / dt) * dx[None, :] ** 2 - (2.0 * vxy / dt) * dx[None, :] * dy[:, None]
+                    + (vxx / dt) * dy[:, None] ** 2)
+            window += k * np.exp(-0.5 * quad)
     return field
 
 

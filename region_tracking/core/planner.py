@@ -255,20 +255,21 @@ class RegionPlanner:
         plan = Plan(goal=me, strategy=strategy, reason='', urgency=u, utility=big_u,
                     robots=len(view.names), targets=len(view.targets_xy),
                     robot_density=d_r, target_density=d_t)
-        if len(view.targets_xy) == 0 or not float(big_u.max()) > 0.0:
+        peak = strategies.global_max(big_u)
+        if len(view.targets_xy) == 0 or not big_u[peak] > 0.0:
             goal, plan.reason = self._explore(me, 'no targets known')
             plan.exploring = True
             if strategy == 'local_gradient':
                 goal = strategies.limit_step((me.x, me.y), goal, self.config.gradient_horizon)
         elif strategy == 'global_max':
-            goal = self.grid.centre(*strategies.global_max(big_u))
+            goal = self.grid.centre(*peak)
             plan.reason = 'peak of utility'
         else:
-            goal, plan.reason = self._local_gradient(big_u, me)
+            goal, plan.reason = self._local_gradient(big_u, me, peak)
         plan.goal = self._pose(me, goal)
         return plan
 
-    def _local_gradient(self, big_u: np.ndarray, me: Pose2D) -> tuple:
+    def _local_gradient(self, big_u: np.ndarray, me: Pose2D, peak: tuple) -> tuple:
         start = self.grid.cell_of(me.x, me.y)
         steps = max(1, int(round(self.config.gradient_horizon / self.grid.resolution)))
         end = strategies.hill_climb(big_u, start, steps)
@@ -276,8 +277,8 @@ class RegionPlanner:
             return self.grid.centre(*end), 'hill climb on utility'
         if big_u[start] > 0.0:
             return self.grid.clamp(me.x, me.y), 'at a local maximum of utility: staying'
-        peak = self.grid.centre(*strategies.global_max(big_u))
-        goal = strategies.limit_step((me.x, me.y), peak, self.config.gradient_horizon)
+        goal = strategies.limit_step((me.x, me.y), self.grid.centre(*peak),
+                                     self.config.gradient_horizon)
         return self.grid.clamp(*goal), 'no utility here: stepping towards the utility peak'
 
     def _cog(self, view: TeamView, me: Pose2D) -> Plan:
