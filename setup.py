@@ -34,6 +34,7 @@ def data_tree(folder, pattern):
 # One line per executable: `ros2 run region_tracking <name>`.
 # Entries under region_tracking.nodes are ROS nodes (the packaging test starts each one).
 console_scripts = [
+    'navigator = region_tracking.nodes.navigator_node:main',
     'rmp_driver = region_tracking.nodes.rmp_driver_node:main',
     'rmp_emulator = region_tracking.tools.rmp_emulator:main',
     'planner = region_tracking.nodes.planner_node:main',

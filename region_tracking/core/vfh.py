@@ -502,6 +502,12 @@ class VfhPlus:
         self._previous = None
         return True
 
+    def restart_stuck_timer(self, now: float) -> None:
+        """Start the stuck clock afresh at now (after a pause in which the robot stood)."""
+        if math.isfinite(now):
+            self._best_distance = math.inf
+            self._best_time = now
+
     def clear_goal(self) -> None:
         """Forget the goal: zero velocity from now on."""
         self.goal = None

@@ -1,0 +1,261 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+navigator: VFH+ point-to-point navigation, goal_pose + odometry/filtered + scan -> cmd_vel.
+
+Subscribes ``goal_pose`` (geometry_msgs/PoseStamped, frame map, reliable),
+``odometry/filtered`` (nav_msgs/Odometry, frame map) and ``scan`` (sensor_msgs/LaserScan,
+sensor QoS, a robot frame; the laser is taken to sit at the robot centre, facing forward).
+Publishes ``cmd_vel`` (geometry_msgs/Twist, or TwistStamped with ``use_stamped``, reliable)
+at ``control_rate`` and ``navigator/status`` (std_msgs/String: idle, driving, blocked,
+reached, stuck, stale) whenever it changes.
+
+Zero velocity without a goal, with a pose or scan older than its timeout, at the goal and
+when stuck. A new goal replaces the old one. Bad input (NaN, wrong frame, malformed scan) is
+dropped with a throttled warning. The algorithm is region_tracking.core.vfh; every VfhParams
+field is a parameter of the same name.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import sys
+from typing import Optional
+
+from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
+from nav_msgs.msg import Odometry
+import numpy as np
+from rcl_interfaces.msg import SetParametersResult
+from rclpy.node import Node
+from region_tracking.core.geometry import Pose2D, yaw_from_quaternion
+from region_tracking.core.vfh import VfhParams, VfhPlus
+from region_tracking.nodes.common import (declare_parameters, in_range, Param,
+                                          ParameterError, positive, RELIABLE_QOS, run_node,
+                                          SENSOR_QOS)
+from sensor_msgs.msg import LaserScan
+from std_msgs.msg import String
+
+STALE = 'stale'
+_THROTTLE = 5.0
+
+
+def _frame_name(value) -> Optional[str]:
+    if not isinstance(value, str):
+        return f'must be a string, got {value!r}'
+    return None
+
+
+def _vfh_params() -> list[Param]:
+    """Return one Param per VfhParams field, with its default, description and range."""
+    out = []
+    for f in dataclasses.fields(VfhParams):
+        low, high = f.metadata['range']
+        out.append(Param(f.name, f.default, 'VFH+: ' + f.metadata['description'] + '.',
+                         in_range(low, high)))
+    return out
+
+
+NODE_PARAMS = [
+    Param('control_rate', 10.0, 'cmd_vel publishing rate (Hz).', in_range(0.5, 100.0),
+          read_only=True),
+    Param('scan_timeout', 0.5, 'A scan older than this (s) gives zero velocity.', positive),
+    Param('pose_timeout', 0.5, 'A pose older than this (s) gives zero velocity.', positive),
+    Param('use_stamped', False, 'Publish geometry_msgs/TwistStamped instead of Twist (as Nav2 '
+          'on Jazzy allows).', read_only=True),
+    Param('global_frame', 'map', 'Frame of goal_pose and odometry/filtered; others are '
+          'dropped.', _frame_name, read_only=True),
+    Param('scan_frame', '', "Required frame_id of scan; '' = any frame but the global and "
+          'odom frames (robot frames such as base_link, robot1/base_link).', _frame_name),
+    Param('base_frame', 'base_link', 'frame_id of TwistStamped commands.', _frame_name),
+]
+PARAMS = NODE_PARAMS + _vfh_params()
+VFH_NAMES = [f.name for f in dataclasses.fields(VfhParams)]
+
+
+class NavigatorNode(Node):
+    """The navigator: thin plumbing around :class:`region_tracking.core.vfh.VfhPlus`."""
+
+    def __init__(self, **kwargs) -> None:
+        """Declare parameters, build VFH+, open topics, start the control timer."""
+        super().__init__('navigator', **kwargs)
+        self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
+        try:
+            vfh_params = self._vfh_params(self.params)
+        except ValueError as error:
+            raise ParameterError(f'VFH+ parameters are inconsistent: {error}') from error
+        self.add_on_set_parameters_callback(self._check_combination)
+        self.vfh = VfhPlus(vfh_params)
+        self._pose: Optional[Pose2D] = None
+        self._speed = 0.0
+        self._pose_time = None
+        self._scan_time = None
+        self._last_linear = 0.0
+        self._status = ''
+        stamped = bool(self.params['use_stamped'])
+        self._cmd_type = TwistStamped if stamped else Twist
+        self._cmd_pub = self.create_publisher(self._cmd_type, 'cmd_vel', RELIABLE_QOS)
+        self._status_pub = self.create_publisher(String, 'navigator/status', RELIABLE_QOS)
+        self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, RELIABLE_QOS)
+        self.create_subscription(Odometry, 'odometry/filtered', self._on_odom, SENSOR_QOS)
+        self.create_subscription(LaserScan, 'scan', self._on_scan, SENSOR_QOS)
+        self.create_timer(1.0 / self.params['control_rate'], self._on_timer)
+        self.get_logger().info(
+            f"navigator: VFH+ at {self.params['control_rate']:g} Hz, "
+            f"{'TwistStamped' if stamped else 'Twist'} on cmd_vel")
+
+    # -- parameters -----------------------------------------------------------------------
+
+    @staticmethod
+    def _vfh_params(values: dict) -> VfhParams:
+        """Build VfhParams from parameter values (raises ValueError when inconsistent)."""
+        return VfhParams(**{name: values[name] for name in VFH_NAMES})
+
+    def _check_combination(self, changes) -> SetParametersResult:
+        """Refuse a run-time change that makes the VFH+ parameters inconsistent."""
+        values = dict(self.params)
+        for change in changes:
+            if change.name in values:
+                value = change.value
+                if isinstance(values[change.name], float) and isinstance(value, int):
+                    value = float(value)
+                values[change.name] = value
+        try:
+            self._vfh_params(values)
+        except (ValueError, TypeError) as error:
+            return SetParametersResult(successful=False, reason=str(error))
+        return SetParametersResult(successful=True)
+
+    def _on_params(self, changed: dict) -> None:
+        if any(name in VFH_NAMES for name in changed):
+            self.vfh.set_params(self._vfh_params(self.params))
+
+    # -- inputs ---------------------------------------------------------------------------
+
+    def _now(self) -> float:
+        return self.get_clock().now().nanoseconds * 1e-9
+
+    def _warn(self, text: str) -> None:
+        self.get_logger().warning(text, throttle_duration_sec=_THROTTLE)
+
+    def _on_goal(self, msg: PoseStamped) -> None:
+        frame = self.params['global_frame']
+        if msg.header.frame_id != frame:
+            self._warn(f"goal_pose in frame '{msg.header.frame_id}', expected '{frame}': "
+                       'dropped')
+            return
+        x, y = msg.pose.position.x, msg.pose.position.y
+        if not self.vfh.set_goal(x, y, self._now()):
+            self._warn(f'goal_pose ({x}, {y}) is not finite: dropped')
+            return
+        self.get_logger().info(f'new goal ({x:.2f}, {y:.2f})')
+
+    def _on_odom(self, msg: Odometry) -> None:
+        frame = self.params['global_frame']
+        if msg.header.frame_id != frame:
+            self._warn(f"odometry/filtered in frame '{msg.header.frame_id}', expected "
+                       f"'{frame}': dropped")
+            return
+        p, q = msg.pose.pose.position, msg.pose.pose.orientation
+        norm = math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w)
+        if not (math.isfinite(norm) and norm > 1e-6):
+            self._warn('odometry/filtered orientation is not a valid quaternion: dropped')
+            return
+        pose = Pose2D(p.x, p.y, yaw_from_quaternion(q.x, q.y, q.z, q.w))
+        if not pose.is_finite():
+            self._warn('odometry/filtered pose is not finite: dropped')
+            return
+        speed = msg.twist.twist.linear.x
+        self._pose = pose
+        self._speed = speed if math.isfinite(speed) else self._last_linear
+        self._pose_time = self._now()
+
+    def _on_scan(self, msg: LaserScan) -> None:
+        frame = msg.header.frame_id
+        wanted = self.params['scan_frame']
+        global_frame = self.params['global_frame']
+        if (wanted and frame != wanted) or (not wanted and (
+                frame.split('/')[-1] in (global_frame, 'odom') or frame == '')):
+            self._warn(f"scan in frame '{frame}' is not a robot frame"
+                       f"{' ' + repr(wanted) if wanted else ''}: dropped")
+            return
+        n = len(msg.ranges)
+        numbers = (msg.angle_min, msg.angle_increment, msg.range_min, msg.range_max)
+        if n == 0 or not all(math.isfinite(v) for v in numbers) or msg.range_min < 0.0 \
+                or msg.range_max <= msg.range_min or (n > 1 and msg.angle_increment == 0.0) \
+                or abs(msg.angle_increment) * (n - 1) > 2.0 * math.pi + 1e-3:
+            self._warn('malformed scan (angles or range limits): dropped')
+            return
+        if self._pose is None or not self._fresh(self._pose_time, 'pose_timeout'):
+            self._warn('scan before a fresh odometry/filtered pose: dropped')
+            return
+        angles = msg.angle_min + msg.angle_increment * np.arange(n)
+        ranges = np.asarray(msg.ranges, dtype=float)
+        if self.vfh.add_scan(self._pose, angles, ranges, msg.range_min, msg.range_max):
+            self._scan_time = self._now()
+
+    # -- output ---------------------------------------------------------------------------
+
+    def _fresh(self, stamp: Optional[float], timeout: str) -> bool:
+        return stamp is not None and self._now() - stamp <= self.params[timeout]
+
+    def _on_timer(self) -> None:
+        linear, angular = 0.0, 0.0
+        if self.vfh.goal is None:
+            status = self.vfh.status
+        elif not self._fresh(self._pose_time, 'pose_timeout'):
+            status = STALE
+            self._warn('no fresh odometry/filtered pose: zero velocity')
+        elif not self._fresh(self._scan_time, 'scan_timeout'):
+            status = STALE
+            self._warn('no fresh scan: zero velocity')
+        else:
+            if self._status == STALE:
+                self.vfh.restart_stuck_timer(self._now())
+            cmd = self.vfh.compute(self._pose, self._speed, self._now())
+            status = cmd.status
+            if math.isfinite(cmd.linear) and math.isfinite(cmd.angular):
+                linear, angular = cmd.linear, cmd.angular
+            if status == 'reached' and self._status != status:
+                self.get_logger().info(f'goal reached ({cmd.goal_distance:.2f} m off)')
+            elif status == 'stuck' and self._status != status:
+                self.get_logger().warning('stuck: no progress towards the goal, stopped')
+        self._publish(linear, angular)
+        self._last_linear = linear
+        if status != self._status:
+            self._status = status
+            self._status_pub.publish(String(data=status))
+
+    def _publish(self, linear: float, angular: float) -> None:
+        twist = Twist()
+        twist.linear.x = float(linear)
+        twist.angular.z = float(angular)
+        if self._cmd_type is Twist:
+            self._cmd_pub.publish(twist)
+            return
+        msg = TwistStamped()
+        msg.header.stamp = self.get_clock().now().to_msg()
+        msg.header.frame_id = self.params['base_frame']
+        msg.twist = twist
+        self._cmd_pub.publish(msg)
+
+
+def main(args=None):
+    """Run the navigator node."""
+    return run_node(NavigatorNode, args)
+
+
+if __name__ == '__main__':
+    sys.exit(main())
