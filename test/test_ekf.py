@@ -317,3 +317,13 @@ def test_long_gap_restarts_instead_of_guessing():
     assert not ekf.initialized
     assert ekf.process(GpsMeasurement(100.5, 7.0, 8.0, np.eye(2))) == core.INITIALIZED
     assert ekf.x[:2] == pytest.approx([7.0, 8.0])
+
+
+def test_started_at_marks_the_first_fix():
+    ekf = UnicycleEkf()
+    assert ekf.started_at is None
+    ekf.process(GpsMeasurement(5.0, 0.0, 0.0, np.eye(2)))
+    assert ekf.started_at == 5.0
+    assert ekf.process(ImuMeasurement(4.0, 0.0, 0.01, None, 1.0)) == core.TOO_OLD
+    ekf.reset()
+    assert ekf.started_at is None

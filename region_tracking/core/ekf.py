@@ -332,6 +332,8 @@ class UnicycleEkf:
         self._kf = _UnicycleFilter()
         self._scratch = _UnicycleFilter()
         self.t: Optional[float] = None
+        #: Time of the fix that started the filter (None before).
+        self.started_at: Optional[float] = None
         self._rejected_since: Optional[float] = None
         self._history: list[_Snapshot] = []
         self._yaw_hint: Optional[tuple[float, float, float]] = None
@@ -371,6 +373,7 @@ class UnicycleEkf:
     def reset(self) -> None:
         """Forget everything: the next GPS fix starts the filter again."""
         self.t = None
+        self.started_at = None
         self._rejected_since = None
         self._history.clear()
         self._yaw_hint = None
@@ -451,6 +454,7 @@ class UnicycleEkf:
         P[BIAS, BIAS] = cfg.initial_gyro_bias_stddev ** 2
         self._kf.P = P
         self.t = m.t
+        self.started_at = m.t
         self._rejected_since = None
         self._history = []
         self._remember(None)

@@ -217,6 +217,11 @@ class LocalizerNode(Node):
             return None
         return t
 
+    def _predates_filter(self, measurement) -> bool:
+        """Return True for a backlog message older than the fix that started the filter."""
+        started = self.ekf.started_at
+        return started is not None and measurement.t < started
+
     def _fuse(self, measurement, what: str) -> str:
         outcome = self.ekf.process(measurement)
         if outcome == core.REJECTED:
@@ -225,7 +230,7 @@ class LocalizerNode(Node):
         elif outcome == core.RESET:
             self.get_logger().warning(f'{what}: GPS disagreed for '
                                       f'{self.params["gps_reset_timeout"]} s: re-centred on GPS')
-        elif outcome == core.TOO_OLD:
+        elif outcome == core.TOO_OLD and not self._predates_filter(measurement):
             self._warn(f'{what} older than the {self.params["max_lag"]} s replay window: '
                        'dropped')
         elif outcome == core.INVALID:
