@@ -323,3 +323,19 @@ def test_in_process_node_on_virtual_can(ros_env, monkeypatch):
                 n.destroy_node()
         rclpy.try_shutdown(context=context)
         emu.stop()
+
+
+def test_no_hardware_retries_and_exits_cleanly(ros_env, tmp_path):
+    missing = str(tmp_path / 'no-such-tty')
+    driver = start_driver(ros_env, f'port:={missing}', 'reconnect_initial:=0.2',
+                          'reconnect_max:=0.4')
+    driver.wait_for(rf'ERROR.*RMP not reachable: serial {re.escape(missing)} .*unavailable',
+                    timeout=60)
+    driver.wait_for(r'WARN.*RMP not reachable.*retrying in 0\.4 s', timeout=60)
+    diag = echo(ros_env, '/diagnostics', 'diagnostic_msgs/msg/DiagnosticArray', '--reliable')
+    msg = wait_message(diag, lambda m: diag_values(m)[0] is not None)
+    values, status = diag_values(msg)
+    assert status['level'] == [2] and 'unavailable' in status['message'], status
+    assert values['open'] == 'False' and int(values['open_failures']) >= 1
+    assert driver.alive()
+    assert driver.stop() == 0 and 'Traceback' not in driver.output

@@ -16,7 +16,7 @@
 
 import math
 
-from hypothesis import given, strategies as st
+from hypothesis import given, settings, strategies as st
 import pytest
 from region_tracking.core import rmp_protocol as rp
 from region_tracking.core.rmp_kinematics import CommandShaper, int32_delta, slew, WheelOdometry
@@ -31,6 +31,7 @@ def test_int32_delta_across_wrap():
     assert int32_delta(5, 3) == 2 and int32_delta(3, 5) == -2
 
 
+@settings(deadline=None)
 @given(st.integers(-2**31, 2**31 - 1), st.integers(-2**20, 2**20))
 def test_int32_delta_property(start, step):
     assert int32_delta(rp.to_int32(start + step), start) == step

@@ -206,6 +206,7 @@ def test_incomplete_cycle_is_dropped_and_counted():
     assert decoder.ignored_messages == 2
 
 
+@settings(deadline=None)
 @given(st.integers(-2**31, 2**31 - 1))
 def test_int32_word_swap_roundtrip(value):
     data = rp.pack_int32_swapped(value)
@@ -214,6 +215,7 @@ def test_int32_word_swap_roundtrip(value):
 
 
 # --- round-trip properties -----------------------------------------------------------------
+@settings(deadline=None)
 @given(st.floats(-3.5, 3.5), st.floats(-2.25, 2.25), st.sampled_from(sorted(rp.RMP_TYPES)))
 def test_command_roundtrip(velocity, yaw_rate, name):
     rmp = rp.rmp_type(name)
@@ -223,6 +225,7 @@ def test_command_roundtrip(velocity, yaw_rate, name):
     assert abs(cmd.yaw_rate - yaw_rate) <= math.radians(0.5 / 7.8) + 1e-12
 
 
+@settings(deadline=None)
 @given(st.integers(0, 0x7FF), st.binary(min_size=8, max_size=8))
 def test_frame_roundtrip_both_directions(can_id, data):
     msg = rp.CanMessage(can_id, data)
@@ -236,7 +239,7 @@ angles = st.floats(-math.radians(200), math.radians(200))
 int32s = st.integers(-2**31, 2**31 - 1)
 
 
-@settings(max_examples=200)
+@settings(max_examples=200, deadline=None)
 @given(angles, angles, angles, angles, st.floats(-3.5, 3.5), st.floats(-3.5, 3.5), angles,
        int32s, int32s, int32s, int32s, st.floats(-20, 20), st.integers(0, 3),
        st.integers(0, 2), st.floats(1.4, 800), st.floats(0, 16000), st.floats(-3.5, 3.5),
@@ -292,7 +295,7 @@ def _feed_in_chunks(reader, data, cuts):
     return out
 
 
-@settings(max_examples=300)
+@settings(max_examples=300, deadline=None)
 @given(st.binary(max_size=600), st.lists(st.integers(0, 10000), max_size=8))
 def test_fuzz_random_bytes_no_exception_no_phantom(data, cuts):
     reader = rp.FrameReader()
@@ -306,7 +309,7 @@ def test_fuzz_random_bytes_no_exception_no_phantom(data, cuts):
         == st_.bytes_in == len(data)
 
 
-@settings(max_examples=200)
+@settings(max_examples=200, deadline=None)
 @given(st.lists(st.tuples(st.binary(max_size=40).map(lambda b: b.replace(b'\xf0', b'')),
                           st.integers(0, 0x7FF), st.binary(min_size=8, max_size=8)),
                 min_size=1, max_size=12),
