@@ -143,7 +143,8 @@ def test_sensors_to_team_topics(ros_env, layout):
               '-p', datum]
     if layout == 'one_process':
         pair = ros_env.start([PAIR] + common, name='pair', env={'PYTHONPATH': ROOT})
-        pair.wait_for('PAIR UP /robot1/localizer /robot1/tracker_adapter', timeout=60)
+        pair.wait_for('PAIR UP /robot1/localizer /robot1/tracker_adapter rates 25.0 4.0',
+                      timeout=60)
         processes = [pair]
     else:
         processes = [ros_env.start_module('region_tracking.nodes.localizer_node', *common),
