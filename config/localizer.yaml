@@ -10,6 +10,7 @@
     use_fixed_datum: true
     datum: [34.0205, -118.2856, 0.0]   # [latitude deg, longitude deg, altitude m], WGS84
     gps_default_stddev: 1.0       # m, for fixes with COVARIANCE_TYPE_UNKNOWN
+    gps_antenna: [0.0, 0.0]       # m, [x forward, y left] of the GPS antenna on base_link
     gps_gate: 13.8                # chi-square (2 dof) on the Mahalanobis distance; 0 = off
     gps_reset_timeout: 10.0       # s of only-rejected fixes before re-centring on GPS
     use_imu_orientation: true

@@ -76,6 +76,8 @@ class SensorModel:
     odom: bool = True
     speed_stddev: float = 0.02
     speed_scale: float = 1.01
+    #: GPS antenna position on the robot (x forward, y left), m.
+    antenna: tuple = (0.0, 0.0)
     #: (start, end) windows without GPS.
     outages: list = field(default_factory=list)
     #: (start, end, dx, dy) windows where GPS is displaced (multipath).
@@ -91,7 +93,8 @@ def measurements(duration: float, model: Optional[SensorModel] = None,
     """
     Return (measurements sorted by time, raw GPS [(t, east, north)]) over duration seconds.
 
-    The GPS fixes inside outages are missing; those inside jumps are displaced.
+    The GPS fixes inside outages are missing; those inside jumps are displaced; they are
+    where the antenna is (model.antenna on the robot).
     """
     model = model or SensorModel()
     rng = np.random.default_rng(seed)
@@ -101,7 +104,10 @@ def measurements(duration: float, model: Optional[SensorModel] = None,
         t = k / model.gps_rate
         if _in(model.outages, t):
             continue
-        x, y = truth(t)[:2]
+        x, y, yaw = truth(t)[:3]
+        ax, ay = model.antenna
+        x += math.cos(yaw) * ax - math.sin(yaw) * ay
+        y += math.sin(yaw) * ax + math.cos(yaw) * ay
         east, north = x + rng.normal(0, model.gps_stddev), y + rng.normal(0, model.gps_stddev)
         for start, end, dx, dy in model.jumps:
             if start <= t < end:

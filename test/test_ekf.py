@@ -327,3 +327,29 @@ def test_started_at_marks_the_first_fix():
     assert ekf.process(ImuMeasurement(4.0, 0.0, 0.01, None, 1.0)) == core.TOO_OLD
     ekf.reset()
     assert ekf.started_at is None
+
+
+def test_gps_antenna_offset_is_modelled():
+    # antenna 0.8 m ahead of base_link: ignoring it costs accuracy; modelling it does not
+    model = SensorModel(antenna=(0.8, 0.2))
+    items, _ = measurements(120.0, model, seed=13)
+    _, naive, gps, _ = run(items)
+    ekf, aware, _, _ = run(items, EkfConfig(gps_antenna=(0.8, 0.2)))
+    assert rmse(aware) < 0.25
+    assert rmse(naive) > 2.0 * rmse(aware)
+    x, y = truth(120.0)[:2]
+    assert math.hypot(ekf.x[0] - x, ekf.x[1] - y) < 0.5
+
+
+def test_gps_model_jacobian_matches_finite_differences():
+    x = np.array([1.0, 2.0, 0.7, 1.3, -0.4, 0.01])
+    _, jac = core.gps_model(x, (0.8, -0.3))
+    eps = 1e-6
+    for j in range(6):
+        d = np.zeros(6)
+        d[j] = eps
+        numeric = (core.gps_model(x + d, (0.8, -0.3))[0]
+                   - core.gps_model(x - d, (0.8, -0.3))[0]).reshape(-1) / (2 * eps)
+        assert jac[:, j] == pytest.approx(numeric, abs=1e-6)
+    with pytest.raises(ValueError):
+        EkfConfig(gps_antenna=(50.0, 0.0))

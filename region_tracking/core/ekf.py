@@ -22,7 +22,8 @@ IMU's gyro (rad/s; without it a 0.1 deg/s bias alone tilts a gyro-only heading b
 Prediction integrates a unicycle (constant speed and turn rate between measurements, white
 acceleration noise, bias as a slow random walk); updates are
 
-* GPS: position ``(east, north)`` in the map frame, gated by the squared Mahalanobis distance
+* GPS: position ``(east, north)`` in the map frame of an antenna at ``gps_antenna`` on the
+  robot (nonlinear in yaw when off-centre), gated by the squared Mahalanobis distance
   of the innovation (chi-square, 2 degrees of freedom), so multipath jumps are rejected;
   after ``gps_reset_timeout`` seconds of nothing but rejected fixes the filter re-centres on
   GPS (it, not the GPS, is then the one that is wrong);
@@ -85,6 +86,8 @@ class EkfConfig:
     #: Random walk of the gyro bias, rad/s/sqrt(s), and its initial stddev (rad/s).
     gyro_bias_walk: float = 1e-4
     initial_gyro_bias_stddev: float = 0.01
+    #: Position of the GPS antenna on the robot (x forward, y left, m).
+    gps_antenna: tuple[float, float] = (0.0, 0.0)
     #: Chi-square threshold on the squared Mahalanobis distance of a GPS innovation
     #: (2 dof: 13.8 = 99.9 %); 0 disables the gate.
     gps_gate: float = 13.8
@@ -114,6 +117,11 @@ class EkfConfig:
 
     def __post_init__(self):
         """Refuse settings that would make the filter meaningless."""
+        antenna = tuple(float(v) for v in self.gps_antenna)
+        if len(antenna) != 2 or not all(math.isfinite(v) and abs(v) <= 10.0 for v in antenna):
+            raise ValueError(f'gps_antenna must be 2 finite numbers within 10 m, '
+                             f'got {self.gps_antenna!r}')
+        object.__setattr__(self, 'gps_antenna', antenna)
         for name in ('accel_stddev', 'yaw_accel_stddev', 'slip_stddev', 'gyro_bias_walk',
                      'gps_gate', 'initial_yaw', 'max_lag'):
             value = getattr(self, name)
@@ -284,8 +292,22 @@ class _UnicycleFilter(ExtendedKalmanFilter):
         self.x, _ = unicycle_step(self.x, self.dt)
 
 
-def _h_position(x: np.ndarray) -> np.ndarray:
-    return x[[X, Y]]
+def gps_model(x: np.ndarray, antenna: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
+    """
+    Return (h(x) (2, 1), Jacobian H (2, 6)) of a GPS antenna at antenna (x fwd, y left, m).
+
+    The antenna sits on the robot, so what GPS sees is the base position plus the antenna
+    offset turned by the heading: nonlinear in yaw unless the offset is zero.
+    """
+    state = np.asarray(x, dtype=float).reshape(-1)
+    ax, ay = antenna
+    c, s = math.cos(state[YAW]), math.sin(state[YAW])
+    h = np.array([[state[X] + c * ax - s * ay], [state[Y] + s * ax + c * ay]])
+    jac = np.zeros((2, DIM_X))
+    jac[0, X] = jac[1, Y] = 1.0
+    jac[0, YAW] = -s * ax - c * ay
+    jac[1, YAW] = c * ax - s * ay
+    return h, jac
 
 
 def _jacobian_rows(rows: Sequence[int]):
@@ -295,7 +317,6 @@ def _jacobian_rows(rows: Sequence[int]):
     return matrix
 
 
-_H_GPS = _jacobian_rows([X, Y])
 _H_YAW = _jacobian_rows([YAW])
 _H_SPEED = _jacobian_rows([V])
 #: The gyro reads the yaw rate plus its bias.
@@ -445,7 +466,8 @@ class UnicycleEkf:
         yaw, yaw_var = cfg.initial_yaw, cfg.initial_yaw_stddev ** 2
         if self._yaw_hint is not None and abs(m.t - self._yaw_hint[0]) <= max(cfg.max_lag, 1.0):
             yaw, yaw_var = self._yaw_hint[1], max(self._yaw_hint[2], cfg.min_variance)
-        self._kf.x = np.array([[m.east], [m.north], [wrap_angle(yaw)], [0.0], [0.0], [0.0]])
+        east, north = self._base_from_antenna(m.east, m.north, yaw)
+        self._kf.x = np.array([[east], [north], [wrap_angle(yaw)], [0.0], [0.0], [0.0]])
         P = np.zeros((DIM_X, DIM_X))
         P[:2, :2] = np.asarray(m.covariance, dtype=float)
         P[YAW, YAW] = yaw_var
@@ -459,6 +481,11 @@ class UnicycleEkf:
         self._history = []
         self._remember(None)
         return INITIALIZED
+
+    def _base_from_antenna(self, east: float, north: float, yaw: float) -> tuple[float, float]:
+        ax, ay = self.config.gps_antenna
+        c, s = math.cos(yaw), math.sin(yaw)
+        return east - (c * ax - s * ay), north - (s * ax + c * ay)
 
     def _insert_late(self, m: Measurement) -> str:
         if not self._history or m.t < self._history[0].t:
@@ -528,14 +555,14 @@ class UnicycleEkf:
         kf.P = 0.5 * (kf.P + kf.P.T)
 
     def _update(self, z: np.ndarray, H: np.ndarray, R: np.ndarray,  # noqa: N803
-                angle_rows: Sequence[int] = ()) -> None:
+                angle_rows: Sequence[int] = (), hx=None) -> None:
         def residual(a, b):
             r = a - b
             for i in angle_rows:
                 r[i, 0] = wrap_angle(float(r[i, 0]))
             return r
 
-        self._kf.update(z.reshape(-1, 1), lambda _x: H, lambda x: H @ x, R=R,
+        self._kf.update(z.reshape(-1, 1), lambda _x: H, hx or (lambda x: H @ x), R=R,
                         residual=residual)
         self._condition(self._kf)
 
@@ -543,9 +570,10 @@ class UnicycleEkf:
         cfg = self.config
         z = np.array([[m.east], [m.north]])
         R = np.asarray(m.covariance, dtype=float) + np.eye(2) * cfg.min_variance
+        h, H = gps_model(self._kf.x, cfg.gps_antenna)
         if cfg.gps_gate > 0.0:
-            innovation = z - _h_position(self._kf.x)
-            S = _H_GPS @ self._kf.P @ _H_GPS.T + R
+            innovation = z - h
+            S = H @ self._kf.P @ H.T + R
             d2 = float((innovation.T @ np.linalg.solve(S, innovation))[0, 0])
             if not math.isfinite(d2) or d2 > cfg.gps_gate:
                 if self._rejected_since is None:
@@ -555,12 +583,13 @@ class UnicycleEkf:
                 self._recentre(z, R)
                 return RESET
         self._rejected_since = None
-        self._update(z, _H_GPS, R)
+        self._update(z, H, R, hx=lambda x: gps_model(x, cfg.gps_antenna)[0])
         return ACCEPTED
 
     def _recentre(self, z: np.ndarray, R: np.ndarray) -> None:  # noqa: N803
         """Put the position at the GPS fix, forgetting its correlations with the rest."""
-        self._kf.x[X, 0], self._kf.x[Y, 0] = float(z[0, 0]), float(z[1, 0])
+        self._kf.x[X, 0], self._kf.x[Y, 0] = self._base_from_antenna(
+            float(z[0, 0]), float(z[1, 0]), float(self._kf.x[YAW, 0]))
         P = self._kf.P.copy()
         P[[X, Y], :] = 0.0
         P[:, [X, Y]] = 0.0

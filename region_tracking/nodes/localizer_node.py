@@ -71,6 +71,13 @@ def _datum(value) -> Optional[str]:
     return None
 
 
+def _antenna(value) -> Optional[str]:
+    reason = float_list(2)(value)
+    if reason is None and any(abs(float(v)) > 10.0 for v in value):
+        reason = f'must be within 10 m of base_link, got {value!r}'
+    return reason
+
+
 def _non_negative(value) -> Optional[str]:
     return in_range(0.0, 1e9)(value)
 
@@ -97,6 +104,9 @@ PARAMS = [
           '(default: gps_datum of the sim world).', _datum, read_only=True),
     Param('gps_default_stddev', 1.0,
           'GPS position stddev (m) when the fix says COVARIANCE_TYPE_UNKNOWN.', positive),
+    Param('gps_antenna', [0.0, 0.0],
+          'Position [x forward, y left] (m) of the GPS antenna on base_link.',
+          _antenna),
     Param('gps_gate', _D.gps_gate,
           'Chi-square threshold on the squared Mahalanobis distance of a GPS innovation '
           '(2 dof; 13.8 = 99.9 %); fixes beyond it are rejected as outliers; 0 = no gate.',
@@ -152,9 +162,17 @@ PARAMS = [
 ]
 
 #: Parameters that are EkfConfig fields of the same name.
-_EKF_FIELDS = ('gps_gate', 'gps_reset_timeout', 'accel_stddev', 'yaw_accel_stddev',
-               'slip_stddev', 'gyro_bias_walk', 'initial_yaw', 'initial_yaw_stddev', 'max_lag',
-               'max_gap')
+_EKF_FIELDS = ('gps_antenna', 'gps_gate', 'gps_reset_timeout', 'accel_stddev',
+               'yaw_accel_stddev', 'slip_stddev', 'gyro_bias_walk', 'initial_yaw',
+               'initial_yaw_stddev', 'max_lag', 'max_gap')
+
+
+def _ekf_values(params: dict) -> dict:
+    """Return the EkfConfig fields among params, converted."""
+    values = {n: float(v) for n, v in params.items() if n in _EKF_FIELDS and n != 'gps_antenna'}
+    if 'gps_antenna' in params:
+        values['gps_antenna'] = tuple(float(v) for v in params['gps_antenna'])
+    return values
 
 
 def _seconds(stamp) -> float:
@@ -185,13 +203,13 @@ class LocalizerNode(Node):
     # ------------------------------------------------------------------ parameters
     def _ekf_config(self) -> EkfConfig:
         try:
-            return EkfConfig(**{name: float(self.params[name]) for name in _EKF_FIELDS})
+            return EkfConfig(**_ekf_values(self.params))
         except ValueError as error:
             raise ParameterError(str(error)) from error
 
     def _on_params(self, changed: dict) -> None:
         if any(name in _EKF_FIELDS for name in changed):
-            self.ekf.configure(**{n: float(v) for n, v in changed.items() if n in _EKF_FIELDS})
+            self.ekf.configure(**_ekf_values(changed))
         if 'publish_rate' in changed:
             self._timer.cancel()
             self.destroy_timer(self._timer)
