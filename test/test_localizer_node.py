@@ -89,7 +89,10 @@ def test_odometry_filtered_follows_the_truth_despite_garbage(ros_env):
     assert localizer.alive() and scenario.alive()
     localizer.wait_for('NO_FIX', timeout=30)
     localizer.wait_for(r'non-finite|bad latitude|not a unit quaternion', timeout=30)
-    assert 'Traceback' not in localizer.output
+    # the sensors go quiet: the localizer stops publishing rather than guess
+    scenario.stop()
+    localizer.wait_for('no sensor data for .* s: not publishing', timeout=60)
+    assert localizer.alive() and 'Traceback' not in localizer.output
 
 
 def test_nothing_published_before_a_fix_and_datum_from_first_fix(ros_env):

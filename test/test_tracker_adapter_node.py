@@ -82,7 +82,7 @@ def test_known_pose_transform_and_empty_broadcast(ros_env):
     empty = json_line(targets.wait_for(r'"poses": \[\]', timeout=60))
     assert empty['header']['frame_id'] == 'map' and stamp_of(empty) > 0
     assert not [line for line in poses.lines if line.startswith('{')]
-    pub(ros_env, 'odometry/filtered', 'nav_msgs/msg/Odometry', ODOM, '20')
+    odometry = pub(ros_env, 'odometry/filtered', 'nav_msgs/msg/Odometry', ODOM, '20')
     pose = json_line(poses.wait_for(r'^\{', timeout=60))
     assert pose['header']['frame_id'] == 'map'
     assert pose['pose']['pose']['position']['x'] == 10.0
@@ -101,6 +101,9 @@ def test_known_pose_transform_and_empty_broadcast(ros_env):
     assert target['position']['y'] == pytest.approx(5.0, abs=1e-6)
     assert target['orientation']['z'] == pytest.approx(NORTH['z'], abs=1e-6)
     adapter.wait_for(r'dropped 1 non-finite and 1 out-of-bounds', timeout=30)
+    # the localizer goes quiet: no stale pose is broadcast
+    odometry.stop()
+    adapter.wait_for(r'odometry/filtered is .* s old: team/pose not broadcast', timeout=60)
     assert adapter.alive() and 'Traceback' not in adapter.output
 
 
