@@ -42,6 +42,7 @@ console_scripts = [
     'tracker_adapter = region_tracking.nodes.tracker_adapter_node:main',
     'record = region_tracking.tools.record:main',
     'report = region_tracking.tools.report:main',
+    'robot = region_tracking.nodes.robot:main',
     'sim_team = region_tracking.tools.sim_team:main',
     'sim_world = region_tracking.nodes.sim_world_node:main',
     'experiment = region_tracking.experiments.cli:main',

@@ -22,10 +22,12 @@ driver runs in the same process against the RMP emulator on a pty. A refused par
 stops it with exit code 2.
 """
 
+import json
 import re
 import time
 
 from region_tracking.nodes.robot import ros_arguments
+from region_tracking.tools.sim_team import robot_command, sim_command
 
 TOPIC = 'region_tracking.tools.topic'
 
@@ -47,6 +49,50 @@ def test_ros_arguments():
     argv = ['robot', '--with-driver', '--ros-args', '-r', '__ns:=/r1', '-p', 'a:=1', '--',
             'x', '--ros-args', '-p', 'b:=2']
     assert ros_arguments(argv) == ['-r', '__ns:=/r1', '-p', 'a:=1', '-p', 'b:=2']
+
+
+def test_robot_runs_the_team_nodes_on_sim(ros_env):
+    ros_env.start(sim_command(['robot1'], 4, 1, 1.0), name='sim')
+    robot = ros_env.start(robot_command('robot1', 'cog_following', ['peer_timeout:=4.5']),
+                          name='robot1')
+    robot.wait_for(r'robot /robot1 running localizer, tracker_adapter, planner, navigator',
+                   timeout=90)
+    wanted = ['/robot1/robot', '/robot1/localizer', '/robot1/tracker_adapter',
+              '/robot1/planner', '/robot1/navigator']
+    names = graph_nodes(ros_env, wanted)
+    for name in wanted:
+        assert name in names.split(), names
+    # -p reached the planner; its own config file gave it the rest.
+    robot.wait_for(r'planner of /robot1: strategy cog_following', timeout=30)
+    for topic, kind in (('/robot1/goal_pose', 'geometry_msgs/msg/PoseStamped'),
+                        ('/robot1/cmd_vel', 'geometry_msgs/msg/Twist'),
+                        ('/robot1/team/pose', 'geometry_msgs/msg/PoseWithCovarianceStamped')):
+        echo = ros_env.start_module(TOPIC, 'echo', topic, kind, '--count', '2', '--reliable')
+        assert echo.wait_exit(timeout=90) == 0, echo.output + robot.output[-3000:]
+        msg = json.loads([ln for ln in echo.lines if ln.startswith('{')][0])
+        if 'header' in msg:
+            assert msg['header']['frame_id'] == 'map'
+    robot.stop()
+    assert robot.popen.returncode == 0, robot.output[-3000:]
+    assert 'Traceback' not in robot.output, robot.output[-3000:]
+
+
+def test_robot_with_driver_on_emulated_rmp(ros_env):
+    emulator = ros_env.start_module('region_tracking.tools.rmp_emulator', '--interface',
+                                    'serial', name='emulator')
+    tty = emulator.wait_for(r'ready on serial (\S+)', timeout=60).group(1)
+    robot = ros_env.start_module('region_tracking.nodes.robot', '--with-driver', '--ros-args',
+                                 '-r', '__ns:=/robot1', '-p', f'port:={tty}', name='robot1')
+    robot.wait_for(r'robot /robot1 running rmp_driver, localizer, tracker_adapter, planner, '
+                   r'navigator', timeout=90)
+    names = graph_nodes(ros_env, ['/robot1/rmp_driver', '/robot1/planner'])
+    assert '/robot1/rmp_driver' in names.split(), names
+    echo = ros_env.start_module(TOPIC, 'echo', '/robot1/odom', 'nav_msgs/msg/Odometry',
+                                '--count', '3')
+    assert echo.wait_exit(timeout=90) == 0, echo.output + robot.output[-3000:]
+    robot.stop()
+    assert robot.popen.returncode == 0, robot.output[-3000:]
+    assert 'Traceback' not in robot.output, robot.output[-3000:]
 
 
 def test_robot_refuses_a_bad_parameter(ros_env):
