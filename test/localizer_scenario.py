@@ -158,6 +158,9 @@ def main(argv=None) -> int:
     parser.add_argument('--seed', type=int, default=1)
     parser.add_argument('--gps-delay', type=float, default=0.0,
                         help='publish no fix during the first S seconds (IMU, odom only)')
+    parser.add_argument('--imu-no-orientation', action='store_true',
+                        help='IMU without orientation (covariance[0] = -1, zero quaternion) '
+                             'and with unknown (all zero) gyro covariance')
     parser.add_argument('--gps-latency', type=float, default=0.0,
                         help='fixes arrive S seconds late (stamped when they were taken)')
     parser.add_argument('--outage', type=float, nargs=2, action='append', default=[],
@@ -193,6 +196,11 @@ def main(argv=None) -> int:
         imu.orientation_covariance = [0.0004, 0, 0, 0, 0.0004, 0, 0, 0, 0.0004]
         imu.angular_velocity.z = w + rng.normal(0, 0.01)
         imu.angular_velocity_covariance = [0.0001, 0, 0, 0, 0.0001, 0, 0, 0, 0.0001]
+        if args.imu_no_orientation:
+            imu.orientation.x = imu.orientation.y = imu.orientation.z = 0.0
+            imu.orientation.w = 0.0
+            imu.orientation_covariance = [-1.0] + [0.0] * 8
+            imu.angular_velocity_covariance = [0.0] * 9
         imu.linear_acceleration_covariance[0] = -1.0
         pub_imu.publish(imu)
         odom = Odometry()

@@ -176,3 +176,30 @@ def test_multipath_jump_outage_and_late_fixes(ros_env):
     localizer.wait_for('outside the Mahalanobis gate', timeout=10)
     assert 'gps/fix older than' not in localizer.output   # 0.3 s late is replayed, not lost
     assert 'Traceback' not in localizer.output
+
+
+def test_imu_without_orientation_and_unknown_covariance(ros_env):
+    # REP 145: orientation covariance[0] = -1 -> no orientation (its zero quaternion is not
+    # an error); all-zero gyro covariance -> unknown -> imu_yaw_rate_stddev. The heading then
+    # comes from GPS motion and the odometry's speed.
+    localizer = ros_env.start_module(
+        'region_tracking.nodes.localizer_node', '--ros-args', '-r', f'__ns:={NS}',
+        '--params-file', os.path.join(ROOT, 'config', 'localizer.yaml'), '-p', DATUM_ARG)
+    echo = ros_env.start_module(TOOL, 'echo', f'{NS}/odometry/filtered',
+                                'nav_msgs/msg/Odometry')
+    _, t0 = start_scenario(ros_env, '--imu-no-orientation')
+    wait_until(lambda: any(stamp_of(m) - t0 > 30.0 for m in json_lines(echo)), 120,
+               'odometry/filtered 30 s into the run')
+    late = []
+    for msg in json_lines(echo):
+        if stamp_of(msg) - t0 >= 25.0:
+            x, y, yaw = truth(stamp_of(msg) - t0)[:3]
+            pos, q = msg['pose']['pose']['position'], msg['pose']['pose']['orientation']
+            late.append((math.hypot(pos['x'] - x, pos['y'] - y),
+                         abs(wrap_angle(yaw_from_quaternion(q['x'], q['y'], q['z'], q['w'])
+                                        - yaw))))
+    print(f'gyro-only heading: worst error {max(e for e, _ in late):.2f} m, '
+          f'{max(a for _, a in late):.3f} rad')
+    assert late and max(e for e, _ in late) < 1.5
+    assert max(a for _, a in late) < 0.2
+    assert 'unit quaternion' not in localizer.output
