@@ -91,7 +91,7 @@ def test_odometry_filtered_follows_the_truth_despite_garbage(ros_env):
     localizer.wait_for(r'non-finite|bad latitude|not a unit quaternion', timeout=30)
     # the sensors go quiet: the localizer stops publishing rather than guess
     scenario.stop()
-    localizer.wait_for('no sensor data for .* s: not publishing', timeout=60)
+    localizer.wait_for('no sensor data for .* not publishing', timeout=60)
     assert localizer.alive() and 'Traceback' not in localizer.output
 
 

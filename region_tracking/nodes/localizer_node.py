@@ -340,8 +340,9 @@ class LocalizerNode(Node):
             self.ekf.reset()
             return
         if now_s - self.ekf.t > self.params['sensor_timeout']:
-            self._warn(f'no sensor data for {now_s - self.ekf.t:.1f} s: not publishing '
-                       'odometry/filtered')
+            self._warn(f'no sensor data for {now_s - self.ekf.t:.1f} s (by the stamps of the '
+                       'newest measurement: check sensor clocks if data is flowing): not '
+                       'publishing odometry/filtered')
             return
         x, P = self.ekf.predicted(now_s)
         if not (np.all(np.isfinite(x)) and np.all(np.isfinite(P))):
