@@ -109,6 +109,7 @@ def test_sweep_outputs_and_replay_reproduce_every_run(tmp_path):
         assert (tmp_path / name).stat().st_size > 0, name
     md = (tmp_path / 'summary.md').read_text()
     assert '| Global Max |' in md and '| COG Following |' in md and 'unlimited' in md
+    assert '| change from inf | 8 m |' in md
     summary = summarise(rows, s)
     assert len(summary) == 4 and all(r['runs'] == 2 for r in summary)
     assert out['meta']['runs'] == 8
@@ -120,6 +121,10 @@ def test_sweep_outputs_and_replay_reproduce_every_run(tmp_path):
         assert replay.observation == pytest.approx(float(row['observation']), abs=1e-9)
     in_process, _ = run_sweep(small(workers=1), progress=False)
     assert [r['observation'] for r in in_process] == [r['observation'] for r in rows]
+    # report re-writes the same summary from runs.csv alone
+    (tmp_path / 'summary.md').unlink()
+    assert cli.main(['report', str(tmp_path)]) == 0
+    assert (tmp_path / 'summary.md').read_text() == md
 
 
 def test_cli_run_and_replay(tmp_path, capsys):

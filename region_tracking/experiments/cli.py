@@ -19,6 +19,7 @@ experiment: batch studies of the Region-based Approach in the simulated world (n
     experiment run my_study.yaml            # any scenario file (or a packaged name)
     experiment run fig3 --runs 2 --duration 60 --workers 1 --out /tmp/quick
     experiment replay fig3 --strategy global_max --comm-range 16 --seed 1003
+    experiment report output/fig3           # re-write summary and plot from runs.csv
     experiment list                         # the packaged scenarios
 
 A scenario file is documented in region_tracking/experiments/scenario.py and docs/experiments.md.
@@ -35,7 +36,8 @@ from typing import Optional
 
 from region_tracking.experiments import scenario as scen
 from region_tracking.experiments.runner import run_once
-from region_tracking.experiments.sweep import markdown, run_sweep, write_outputs
+from region_tracking.experiments.sweep import (markdown, paired, read_rows, run_sweep,
+                                               write_outputs)
 
 
 def _overrides(args) -> dict:
@@ -71,6 +73,23 @@ def _replay(args) -> int:
             for item in trace:
                 handle.write(json.dumps({k: (v.tolist() if hasattr(v, 'tolist') else v)
                                          for k, v in item.items()}) + '\n')
+    return 0
+
+
+def _report(args) -> int:
+    scenario = scen.load(os.path.join(args.out_dir, 'scenario.yaml'))
+    rows = read_rows(os.path.join(args.out_dir, 'runs.csv'))
+    meta_path = os.path.join(args.out_dir, 'meta.json')
+    meta = {}
+    if os.path.exists(meta_path):
+        with open(meta_path, encoding='utf-8') as handle:
+            meta = json.load(handle)
+    result = write_outputs(rows, scenario, args.out_dir, meta.get('wall_time_s', 0.0),
+                           meta.get('workers', scenario.workers))
+    if meta:  # keep the measurements of the original sweep
+        with open(meta_path, 'w', encoding='utf-8') as handle:
+            json.dump(meta, handle, indent=2)
+    print(markdown(result['summary'], scenario) + '\n' + paired(rows, scenario))
     return 0
 
 
@@ -114,6 +133,8 @@ def main(argv: Optional[list] = None) -> int:
     p_replay.add_argument('--dt', type=float)
     p_replay.add_argument('--plan-rate', type=float)
     p_replay.add_argument('--trace', help='write one JSON line per plan period here')
+    p_report = sub.add_parser('report', help='re-write summary and plot from a runs.csv')
+    p_report.add_argument('out_dir', help='output directory of a sweep')
     sub.add_parser('list', help='list the packaged scenarios')
     args = parser.parse_args(argv)
     try:
@@ -123,6 +144,8 @@ def main(argv: Optional[list] = None) -> int:
             return _sweep(args.scenario, args)
         if args.command == 'replay':
             return _replay(args)
+        if args.command == 'report':
+            return _report(args)
         return _list()
     except (ValueError, FileNotFoundError) as error:
         print(f'experiment: {error}', file=sys.stderr)

@@ -125,6 +125,50 @@ def markdown(summary: list[dict], scenario: Scenario) -> str:
     return '\n'.join(lines) + '\n'
 
 
+def paired(rows: list[dict], scenario: Scenario) -> str:
+    """
+    Return a Markdown table of each range's change from the first range, paired by seed.
+
+    Every run i uses the same seed (same start, same target trajectories) at every range,
+    so the per-seed difference isolates the effect of the range: mean ± standard error.
+    """
+    if len(scenario.comm_ranges) < 2:
+        return ''
+    labels = [range_label(c) for c in scenario.comm_ranges]
+    first = labels[0]
+    head = f'| change from {first} | ' + ' | '.join(
+        'unlimited' if lab == 'inf' else f'{lab} m' for lab in labels[1:]) + ' |'
+    lines = [head, '|---' * len(labels) + '|']
+    by_key = {(r['strategy'], r['comm_range'], r['seed']): r['observation'] for r in rows}
+    for strategy in scenario.strategies:
+        cells = []
+        for lab in labels[1:]:
+            diffs = [by_key[(strategy, lab, seed)] - by_key[(strategy, first, seed)]
+                     for seed in scenario.seeds()
+                     if (strategy, lab, seed) in by_key and (strategy, first, seed) in by_key]
+            if len(diffs) >= 2:
+                se = float(np.std(diffs, ddof=1) / math.sqrt(len(diffs)))
+                cells.append(f'{np.mean(diffs):+.1f} ± {se:.1f}')
+            else:
+                cells.append('')
+        lines.append(f'| {LABELS.get(strategy, strategy)} | ' + ' | '.join(cells) + ' |')
+    return '\n'.join(lines) + '\n'
+
+
+def read_rows(path: str) -> list[dict]:
+    """Read a runs.csv back into rows (numbers as numbers, 'inf' kept as the label)."""
+    rows = []
+    with open(path, newline='', encoding='utf-8') as handle:
+        for row in csv.DictReader(handle):
+            comm = row['comm_range']
+            rows.append({**row, 'comm_range': comm if comm == 'inf' else range_label(
+                float(comm)), 'run': int(row['run']), 'seed': int(row['seed']),
+                'observation': float(row['observation']), 'sim_time': float(row['sim_time']),
+                'wall_time': float(row['wall_time']), 'plans': int(row['plans']),
+                'exploring': float(row['exploring'])})
+    return rows
+
+
 def plot(summary: list[dict], scenario: Scenario, path: str) -> None:
     """Draw Observation (%) vs comm range, one line per strategy, std error bars (Fig. 3)."""
     import matplotlib
@@ -179,6 +223,10 @@ def write_outputs(rows: list[dict], scenario: Scenario, out_dir: str, wall: floa
                      f'`{scenario.name}`, seeds {scenario.seed}..'
                      f'{scenario.seed + scenario.runs - 1}.\n\n')
         handle.write(markdown(summary, scenario))
+        table = paired(rows, scenario)
+        if table:
+            handle.write('\nChange of the Observation from the first range, paired by seed '
+                         '(mean ± standard error over the runs):\n\n' + table)
     plot(summary, scenario, paths['plot'])
     dump(scenario, paths['scenario.yaml'])
     usage = [resource.getrusage(who) for who in (resource.RUSAGE_SELF,
