@@ -36,3 +36,4 @@
     slow_radius: 1.0
     stuck_timeout: 20.0
     stuck_progress: 0.5
+    goal_refresh_distance: 1.0

@@ -220,6 +220,31 @@ def test_stuck_detection_fires_without_progress():
     assert cmd.status == DRIVING
 
 
+def test_refreshed_goal_keeps_the_stuck_clock():
+    nav = VfhPlus(VfhParams(stuck_timeout=5.0))
+    pose = Pose2D(0.0, 0.0, 0.0)
+    nav.set_goal(10.0, 0.0, 0.0)
+    for t in np.arange(0.0, 5.0, 0.5):
+        nav.set_goal(10.0 + 0.1 * t, 0.0, t)          # a planner re-sending a drifting goal
+        assert nav.compute(pose, 0.0, t).status == DRIVING
+    nav.set_goal(10.6, 0.0, 5.5)
+    assert nav.compute(pose, 0.0, 5.6).status == STUCK
+    nav.set_goal(10.7, 0.0, 6.0)                      # the same goal again: still stuck
+    assert nav.compute(pose, 0.0, 6.1).status == STUCK
+    nav.set_goal(0.0, 10.0, 7.0)                      # a different goal: afresh
+    assert nav.compute(pose, 0.0, 7.1).status == DRIVING
+
+
+def test_reached_then_refreshed_goal_out_of_tolerance_drives_again():
+    nav = VfhPlus()
+    nav.set_goal(1.0, 0.0, 0.0)
+    assert nav.compute(Pose2D(0.9, 0.0, 0.0), 0.0, 0.0).status == REACHED
+    nav.set_goal(1.8, 0.0, 1.0)
+    nav.add_scan(Pose2D(0.9, 0.0, 0.0), ANGLES, np.full(360, math.inf), 0.05, 10.0)
+    cmd = nav.compute(Pose2D(0.9, 0.0, 0.0), 0.0, 1.1)
+    assert cmd.status == DRIVING and cmd.linear > 0.0
+
+
 finite = st.floats(allow_nan=True, allow_infinity=True, width=32)
 
 

@@ -116,6 +116,8 @@ class VfhParams:
     stuck_timeout: float = _p(20.0, 'stuck when the best goal distance improved less than '
                               'stuck_progress in this time (s)', 0.5, 3600.0)
     stuck_progress: float = _p(0.5, 'progress that resets the stuck timer (m)', 0.01, 100.0)
+    goal_refresh_distance: float = _p(1.0, 'a new goal this close to the current one is a '
+                                      'refresh: the stuck timer keeps running (m)', 0.0, 100.0)
 
     def __post_init__(self) -> None:
         """Refuse values out of range or inconsistent with each other."""
@@ -475,6 +477,7 @@ class VfhPlus:
         self._turn_sign = 1.0
         self._best_distance = math.inf
         self._best_time = 0.0
+        self._last_xy: Optional[tuple[float, float]] = None
         #: last histograms, for inspection and plotting
         self.primary = np.zeros(self.params.sectors)
         self.masked = np.zeros(self.params.sectors, dtype=bool)
@@ -492,10 +495,28 @@ class VfhPlus:
         self._previous = None
 
     def set_goal(self, x: float, y: float, now: float) -> bool:
-        """Drive to (x, y) from now on (replacing any goal); False for a non-finite goal."""
+        """
+        Drive to (x, y) from now on, replacing any goal; False for a non-finite goal.
+
+        A goal within goal_refresh_distance of the current one is a refresh (planners
+        re-send their goal at a rate): the stuck clock keeps running, with the progress
+        reference shifted by the goal's move, and a stuck navigator stays stuck. Any other
+        goal starts afresh.
+        """
         if not (math.isfinite(x) and math.isfinite(y) and math.isfinite(now)):
             return False
-        self.goal = (float(x), float(y))
+        new = (float(x), float(y))
+        old = self.goal
+        self.goal = new
+        if old is not None and math.hypot(new[0] - old[0], new[1] - old[1]) \
+                <= self.params.goal_refresh_distance:
+            if self._last_xy is not None and math.isfinite(self._best_distance):
+                px, py = self._last_xy
+                self._best_distance += (math.hypot(new[0] - px, new[1] - py)
+                                        - math.hypot(old[0] - px, old[1] - py))
+            if self.status != STUCK:
+                self.status = DRIVING
+            return True
         self.status = DRIVING
         self._best_distance = math.inf
         self._best_time = now
@@ -532,6 +553,7 @@ class VfhPlus:
         if not (_pose_ok(pose) and math.isfinite(speed) and math.isfinite(now)):
             return VfhCommand(0.0, 0.0, self.status)
         gx, gy = self.goal
+        self._last_xy = (pose.x, pose.y)
         dist = math.hypot(gx - pose.x, gy - pose.y)
         if self.status in (REACHED, STUCK):
             return VfhCommand(0.0, 0.0, self.status, goal_distance=dist)

@@ -20,7 +20,7 @@ Subscribes ``goal_pose`` (geometry_msgs/PoseStamped, frame map, reliable),
 sensor QoS, a robot frame; the laser is taken to sit at the robot centre, facing forward).
 Publishes ``cmd_vel`` (geometry_msgs/Twist, or TwistStamped with ``use_stamped``, reliable)
 at ``control_rate`` and ``navigator/status`` (std_msgs/String: idle, driving, blocked,
-reached, stuck, stale) whenever it changes.
+reached, stuck, stale; transient local) on every change and once a second.
 
 Zero velocity without a goal, with a pose or scan older than its timeout, at the goal and
 when stuck. A new goal replaces the old one. Bad input (NaN, wrong frame, malformed scan) is
@@ -42,13 +42,15 @@ from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
 from region_tracking.core.geometry import Pose2D, yaw_from_quaternion
 from region_tracking.core.vfh import VfhParams, VfhPlus
-from region_tracking.nodes.common import (declare_parameters, in_range, Param,
+from region_tracking.nodes.common import (declare_parameters, in_range, LATCHED_QOS, Param,
                                           ParameterError, positive, RELIABLE_QOS, run_node,
                                           SENSOR_QOS)
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
 
 STALE = 'stale'
+#: navigator/status is re-sent at least this often (s), besides on every change.
+STATUS_PERIOD = 1.0
 _THROTTLE = 5.0
 
 
@@ -107,7 +109,8 @@ class NavigatorNode(Node):
         stamped = bool(self.params['use_stamped'])
         self._cmd_type = TwistStamped if stamped else Twist
         self._cmd_pub = self.create_publisher(self._cmd_type, 'cmd_vel', RELIABLE_QOS)
-        self._status_pub = self.create_publisher(String, 'navigator/status', RELIABLE_QOS)
+        self._status_pub = self.create_publisher(String, 'navigator/status', LATCHED_QOS)
+        self._status_time = -math.inf
         self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, RELIABLE_QOS)
         self.create_subscription(Odometry, 'odometry/filtered', self._on_odom, SENSOR_QOS)
         self.create_subscription(LaserScan, 'scan', self._on_scan, SENSOR_QOS)
@@ -234,8 +237,10 @@ class NavigatorNode(Node):
                 self.get_logger().warning('stuck: no progress towards the goal, stopped')
         self._publish(linear, angular)
         self._last_linear = linear
-        if status != self._status:
+        now = self._now()
+        if status != self._status or now - self._status_time >= STATUS_PERIOD:
             self._status = status
+            self._status_time = now
             self._status_pub.publish(String(data=status))
 
     def _publish(self, linear: float, angular: float) -> None:
