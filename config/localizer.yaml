@@ -14,6 +14,8 @@
     gps_gate: 13.8                # chi-square (2 dof) on the Mahalanobis distance; 0 = off
     gps_reset_timeout: 10.0       # s of only-rejected fixes before re-centring on GPS
     use_imu_orientation: true
+    imu_yaw_gate: 10.8            # chi-square (1 dof) on an IMU yaw innovation; 0 = off
+    imu_reset_timeout: 5.0        # s of only-rejected IMU yaw before taking it anyway
     use_imu_yaw_rate: true
     imu_yaw_stddev: 0.05          # rad, when the IMU orientation covariance is all zeros
     imu_yaw_rate_stddev: 0.02     # rad/s, when the angular velocity covariance is all zeros

@@ -82,6 +82,8 @@ class SensorModel:
     outages: list = field(default_factory=list)
     #: (start, end, dx, dy) windows where GPS is displaced (multipath).
     jumps: list = field(default_factory=list)
+    #: (start, end, dyaw) windows where the IMU yaw is off (magnetic disturbance).
+    yaw_jumps: list = field(default_factory=list)
 
 
 def _in(windows, t):
@@ -118,6 +120,8 @@ def measurements(duration: float, model: Optional[SensorModel] = None,
         t = k / model.imu_rate
         _, _, yaw, _, w = truth(t)
         yaw_m = yaw + rng.normal(0, model.yaw_stddev) if model.imu_orientation else None
+        if yaw_m is not None:
+            yaw_m += sum(d for start, end, d in model.yaw_jumps if start <= t < end)
         out.append(ImuMeasurement(t, yaw_m, model.yaw_stddev ** 2,
                                   w + model.yaw_rate_bias + rng.normal(0, model.yaw_rate_stddev),
                                   model.yaw_rate_stddev ** 2))

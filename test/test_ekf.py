@@ -353,3 +353,27 @@ def test_gps_model_jacobian_matches_finite_differences():
         assert jac[:, j] == pytest.approx(numeric, abs=1e-6)
     with pytest.raises(ValueError):
         EkfConfig(gps_antenna=(50.0, 0.0))
+
+
+def test_imu_yaw_disturbance_rejected():
+    # a 1 rad magnetic disturbance for 3 s: the gyro carries the heading through it
+    items, _ = measurements(60.0, SensorModel(yaw_jumps=[(30.0, 33.0, 1.0)]), seed=14)
+    ekf = UnicycleEkf()
+    worst, outcomes = 0.0, {}
+    for m in items:
+        outcome = ekf.process(m)
+        if isinstance(m, ImuMeasurement) and 30.0 <= m.t < 33.0:
+            outcomes[outcome] = outcomes.get(outcome, 0) + 1
+        if 25.0 <= m.t <= 40.0:
+            worst = max(worst, abs(wrap_angle(ekf.x[2] - truth(m.t)[2])))
+    assert outcomes == {core.REJECTED: 150}
+    assert worst < 0.05
+
+
+def test_persistent_imu_yaw_offset_is_taken_after_the_timeout():
+    items, _ = measurements(60.0, SensorModel(yaw_jumps=[(30.0, 100.0, 1.0)]), seed=15)
+    ekf = UnicycleEkf(EkfConfig(imu_reset_timeout=5.0))
+    outcomes = [(m.t, ekf.process(m)) for m in items]
+    resets = [t for t, outcome in outcomes if outcome == core.RESET]
+    assert resets and 35.0 <= resets[0] < 36.0
+    assert abs(wrap_angle(ekf.x[2] - truth(60.0)[2] - 1.0)) < 0.1

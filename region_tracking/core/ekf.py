@@ -27,7 +27,9 @@ acceleration noise, bias as a slow random walk); updates are
   of the innovation (chi-square, 2 degrees of freedom), so multipath jumps are rejected;
   after ``gps_reset_timeout`` seconds of nothing but rejected fixes the filter re-centres on
   GPS (it, not the GPS, is then the one that is wrong);
-* IMU: yaw from the orientation and/or the gyro's rate (yaw rate + bias);
+* IMU: yaw from the orientation (gated like GPS, 1 dof, against magnetic disturbances; after
+  ``imu_reset_timeout`` seconds of rejections the heading is set to the IMU's) and/or the
+  gyro's rate (yaw rate + bias, not gated);
 * odometry: forward speed.
 
 Measurements carry their own stamps. A measurement older than the filter's time (but within
@@ -63,8 +65,8 @@ COVARIANCE_TYPE_KNOWN = 3
 
 #: Outcomes of :meth:`UnicycleEkf.process`.
 ACCEPTED = 'accepted'
-REJECTED = 'rejected'          # GPS fix outside the Mahalanobis gate
-RESET = 'reset'                # GPS rejected for too long: filter re-centred on GPS
+REJECTED = 'rejected'          # GPS fix (or IMU yaw) outside the Mahalanobis gate
+RESET = 'reset'                # rejected for too long: filter re-centred on GPS (or IMU yaw)
 INITIALIZED = 'initialized'    # first GPS fix: the filter starts here
 WAITING = 'waiting'            # no GPS fix yet, measurement kept only as a yaw hint
 TOO_OLD = 'too_old'            # older than the replay window
@@ -93,6 +95,11 @@ class EkfConfig:
     gps_gate: float = 13.8
     #: Seconds of nothing but rejected GPS fixes after which the filter re-centres on GPS.
     gps_reset_timeout: float = 10.0
+    #: Chi-square threshold (1 dof: 10.8 = 99.9 %) on an IMU yaw innovation, against
+    #: magnetic disturbances; 0 disables. The gyro is not gated.
+    imu_yaw_gate: float = 10.8
+    #: Seconds of nothing but rejected IMU yaw after which the heading is set to the IMU's.
+    imu_reset_timeout: float = 5.0
     #: Heading used at start when no IMU orientation has been seen (rad) and its stddev.
     initial_yaw: float = 0.0
     initial_yaw_stddev: float = math.pi
@@ -123,14 +130,14 @@ class EkfConfig:
                              f'got {self.gps_antenna!r}')
         object.__setattr__(self, 'gps_antenna', antenna)
         for name in ('accel_stddev', 'yaw_accel_stddev', 'slip_stddev', 'gyro_bias_walk',
-                     'gps_gate', 'initial_yaw', 'max_lag'):
+                     'gps_gate', 'imu_yaw_gate', 'initial_yaw', 'max_lag'):
             value = getattr(self, name)
             if not math.isfinite(value) or (name != 'initial_yaw' and value < 0.0):
                 raise ValueError(f'{name} must be finite and >= 0, got {value!r}')
-        for name in ('gps_reset_timeout', 'initial_yaw_stddev', 'initial_speed_stddev',
-                     'initial_yaw_rate_stddev', 'initial_gyro_bias_stddev', 'max_step',
-                     'min_variance', 'max_speed', 'max_yaw_rate', 'max_position',
-                     'max_variance', 'max_gap'):
+        for name in ('gps_reset_timeout', 'imu_reset_timeout', 'initial_yaw_stddev',
+                     'initial_speed_stddev', 'initial_yaw_rate_stddev',
+                     'initial_gyro_bias_stddev', 'max_step', 'min_variance', 'max_speed',
+                     'max_yaw_rate', 'max_position', 'max_variance', 'max_gap'):
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0.0):
                 raise ValueError(f'{name} must be finite and > 0, got {value!r}')
@@ -330,7 +337,7 @@ class _Snapshot:
     t: float
     x: np.ndarray
     P: np.ndarray
-    rejected_since: Optional[float]
+    rejected_since: dict
     measurement: Optional[Measurement]
 
 
@@ -355,7 +362,8 @@ class UnicycleEkf:
         self.t: Optional[float] = None
         #: Time of the fix that started the filter (None before).
         self.started_at: Optional[float] = None
-        self._rejected_since: Optional[float] = None
+        #: When each gated input ('gps', 'yaw') started being rejected without a break.
+        self._rejected_since: dict[str, float] = {}
         self._history: list[_Snapshot] = []
         self._yaw_hint: Optional[tuple[float, float, float]] = None
         #: How many measurements ended in each outcome (ACCEPTED, REJECTED, ...).
@@ -395,7 +403,7 @@ class UnicycleEkf:
         """Forget everything: the next GPS fix starts the filter again."""
         self.t = None
         self.started_at = None
-        self._rejected_since = None
+        self._rejected_since = {}
         self._history.clear()
         self._yaw_hint = None
 
@@ -477,7 +485,7 @@ class UnicycleEkf:
         self._kf.P = P
         self.t = m.t
         self.started_at = m.t
-        self._rejected_since = None
+        self._rejected_since = {}
         self._history = []
         self._remember(None)
         return INITIALIZED
@@ -508,11 +516,11 @@ class UnicycleEkf:
         self._kf.x = snap.x.copy()
         self._kf.P = snap.P.copy()
         self.t = snap.t
-        self._rejected_since = snap.rejected_since
+        self._rejected_since = dict(snap.rejected_since)
 
     def _remember(self, m: Optional[Measurement]) -> None:
         self._history.append(_Snapshot(self.t, self._kf.x.copy(), self._kf.P.copy(),
-                                       self._rejected_since, m))
+                                       dict(self._rejected_since), m))
         cutoff = self.t - self.config.max_lag
         # keep the newest snapshot at or before the cutoff as the replay base
         drop = 0
@@ -524,7 +532,7 @@ class UnicycleEkf:
     def _apply(self, m: Measurement) -> str:
         """Predict to m.t, then update with m; undo the whole step if it went non-finite."""
         saved_x, saved_p = self._kf.x.copy(), self._kf.P.copy()
-        saved_t, saved_rejected = self.t, self._rejected_since
+        saved_t, saved_rejected = self.t, dict(self._rejected_since)
         self._predict(self._kf, m.t - self.t)
         self.t = m.t
         if isinstance(m, GpsMeasurement):
@@ -576,13 +584,12 @@ class UnicycleEkf:
             S = H @ self._kf.P @ H.T + R
             d2 = float((innovation.T @ np.linalg.solve(S, innovation))[0, 0])
             if not math.isfinite(d2) or d2 > cfg.gps_gate:
-                if self._rejected_since is None:
-                    self._rejected_since = m.t
-                if m.t - self._rejected_since < cfg.gps_reset_timeout:
+                since = self._rejected_since.setdefault('gps', m.t)
+                if m.t - since < cfg.gps_reset_timeout:
                     return REJECTED
                 self._recentre(z, R)
                 return RESET
-        self._rejected_since = None
+        self._rejected_since.pop('gps', None)
         self._update(z, H, R, hx=lambda x: gps_model(x, cfg.gps_antenna)[0])
         return ACCEPTED
 
@@ -595,12 +602,36 @@ class UnicycleEkf:
         P[:, [X, Y]] = 0.0
         P[:2, :2] = R
         self._kf.P = P
-        self._rejected_since = None
+        self._rejected_since.pop('gps', None)
+
+    def _gate_yaw(self, m: ImuMeasurement) -> str:
+        """Return ACCEPTED, REJECTED or RESET (heading set to the IMU's) for m's yaw."""
+        cfg = self.config
+        variance = max(m.yaw_variance, cfg.min_variance)
+        innovation = wrap_angle(m.yaw - float(self._kf.x[YAW, 0]))
+        d2 = innovation * innovation / (float(self._kf.P[YAW, YAW]) + variance)
+        if cfg.imu_yaw_gate <= 0.0 or d2 <= cfg.imu_yaw_gate:
+            self._rejected_since.pop('yaw', None)
+            return ACCEPTED
+        since = self._rejected_since.setdefault('yaw', m.t)
+        if m.t - since < cfg.imu_reset_timeout:
+            return REJECTED
+        self._kf.x[YAW, 0] = wrap_angle(m.yaw)
+        P = self._kf.P.copy()
+        P[YAW, :] = 0.0
+        P[:, YAW] = 0.0
+        P[YAW, YAW] = variance
+        self._kf.P = P
+        self._rejected_since.pop('yaw', None)
+        return RESET
 
     def _update_imu(self, m: ImuMeasurement) -> str:
         floor = self.config.min_variance
         values, rows, variances, angles = [], [], [], []
+        outcome = ACCEPTED
         if m.yaw is not None:
+            outcome = self._gate_yaw(m)
+        if m.yaw is not None and outcome == ACCEPTED:
             angles.append(len(values))
             values.append(wrap_angle(m.yaw))
             rows.append(_H_YAW)
@@ -609,8 +640,9 @@ class UnicycleEkf:
             values.append(m.yaw_rate)
             rows.append(_H_GYRO)
             variances.append(max(m.yaw_rate_variance, floor))
-        self._update(np.array(values), np.vstack(rows), np.diag(variances), angles)
-        return ACCEPTED
+        if values:
+            self._update(np.array(values), np.vstack(rows), np.diag(variances), angles)
+        return outcome
 
     def _update_speed(self, m: SpeedMeasurement) -> str:
         R = np.array([[max(m.variance, self.config.min_variance)]])

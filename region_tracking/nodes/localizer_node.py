@@ -115,6 +115,12 @@ PARAMS = [
           'After this many seconds of nothing but rejected fixes the filter re-centres on GPS.',
           positive),
     Param('use_imu_orientation', True, 'Use the IMU orientation (yaw).', _boolean),
+    Param('imu_yaw_gate', _D.imu_yaw_gate,
+          'Chi-square threshold (1 dof; 10.8 = 99.9 %) on an IMU yaw innovation (magnetic '
+          'disturbances); 0 = no gate. The gyro is never gated.', _non_negative),
+    Param('imu_reset_timeout', _D.imu_reset_timeout,
+          'After this many seconds of nothing but rejected IMU yaw the heading is set to it.',
+          positive),
     Param('use_imu_yaw_rate', True, 'Use the IMU angular velocity about z.', _boolean),
     Param('imu_yaw_stddev', 0.05,
           'IMU yaw stddev (rad) when its orientation covariance is all zeros (unknown).',
@@ -162,9 +168,9 @@ PARAMS = [
 ]
 
 #: Parameters that are EkfConfig fields of the same name.
-_EKF_FIELDS = ('gps_antenna', 'gps_gate', 'gps_reset_timeout', 'accel_stddev',
-               'yaw_accel_stddev', 'slip_stddev', 'gyro_bias_walk', 'initial_yaw',
-               'initial_yaw_stddev', 'max_lag', 'max_gap')
+_EKF_FIELDS = ('gps_antenna', 'gps_gate', 'gps_reset_timeout', 'imu_yaw_gate',
+               'imu_reset_timeout', 'accel_stddev', 'yaw_accel_stddev', 'slip_stddev',
+               'gyro_bias_walk', 'initial_yaw', 'initial_yaw_stddev', 'max_lag', 'max_gap')
 
 
 def _ekf_values(params: dict) -> dict:
@@ -245,9 +251,12 @@ class LocalizerNode(Node):
         if outcome == core.REJECTED:
             self._warn(f'{what}: outside the Mahalanobis gate (outlier?), rejected '
                        f'({self.ekf.counts.get(core.REJECTED, 0)} so far)')
-        elif outcome == core.RESET:
+        elif outcome == core.RESET and isinstance(measurement, GpsMeasurement):
             self.get_logger().warning(f'{what}: GPS disagreed for '
                                       f'{self.params["gps_reset_timeout"]} s: re-centred on GPS')
+        elif outcome == core.RESET:
+            self.get_logger().warning(f'{what}: IMU yaw disagreed for '
+                                      f'{self.params["imu_reset_timeout"]} s: heading set to it')
         elif outcome == core.TOO_OLD and not self._predates_filter(measurement):
             self._warn(f'{what} older than the {self.params["max_lag"]} s replay window: '
                        'dropped')
