@@ -26,6 +26,8 @@ import math
 import os
 import time
 
+import pytest
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CONFIG = os.path.join(ROOT, 'config', 'navigator.yaml')
 NODE = 'region_tracking.nodes.navigator_node'
@@ -181,16 +183,20 @@ def test_bad_parameters_refused_and_node_constructible_in_process(ros_env):
     probe.wait_for(r'SAFETY True 0.3')
 
 
-def test_sim_world_robot_reaches_goal_behind_obstacle(ros_env):
+@pytest.mark.parametrize('sim_time', [False, True], ids=['wall_time', 'sim_time_2x'])
+def test_sim_world_robot_reaches_goal_behind_obstacle(ros_env, sim_time):
     """sim_world publishes scan and ground-truth pose; the navigator drives robot1 round a disc."""
+    clock = ['-p', 'publish_clock:=true', '-p', 'real_time_factor:=2.0'] if sim_time else []
+    nav_clock = ['-p', 'use_sim_time:=true'] if sim_time else []
     obstacle = (9.0, 10.0, 0.6)
     radius = 0.4
     ros_env.start_module(
         SIM, '--ros-args', '-p', 'robot_names:=[robot1]', '-p', 'robot_poses:=[5.0, 10.0, 0.0]',
         '-p', 'world_bounds:=[0.0, 0.0, 20.0, 20.0]',
         '-p', f'obstacle_circles:=[{obstacle[0]}, {obstacle[1]}, {obstacle[2]}]',
-        '-p', 'num_targets:=0', '-p', f'robot_radius:={radius}', name='sim')
-    nav = ros_env.start_module(NODE, *NS, '-r', 'odometry/filtered:=sim/ground_truth')
+        '-p', 'num_targets:=0', '-p', f'robot_radius:={radius}', *clock, name='sim')
+    nav = ros_env.start_module(NODE, *NS, '-r', 'odometry/filtered:=sim/ground_truth',
+                               *nav_clock)
     truth = ros_env.start_module(TOOL, 'echo', '/robot1/sim/ground_truth',
                                  'nav_msgs/msg/Odometry', name='truth')
     status = echo(ros_env, '/robot1/navigator/status', 'std_msgs/msg/String', 'status')
@@ -207,4 +213,5 @@ def test_sim_world_robot_reaches_goal_behind_obstacle(ros_env):
     assert clearance > 0.0, clearance
     assert max(x for x, _ in poses) > 12.0
     assert nav.alive(), nav.output
-    print(f'\nsim_world: reached (13, 10) with min clearance {clearance:.3f} m')
+    print(f'\nsim_world ({"sim" if sim_time else "wall"} time): reached (13, 10) with min '
+          f'clearance {clearance:.3f} m')

@@ -51,6 +51,8 @@ from std_msgs.msg import String
 STALE = 'stale'
 #: navigator/status is re-sent at least this often (s), besides on every change.
 STATUS_PERIOD = 1.0
+#: Scans with more beams than this are refused as garbage.
+MAX_BEAMS = 20000
 _THROTTLE = 5.0
 
 
@@ -196,7 +198,8 @@ class NavigatorNode(Node):
             return
         n = len(msg.ranges)
         numbers = (msg.angle_min, msg.angle_increment, msg.range_min, msg.range_max)
-        if n == 0 or not all(math.isfinite(v) for v in numbers) or msg.range_min < 0.0 \
+        if n == 0 or n > MAX_BEAMS or not all(math.isfinite(v) for v in numbers) \
+                or msg.range_min < 0.0 \
                 or msg.range_max <= msg.range_min or (n > 1 and msg.angle_increment == 0.0) \
                 or abs(msg.angle_increment) * (n - 1) > 2.0 * math.pi + 1e-3:
             self._warn('malformed scan (angles or range limits): dropped')
