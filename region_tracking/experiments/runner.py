@@ -38,6 +38,7 @@ from region_tracking.core.motion import drive_towards_many
 from region_tracking.core.planner import RegionPlanner
 from region_tracking.core.team import TeamState
 from region_tracking.experiments.scenario import planner_range, range_label, Scenario
+from region_tracking.sim.oracle import greedy_cover
 from region_tracking.sim.world import World
 
 
@@ -75,6 +76,9 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
     """
     Simulate one run of scenario with one strategy and one comm range (m, inf = unlimited).
 
+    strategy 'oracle' places the robots centrally by greedy maximum coverage of the true
+    targets (region_tracking.sim.oracle; the comm range does not apply to it).
+
     trace, when given, receives one dict per plan period (time, robot poses, goals, targets,
     n(t)) for plots and replays.
     """
@@ -82,6 +86,7 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
     world = build_world(scenario, seed)
     config = scenario.planner_config(strategy, comm_range)
     planner = RegionPlanner(config)
+    oracle = scenario.oracle_config() if strategy == 'oracle' else None
     sensor = scenario.sensor_model()
     sense_rng = np.random.default_rng(np.random.SeedSequence(seed).spawn(4)[3])
     names = world.robot_names
@@ -117,7 +122,10 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
                 for other, pose, seen in reports:
                     team.update_pose(other, pose, None, now)
                     team.update_targets(other, seen, now)
-            for i, name in enumerate(names):
+            if strategy == 'oracle':
+                goals = greedy_cover(poses[:, :2], targets, world.bounds, oracle).goals
+                plans += len(names)
+            for i, name in enumerate(names if strategy != 'oracle' else ()):
                 plan = planner.plan(name, teams[name], now)
                 goals[i] = (plan.goal.x, plan.goal.y)
                 plans += 1

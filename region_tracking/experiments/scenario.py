@@ -26,6 +26,8 @@ A scenario file (config/experiments/<name>.yaml) looks like::
     planner: {grid_resolution: 1.0}      # any PlannerConfig field but strategy/comm_range
     strategies: [global_max, local_gradient, cog_following]
     comm_ranges: [inf, 48, 40, 32, 24, 16, 8]   # m; inf (or -1) = unlimited
+    variants:           # optional: named strategy variants usable in strategies
+      plus_goals: {strategy: region_plus, planner: {plus_memory: false, plus_prior: false}}
     runs: 10
     duration: 600.0     # simulated s per run
     dt: 0.1             # world step, s
@@ -35,7 +37,9 @@ A scenario file (config/experiments/<name>.yaml) looks like::
     track_memory: 0.0   # s a robot keeps reporting a target it lost (0 = only what it sees)
 
 Every key is optional (defaults: the paper's Section 4.1 study). Unknown keys are refused,
-so a typo does not silently run the default.
+so a typo does not silently run the default. Besides the planner's STRATEGIES, ``strategies``
+may name ``oracle`` (simulation only: region_tracking.sim.oracle, every target known) and any
+label of ``variants`` (a planner strategy with planner fields of its own, for ablations).
 """
 
 from __future__ import annotations
@@ -46,10 +50,14 @@ import os
 from typing import Optional
 
 from region_tracking.core.planner import PlannerConfig, STRATEGIES
+from region_tracking.sim.oracle import OracleConfig
 from region_tracking.sim.obstacles import ObstacleMap
 from region_tracking.sim.sensors import TargetSensor
 from region_tracking.sim.world import WorldConfig
 import yaml
+
+#: Strategies only the simulation can run (not planner strategies).
+SIM_STRATEGIES = ('oracle',)
 
 #: Where the scenario files live in the source tree (config/experiments/).
 SOURCE_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
@@ -86,6 +94,8 @@ class Scenario:
     #: s; > 0: each robot keeps reporting a target it lost for this long, at the last place it
     #: saw it (a coasting tracker; needs the perfect sensor). 0 = report what is in view now.
     track_memory: float = 0.0
+    #: label -> {'strategy': a planner strategy, 'planner': {PlannerConfig fields}}.
+    variants: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         """Normalise the ranges (inf / -1 / 'inf' = unlimited) and validate everything."""
@@ -114,8 +124,15 @@ class Scenario:
                                  'false alarms): it follows targets by their true identity')
         if self.plan_rate * self.dt > 1.0 + 1e-9:
             raise ValueError('plan_rate must be at most 1 / dt (one plan per world step)')
-        if not self.strategies or any(s not in STRATEGIES for s in self.strategies):
-            raise ValueError(f'strategies must be a non-empty subset of {list(STRATEGIES)}, '
+        for label, variant in self.variants.items():
+            if (not isinstance(variant, dict) or set(variant) - {'strategy', 'planner'}
+                    or variant.get('strategy') not in STRATEGIES
+                    or not isinstance(variant.get('planner', {}), dict)):
+                raise ValueError(f'variants: {label!r} must be {{strategy: one of '
+                                 f'{list(STRATEGIES)}, planner: {{...}}}}, got {variant!r}')
+        known = list(STRATEGIES) + list(SIM_STRATEGIES) + list(self.variants)
+        if not self.strategies or any(s not in known for s in self.strategies):
+            raise ValueError(f'strategies must be a non-empty subset of {known}, '
                              f'got {self.strategies!r}')
         if not self.comm_ranges:
             raise ValueError('comm_ranges must not be empty')
@@ -160,10 +177,19 @@ class Scenario:
     def planner_config(self, strategy: str, comm_range: float) -> PlannerConfig:
         """Return the validated PlannerConfig of one strategy at one range (inf = -1)."""
         values = dict(self.planner)
+        if strategy in self.variants:
+            values.update(self.variants[strategy].get('planner', {}))
+            strategy = self.variants[strategy]['strategy']
+        elif strategy in SIM_STRATEGIES:
+            strategy = 'global_max'     # unused: the runner plans these itself
         values.setdefault('bounds', tuple(float(v) for v in self.world_config().bounds))
         values['bounds'] = tuple(float(v) for v in values['bounds'])
         return PlannerConfig().with_changes(strategy=strategy,
                                             comm_range=planner_range(comm_range), **values)
+
+    def oracle_config(self) -> OracleConfig:
+        """Return the oracle's settings: the scenario's sensing range, defaults otherwise."""
+        return OracleConfig(sensing_range=float(self.sensor_model().max_range))
 
     def seeds(self) -> list[int]:
         """Return the seed of every run (run i: seed + i)."""

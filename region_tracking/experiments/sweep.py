@@ -40,6 +40,7 @@ from region_tracking.experiments.runner import run_job
 from region_tracking.experiments.scenario import dump, parse_range, range_label, Scenario
 
 LABELS = {'global_max': 'Global Max', 'local_gradient': 'Local Gradient',
+          'acmommt': 'A-CMOMMT', 'region_plus': 'Region Plus', 'oracle': 'Oracle',
           'cog_following': 'COG Following'}
 CSV_FIELDS = ['scenario', 'strategy', 'comm_range', 'run', 'seed', 'observation', 'sim_time',
               'wall_time', 'plans', 'exploring']
