@@ -139,6 +139,14 @@ def remove_orphan_shm(since: float) -> None:
                 held.add(os.readlink(f'/proc/{pid}/fd/{fd}'))
         except OSError:
             continue
+        # Fast DDS keeps only the *_el lock files open; the segments and ports themselves
+        # are only mmapped. Unlinking a live one cuts that process off from new peers.
+        try:
+            with open(f'/proc/{pid}/maps', encoding='utf-8', errors='replace') as maps:
+                held.update(line.split(None, 5)[5].strip() for line in maps
+                            if '/dev/shm/' in line and len(line.split(None, 5)) == 6)
+        except OSError:
+            continue
     for name in names:
         path = os.path.join('/dev/shm', name)
         try:
