@@ -94,18 +94,20 @@ def direct_plan(planner: RegionPlanner, team: TeamState) -> tuple:
     return planner.grid.centre(*strategies.global_max(big_u)), d_r, d_t
 
 
-def timed(function, repeats: int) -> tuple[float, float]:
+def timed(function, repeats: int) -> tuple[float, float, float]:
     """
-    Return (best, median) wall time of function() over repeats calls, ms.
+    Return (best wall, median wall, mean CPU) time of function() over repeats calls, ms.
 
-    The best time is the least disturbed by the other jobs on a shared machine.
+    The best wall time is the least disturbed by the other jobs on a shared machine; the CPU
+    time of this process (single-threaded code) is what an unloaded machine would take.
     """
-    times = []
+    times, cpu = [], 0.0
     for _ in range(repeats):
-        start = time.perf_counter()
+        start, start_cpu = time.perf_counter(), time.process_time()
         function()
         times.append(time.perf_counter() - start)
-    return 1e3 * min(times), 1e3 * statistics.median(times)
+        cpu += time.process_time() - start_cpu
+    return 1e3 * min(times), 1e3 * statistics.median(times), 1e3 * cpu / repeats
 
 
 def run() -> list:
@@ -117,9 +119,10 @@ def run() -> list:
             planner = RegionPlanner(PlannerConfig(
                 bounds=(0.0, 0.0, size, size), robot_model=robot, target_model=target,
                 region_model=region))
-            fast_ms, fast_median = timed(lambda: planner.plan('robot000', team, 0.0), repeats)
+            fast_ms, fast_median, fast_cpu = timed(lambda: planner.plan('robot000', team, 0.0),
+                                                   repeats)
             base_repeats = max(1, repeats // 30) if size < 100 else 1
-            base_ms, _ = timed(lambda: direct_plan(planner, team), base_repeats)
+            base_ms, _, base_cpu = timed(lambda: direct_plan(planner, team), base_repeats)
             # Accuracy: no target merging, so every point stays on its cell centre.
             exact = RegionPlanner(dataclasses.replace(planner.config, merge_radius=0.0))
             snapped = make_team(n_robots, n_targets, size, snap=True)
@@ -131,12 +134,17 @@ def run() -> list:
                     f'{robot}/{target}/{region}')
             rows.append({'name': f'plan_{label}_{model_name}', 'value': fast_ms, 'unit': 'ms',
                          'goal': f'< {goal_ms:g} ms', 'met': fast_ms < goal_ms,
-                         'note': f'{what}; best of {repeats}, median {fast_median:.3g} ms, '
-                                 f'load average {os.getloadavg()[0]:.1f}'})
+                         'note': f'{what}; wall time, best of {repeats}, median '
+                                 f'{fast_median:.3g} ms, load average {os.getloadavg()[0]:.1f}'})
+            rows.append({'name': f'plan_{label}_{model_name}_cpu', 'value': fast_cpu,
+                         'unit': 'ms', 'goal': f'< {goal_ms:g} ms', 'met': fast_cpu < goal_ms,
+                         'note': f'{what}; CPU time of this process per plan, mean of '
+                                 f'{repeats}'})
             rows.append({'name': f'plan_{label}_{model_name}_direct_baseline', 'value': base_ms,
                          'unit': 'ms', 'goal': '', 'met': None,
                          'note': f'{what}; densities by direct convolution, best of '
-                                 f'{base_repeats}; {base_ms / fast_ms:.0f}x the planner'})
+                                 f'{base_repeats}; {base_ms / fast_ms:.0f}x the planner; CPU '
+                                 f'{base_cpu:.4g} ms'})
             rows.append({'name': f'density_{label}_{model_name}_vs_direct', 'value': error,
                          'unit': 'rel. max diff', 'goal': '< 0.01', 'met': error < 0.01,
                          'note': 'largest |fast - direct| of Dr and Dt over its peak, points '

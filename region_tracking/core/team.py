@@ -114,11 +114,14 @@ def merge_targets(groups: Sequence[np.ndarray], merge_radius: float) -> np.ndarr
         graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])),
                            shape=(len(pts), len(pts)))
         count, labels = connected_components(graph, directed=False)
-        merged = np.zeros((count, 2))
-        for label in range(count):
-            members = pts[labels == label]
-            order = np.lexsort((members[:, 1], members[:, 0]))
-            merged[label] = members[order].mean(axis=0)
+        # Sum each group's members in (x, y) order, so the mean is bit-for-bit the same
+        # whatever order the groups came in.
+        order = np.lexsort((pts[:, 1], pts[:, 0], labels))
+        labels, ordered = labels[order], pts[order]
+        sizes = np.bincount(labels, minlength=count)
+        merged = np.stack([np.bincount(labels, ordered[:, 0], minlength=count) / sizes,
+                           np.bincount(labels, ordered[:, 1], minlength=count) / sizes],
+                          axis=1)
     order = np.lexsort((merged[:, 1], merged[:, 0]))
     return merged[order]
 
