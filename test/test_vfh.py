@@ -150,6 +150,9 @@ def test_cost_prefers_target_then_previous():
     assert select_direction([10.0, 30.0], 12.0, 30.0, 30.0, p) == 10.0
     assert select_direction([10.0, 14.0], 12.0, 14.0, 14.0, p) == 14.0
     assert select_direction([], 0.0, 0.0, 0.0, p) is None
+    # a tie goes to the right of the heading (keep right), whichever way the robot faces
+    assert select_direction([8.0, 64.0], 0.0, 0.0, 0.0, p) == 64.0
+    assert select_direction([44.0, 28.0], 36.0, 36.0, 36.0, p) == 28.0
 
 
 def test_free_space_drives_straight_at_goal():

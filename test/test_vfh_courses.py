@@ -190,3 +190,52 @@ def test_dense_random_fields_never_collide():
     assert sum(r.collisions for r in runs) == 0
     assert reached + stuck == 20
     assert reached >= 16
+
+
+def swap_places(starts, goals, t_max=60.0):
+    """Run one VFH+ per robot in one world, each seeing the others in its laser."""
+    obstacles = ObstacleMap()
+    world = World(WorldConfig(bounds=(-30.0, -30.0, 40.0, 40.0), robot_radius=RADIUS,
+                              cmd_timeout=1.0), obstacles=obstacles)
+    navs = {}
+    for i, (start, goal) in enumerate(zip(starts, goals)):
+        world.add_robot(f'r{i}', Pose2D(*start))
+        navs[f'r{i}'] = VfhPlus(PARAMS)
+        navs[f'r{i}'].set_goal(goal[0], goal[1], 0.0)
+    laser = LaserScanner(noise_std=0.01)
+    rng = np.random.default_rng(0)
+    closest, status = math.inf, {}
+    while world.time < t_max and not (status and all(s in (REACHED, STUCK)
+                                                     for s in status.values())):
+        for name, nav in navs.items():
+            pose = world.robot_pose(name)
+            others = world.robot_circles(exclude=name)
+            nav.add_scan(pose, laser.angles(), laser.scan(pose, obstacles, others, rng),
+                         laser.range_min, laser.range_max)
+            cmd = nav.compute(pose, world.robot_velocity(name)[0], world.time)
+            status[name] = cmd.status
+            world.command(name, cmd.linear, cmd.angular)
+        for _ in range(int(round(CONTROL_DT / SIM_DT))):
+            world.step(SIM_DT)
+            xy = world.robot_poses()[:, :2]
+            gaps = np.hypot(xy[:, None, 0] - xy[None, :, 0], xy[:, None, 1] - xy[None, :, 1])
+            closest = min(closest, float(gaps[~np.eye(len(xy), dtype=bool)].min()))
+    return status, world.time, closest
+
+
+def test_two_robots_head_on_keep_right_and_pass():
+    status, t, closest = swap_places([(0.0, 0.0, 0.0), (10.0, 0.0, math.pi)],
+                                     [(10.0, 0.0), (0.0, 0.0)])
+    print(f'\nhead-on swap: {status} after {t:.1f} s, closest approach {closest:.2f} m')
+    assert set(status.values()) == {REACHED}
+    assert closest > 2 * RADIUS
+
+
+def test_four_robots_crossing_never_collide():
+    status, t, closest = swap_places(
+        [(0.0, 0.0, 0.0), (10.0, 0.0, math.pi), (5.0, -5.0, math.pi / 2),
+         (5.0, 5.0, -math.pi / 2)], [(10.0, 0.0), (0.0, 0.0), (5.0, 5.0), (5.0, -5.0)])
+    print(f'\nfour-way crossing: {status} after {t:.1f} s, closest approach {closest:.2f} m')
+    assert len(status) == 4 and t > 5.0
+    assert closest > 2 * RADIUS
+    assert set(status.values()) <= {REACHED, STUCK}

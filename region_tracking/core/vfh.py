@@ -425,7 +425,13 @@ def candidate_directions(masked: np.ndarray, target_sector: float,
 
 def select_direction(candidates: list[float], target_sector: float, heading_sector: float,
                      previous_sector: float, params: VfhParams) -> Optional[float]:
-    """Return the candidate of least cost g(c) (sector units), or None without candidates."""
+    """
+    Return the candidate of least cost g(c) (sector units), or None without candidates.
+
+    Ties (costs within 1e-6) go to the candidate furthest to the right of the heading, a
+    keep-right rule: two robots meeting head-on then pass each other instead of both
+    swerving to the same side of the map.
+    """
     if not candidates:
         return None
     n = params.sectors
@@ -433,7 +439,9 @@ def select_direction(candidates: list[float], target_sector: float, heading_sect
     cost = (params.mu_target * sector_distance(c, target_sector, n)
             + params.mu_heading * sector_distance(c, heading_sector, n)
             + params.mu_previous * sector_distance(c, previous_sector, n))
-    return float(c[int(np.argmin(cost))])
+    tied = np.flatnonzero(cost <= cost.min() + 1e-6)
+    rel = np.mod(c[tied] - heading_sector + n / 2.0, n) - n / 2.0     # > 0: left of heading
+    return float(c[tied[int(np.argmin(rel))]])
 
 
 # -- step 7: the navigator ----------------------------------------------------------------
