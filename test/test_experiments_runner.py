@@ -167,3 +167,14 @@ def test_track_memory_keeps_lost_targets_for_a_while():
         small(track_memory=5.0, sensor={'max_range': 8.0, 'noise_std': 0.1})
     result = run_once(small(track_memory=20.0), 'global_max', 8.0, 1)
     assert 0.0 <= result.observation <= 100.0
+
+
+def test_isolation_and_overlap_diagnostics():
+    from region_tracking.experiments.runner import _isolated, _overlap
+    robots = np.array([[0.0, 0.0], [5.0, 0.0], [30.0, 0.0]])
+    assert _isolated(robots, 8.0) == pytest.approx(1.0 / 3.0)
+    assert _isolated(robots, math.inf) == 0.0
+    targets = np.array([[2.5, 0.0], [30.0, 1.0], [100.0, 0.0]])
+    assert _overlap(robots, targets, 8.0) == pytest.approx(1.0 / 3.0)
+    result = run_once(small(), 'global_max', 8.0, 2)
+    assert 0.0 <= result.isolated <= 1.0 and 0.0 <= result.overlap <= 1.0

@@ -56,6 +56,8 @@ class RunResult:
     wall_time: float       # s of wall clock
     plans: int             # planner calls
     exploring: float       # fraction of plans with nothing to track
+    isolated: float        # fraction of (robot, plan period) with no teammate in comm range
+    overlap: float         # mean fraction of targets seen by two robots or more
 
     def as_row(self) -> dict:
         """Return the result as a flat dict."""
@@ -99,6 +101,8 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
     goals = world.robot_poses()[:, :2]
     weighted = 0.0
     plans = exploring = 0
+    isolated = overlap = 0.0
+    periods = 0
     sensing = sensor.max_range
     memory = float(scenario.track_memory)
     last_seen = {n: {} for n in names}   # track_memory: target id -> (time, xy)
@@ -146,7 +150,26 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
     return RunResult(scenario.name, strategy, range_label(comm_range), run, seed,
                      100.0 * weighted / steps if steps else 0.0, steps * dt,
                      time.perf_counter() - start, plans,
-                     exploring / plans if plans else 0.0)
+                     exploring / plans if plans else 0.0,
+                     isolated / periods if periods else 0.0,
+                     overlap / periods if periods else 0.0)
+
+
+def _isolated(robots_xy: np.ndarray, comm_range: float) -> float:
+    """Return the fraction of robots with no teammate within comm_range."""
+    if len(robots_xy) < 2 or math.isinf(comm_range):
+        return 0.0 if len(robots_xy) >= 2 else 1.0
+    d = np.hypot(*(robots_xy[:, None, :] - robots_xy[None, :, :]).transpose(2, 0, 1))
+    np.fill_diagonal(d, np.inf)
+    return float(np.mean(d.min(axis=1) > comm_range))
+
+
+def _overlap(robots_xy: np.ndarray, targets_xy: np.ndarray, sensing: float) -> float:
+    """Return the fraction of targets within sensing range of two robots or more."""
+    if len(targets_xy) == 0:
+        return 0.0
+    d = np.hypot(*(targets_xy[:, None, :] - robots_xy[None, :, :]).transpose(2, 0, 1))
+    return float(np.mean((d <= sensing).sum(axis=1) >= 2))
 
 
 def _remembered(memory: dict, ids: np.ndarray, targets: np.ndarray, robot_xy: np.ndarray,

@@ -50,12 +50,14 @@ import os
 from typing import Optional
 
 from region_tracking.core.planner import PlannerConfig, STRATEGIES
-from region_tracking.sim.oracle import OracleConfig
 from region_tracking.sim.obstacles import ObstacleMap
+from region_tracking.sim.oracle import OracleConfig
 from region_tracking.sim.sensors import TargetSensor
 from region_tracking.sim.world import WorldConfig
 import yaml
 
+#: The three methods the paper compares (Section 4.1), the default of a scenario.
+PAPER_STRATEGIES = ('global_max', 'local_gradient', 'cog_following')
 #: Strategies only the simulation can run (not planner strategies).
 SIM_STRATEGIES = ('oracle',)
 
@@ -82,7 +84,7 @@ class Scenario:
     targets: int = 12
     sensor: dict = field(default_factory=lambda: {'max_range': 8.0})
     planner: dict = field(default_factory=lambda: {'grid_resolution': 1.0})
-    strategies: list = field(default_factory=lambda: list(STRATEGIES))
+    strategies: list = field(default_factory=lambda: list(PAPER_STRATEGIES))
     comm_ranges: list = field(default_factory=lambda: [math.inf, 48.0, 40.0, 32.0, 24.0,
                                                        16.0, 8.0])
     runs: int = 10

@@ -43,7 +43,7 @@ LABELS = {'global_max': 'Global Max', 'local_gradient': 'Local Gradient',
           'acmommt': 'A-CMOMMT', 'region_plus': 'Region Plus', 'oracle': 'Oracle',
           'cog_following': 'COG Following'}
 CSV_FIELDS = ['scenario', 'strategy', 'comm_range', 'run', 'seed', 'observation', 'sim_time',
-              'wall_time', 'plans', 'exploring']
+              'wall_time', 'plans', 'exploring', 'isolated', 'overlap']
 
 
 def jobs(scenario: Scenario) -> list[tuple]:
@@ -166,7 +166,9 @@ def read_rows(path: str) -> list[dict]:
                 float(comm)), 'run': int(row['run']), 'seed': int(row['seed']),
                 'observation': float(row['observation']), 'sim_time': float(row['sim_time']),
                 'wall_time': float(row['wall_time']), 'plans': int(row['plans']),
-                'exploring': float(row['exploring'])})
+                'exploring': float(row['exploring']),
+                'isolated': float(row.get('isolated') or 'nan'),
+                'overlap': float(row.get('overlap') or 'nan')})
     return rows
 
 
@@ -211,7 +213,7 @@ def write_outputs(rows: list[dict], scenario: Scenario, out_dir: str, wall: floa
         writer = csv.DictWriter(handle, fieldnames=CSV_FIELDS)
         writer.writeheader()
         for row in rows:
-            writer.writerow({k: row[k] for k in CSV_FIELDS})
+            writer.writerow({k: row.get(k, '') for k in CSV_FIELDS})
     summary = summarise(rows, scenario)
     with open(paths['summary.csv'], 'w', newline='', encoding='utf-8') as handle:
         writer = csv.DictWriter(handle, fieldnames=['strategy', 'comm_range', 'runs', 'mean',
