@@ -162,10 +162,14 @@ class NavigatorNode(Node):
                        'dropped')
             return
         x, y = msg.pose.position.x, msg.pose.position.y
+        old = self.vfh.goal
         if not self.vfh.set_goal(x, y, self._now()):
             self._warn(f'goal_pose ({x}, {y}) is not finite: dropped')
             return
-        self.get_logger().info(f'new goal ({x:.2f}, {y:.2f})')
+        refresh = old is not None and \
+            math.hypot(x - old[0], y - old[1]) <= self.vfh.params.goal_refresh_distance
+        log = self.get_logger().debug if refresh else self.get_logger().info
+        log(f'new goal ({x:.2f}, {y:.2f})')
 
     def _on_odom(self, msg: Odometry) -> None:
         frame = self.params['global_frame']
