@@ -79,10 +79,15 @@ def test_example_sections_are_real_parameters(path):
 
 
 def test_examples_agree_on_the_shared_frame():
-    planners = [yaml.safe_load(open(p, encoding='utf-8'))['/**/planner']['ros__parameters']
-                for p in EXAMPLES]
+    files = [yaml.safe_load(open(p, encoding='utf-8')) for p in EXAMPLES]
+    planners = [f['/**/planner']['ros__parameters'] for f in files]
+    localizers = [f['/**/localizer']['ros__parameters'] for f in files]
+    adapters = [f['/**/tracker_adapter']['ros__parameters'] for f in files]
     assert planners[0]['bounds'] == planners[1]['bounds']
     assert planners[0]['strategy'] == planners[1]['strategy']
+    assert localizers[0]['datum'] == localizers[1]['datum']
+    assert all(lo['use_fixed_datum'] for lo in localizers)
+    assert all(a['bounds'] == p['bounds'] for a, p in zip(adapters, planners))
 
 
 def test_start_poses_spread_the_team():
