@@ -10,6 +10,9 @@
     global_frame: map
     scan_frame: ''
     base_frame: base_link
+    laser_x: 0.0
+    laser_y: 0.0
+    laser_yaw: 0.0
     robot_radius: 0.4
     safety_distance: 0.2
     max_speed: 0.8

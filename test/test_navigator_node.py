@@ -125,8 +125,13 @@ def test_goal_drives_wrong_frame_dropped_stale_scan_stops(ros_env):
     assert nav.alive(), nav.output
 
 
-def test_wall_ahead_never_gets_a_forward_command(ros_env):
-    ros_env.start_module(NODE, *NS)
+@pytest.mark.parametrize('mount', ['front', 'backwards'])
+def test_wall_ahead_never_gets_a_forward_command(ros_env, mount):
+    if mount == 'backwards':
+        # the laser looks backwards: the wall it sees is behind the robot, the way is free
+        ros_env.start_module(NODE, *NS, '-p', f'laser_yaw:={math.pi}', '-p', 'laser_x:=-0.1')
+    else:
+        ros_env.start_module(NODE, *NS)
     cmd = echo(ros_env, '/robot1/cmd_vel', 'geometry_msgs/msg/Twist', 'cmd')
     status = echo(ros_env, '/robot1/navigator/status', 'std_msgs/msg/String', 'status')
     angles = [-math.pi + math.radians(i) for i in range(360)]
@@ -139,6 +144,10 @@ def test_wall_ahead_never_gets_a_forward_command(ros_env):
     start = len(messages(cmd))
     wait_message(cmd, lambda m: True, start=start + 20)
     later = messages(cmd)[start:]
+    if mount == 'backwards':
+        assert all(m['linear']['x'] > 0.05 and abs(m['angular']['z']) < 0.05
+                   for m in later), later
+        return
     assert all(m['linear']['x'] == 0.0 for m in later), later
     assert any(abs(m['angular']['z']) > 0.1 for m in later), 'it should turn away'
 

@@ -17,7 +17,7 @@ navigator: VFH+ point-to-point navigation, goal_pose + odometry/filtered + scan 
 
 Subscribes ``goal_pose`` (geometry_msgs/PoseStamped, frame map, reliable),
 ``odometry/filtered`` (nav_msgs/Odometry, frame map) and ``scan`` (sensor_msgs/LaserScan,
-sensor QoS, a robot frame; the laser is taken to sit at the robot centre, facing forward).
+sensor QoS, a robot frame; mounted at laser_x, laser_y, laser_yaw on the robot, no tf).
 Publishes ``cmd_vel`` (geometry_msgs/Twist, or TwistStamped with ``use_stamped``, reliable)
 at ``control_rate`` and ``navigator/status`` (std_msgs/String: idle, driving, blocked,
 reached, stuck, stale; transient local) on every change and once a second.
@@ -40,7 +40,7 @@ from nav_msgs.msg import Odometry
 import numpy as np
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
-from region_tracking.core.geometry import Pose2D, yaw_from_quaternion
+from region_tracking.core.geometry import compose, Pose2D, yaw_from_quaternion
 from region_tracking.core.vfh import VfhParams, VfhPlus
 from region_tracking.nodes.common import (declare_parameters, in_range, LATCHED_QOS, Param,
                                           ParameterError, positive, RELIABLE_QOS, run_node,
@@ -84,6 +84,11 @@ NODE_PARAMS = [
     Param('scan_frame', '', "Required frame_id of scan; '' = any frame but the global and "
           'odom frames (robot frames such as base_link, robot1/base_link).', _frame_name),
     Param('base_frame', 'base_link', 'frame_id of TwistStamped commands.', _frame_name),
+    Param('laser_x', 0.0, 'Laser position ahead of the robot centre (m; no tf here).',
+          in_range(-5.0, 5.0)),
+    Param('laser_y', 0.0, 'Laser position left of the robot centre (m).', in_range(-5.0, 5.0)),
+    Param('laser_yaw', 0.0, 'Laser mounting yaw relative to the robot heading (rad).',
+          in_range(-math.pi, math.pi)),
 ]
 PARAMS = NODE_PARAMS + _vfh_params()
 VFH_NAMES = [f.name for f in dataclasses.fields(VfhParams)]
@@ -213,7 +218,9 @@ class NavigatorNode(Node):
             return
         angles = msg.angle_min + msg.angle_increment * np.arange(n)
         ranges = np.asarray(msg.ranges, dtype=float)
-        if self.vfh.add_scan(self._pose, angles, ranges, msg.range_min, msg.range_max):
+        mount = Pose2D(self.params['laser_x'], self.params['laser_y'], self.params['laser_yaw'])
+        sensor = compose(self._pose, mount)
+        if self.vfh.add_scan(sensor, angles, ranges, msg.range_min, msg.range_max):
             self._scan_time = self._now()
 
     # -- output ---------------------------------------------------------------------------
