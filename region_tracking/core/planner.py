@@ -106,8 +106,8 @@ class PlannerConfig:
     sensing_range: float = 8.0            # m
     target_speed: float = 0.5             # m/s
     memory_horizon: float = 30.0          # s
-    prior_weight: float = 0.01            # fraction of R(0)
-    prior_tau: float = 60.0               # s
+    prior_weight: float = 0.02            # fraction of R(0)
+    prior_tau: float = 30.0               # s
 
     def validate(self) -> None:
         """Raise ValueError with a clear reason when a value is unusable."""
@@ -324,7 +324,7 @@ class RegionPlanner:
         lost = 0
         if plus.memory:
             lost_xy, lost_age = strategies_plus.update_memory(
-                memory, view.targets_xy, view.positions, now, plus,
+                memory, view.targets_xy, view.positions, view.names, now, plus,
                 max(cfg.merge_radius, self.grid.resolution))
             lost = len(lost_xy)
             d_t = d_t + strategies_plus.lost_density(self.grid, self.region, lost_xy, lost_age,

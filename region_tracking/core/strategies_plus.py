@@ -19,14 +19,17 @@ Still distributed, without negotiation, and densities only: a robot uses exactly
 Max uses (teammates' poses and targets in radio range) plus its own memory of them.
 
 ``goals`` (teammates' goals in the robot density). Global Max robots with the same picture
-all see the same urgency peak and converge on it. Here each robot re-enacts the choices of
-the whole team it knows: in rounds, every robot not yet placed takes the peak of its own
-utility (Eq. 11) under a robot density made of the goals of the robots already placed and
-the current positions of the others *except itself* (a robot does not count as covering the
-place it is choosing from); the robot with the highest peak is placed at it, and its density
-moves from its position to its goal. The robot stops at its own round and drives to its
-goal. Robots with the same picture compute the same placement, so they stop converging on
-one peak, without a message more.
+all see the same urgency peak and converge on it (in fig3 two of the three goals are within
+5 m of each other 60 % of the time). Goals are not broadcast, but a robot can re-enact its
+teammates' choices, since they run the same rule on (nearly) the same picture: in rounds,
+every robot not yet placed takes the peak of its own utility (Eq. 11) under the robot
+density of all current positions plus the goals of the robots already placed; the robot
+with the highest peak is placed there and its goal joins the robot density. The robot stops
+at its own round and drives to its goal. Robots with the same picture compute the same
+placement and stop converging on one peak, without a message more. (Moving a placed robot's
+density from its position to its goal, and leaving a robot's own density out while it
+chooses, were measured too and were worse: the robot then settles on its own targets like
+COG Following.)
 
 ``memory`` (recently lost targets). A target that drops out of the team's view (it walked out
 of sensing range, or the teammate that saw it went out of radio range) stays in the target
@@ -34,13 +37,15 @@ density for ``memory_horizon`` s, at its last position, as a Gaussian whose sigm
 ``target_speed * age`` and whose mass fades linearly to 0 at the horizon. It is forgotten
 when a target is seen again within its uncertainty (it was re-found) or when the whole of
 its uncertainty disk lies inside the sensing range of a known robot (the place is watched
-and it is not there).
+and it is not there), or when the robot that saw it last is no longer in view (a teammate
+that left radio range is probably still watching it).
 
 ``prior`` (exploration). A weak target density over space not seen lately: every cell gets
 ``prior_weight * R(0) * min(1, (now - last_seen) / prior_tau)``, where last_seen is the last
 time a known robot had the cell within ``sensing_range`` (never seen: the full prior). With
-the default 0.01 an unwatched, long unseen cell is 100 times less urgent than an unwatched
-target; it only decides where idle robots go.
+the default 0.02 a long unseen cell far from every robot is 50 times less urgent than an
+unwatched target, and less urgent than a target the robot itself watches (u ~ 1): it steers
+the robots that have nothing better to do towards space nobody has looked at lately.
 
 With all three off, Region Plus is Global Max exactly (same goal). Pure numpy.
 """
@@ -70,8 +75,8 @@ class PlusConfig:
     sensing_range: float = 8.0        # m
     target_speed: float = 0.5         # m/s, growth of a lost target's sigma
     memory_horizon: float = 30.0      # s
-    prior_weight: float = 0.01        # fraction of R(0)
-    prior_tau: float = 60.0           # s until unseen space reaches the full prior
+    prior_weight: float = 0.02        # fraction of R(0)
+    prior_tau: float = 30.0           # s until unseen space reaches the full prior
 
     def validate(self) -> None:
         """Raise ValueError for unusable values."""
@@ -94,6 +99,7 @@ class PlusMemory:
 
     targets_xy: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     stamps: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    owners: list = field(default_factory=list)
     last_seen: Optional[np.ndarray] = None
     last_now: float = -math.inf
 
@@ -106,15 +112,19 @@ def _min_distance(points: np.ndarray, others: np.ndarray) -> np.ndarray:
 
 
 def update_memory(memory: PlusMemory, targets_xy: np.ndarray, robots_xy: np.ndarray,
-                  now: float, config: PlusConfig, gate: float) -> tuple[np.ndarray, np.ndarray]:
+                  names: list, now: float, config: PlusConfig,
+                  gate: float) -> tuple[np.ndarray, np.ndarray]:
     """
     Fold the targets in view now into memory; return the lost targets kept (xy, age).
 
+    robots_xy and names are the robots in view. A target's observer is taken to be the robot
+    in view nearest to it when last seen; a lost target is kept only while its observer is
+    still in view (a teammate that left radio range is probably still watching its targets).
     gate (m) is added to the uncertainty radius when matching a remembered target with a
     target in view. Time going backwards (a clock reset) clears the memory.
     """
     if now < memory.last_now:
-        memory.targets_xy, memory.stamps = np.zeros((0, 2)), np.zeros(0)
+        memory.targets_xy, memory.stamps, memory.owners = np.zeros((0, 2)), np.zeros(0), []
         memory.last_seen = None
     memory.last_now = now
     current = np.asarray(targets_xy, dtype=float).reshape(-1, 2)
@@ -125,7 +135,14 @@ def update_memory(memory: PlusMemory, targets_xy: np.ndarray, robots_xy: np.ndar
     keep = age <= config.memory_horizon
     keep &= _min_distance(old, current) > spread + gate
     keep &= ~(_min_distance(old, robots) + spread < config.sensing_range - gate)
+    keep &= np.array([owner in names for owner in memory.owners], dtype=bool)
     lost_xy, lost_age = old[keep], age[keep]
+    if len(current) and len(robots):
+        d2 = ((current[:, None, :] - robots[None, :, :]) ** 2).sum(axis=2)
+        owners = [names[i] for i in np.argmin(d2, axis=1)]
+    else:
+        owners = [''] * len(current)
+    memory.owners = [o for o, k in zip(memory.owners, keep) if k] + owners
     memory.targets_xy = np.vstack([lost_xy, current])
     memory.stamps = np.concatenate([stamps[keep], np.full(len(current), float(now))])
     return lost_xy, lost_age
@@ -167,16 +184,13 @@ def place_team(grid: Grid, target_field: np.ndarray, robot_fields: list, goal_fi
     robot_fields[k] is robot k's density at its position; goal_fields(k, xy) returns its
     density at xy. Ties between robots go to the lower index (the names are sorted).
     """
-    count = len(positions)
     placed = grid.zeros()
-    unplaced = list(range(count))
-    base = np.sum(robot_fields, axis=0) if count else grid.zeros()
+    unplaced = list(range(len(positions)))
+    base = np.sum(robot_fields, axis=0)
     while True:
         best = None
+        u = urgency(target_field, base + placed, region_peak, regularisation)
         for k in unplaced:
-            d_r = placed + base - robot_fields[k]
-            np.maximum(d_r, 0.0, out=d_r)
-            u = urgency(target_field, d_r, region_peak, regularisation)
             big_u = utility(u, grid, positions[k, 0], positions[k, 1], cost_scale)
             cell = strategies.global_max(big_u)
             value = float(big_u[cell])
@@ -187,7 +201,6 @@ def place_team(grid: Grid, target_field: np.ndarray, robot_fields: list, goal_fi
         if k == self_index:
             return goal, u, big_u
         unplaced.remove(k)
-        base = base - robot_fields[k]
         placed = placed + goal_fields(k, goal)
 
 
