@@ -234,6 +234,7 @@ class SimWorldNode(Node):
         for name in self.sim.world.robot_names:
             self._open_robot(name)
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self._clock_sent = -1.0
         self._rebase()
         self.create_timer(TICK, self._tick, clock=self._steady)
         self.get_logger().info(
@@ -348,7 +349,8 @@ class SimWorldNode(Node):
                 f'sim_world cannot keep {self.params["real_time_factor"]}x real time; '
                 'slipping', throttle_duration_sec=10.0)
             self._rebase()
-        if self._pub_clock is not None:
+        if self._pub_clock is not None and self.sim.time > self._clock_sent:
+            self._clock_sent = self.sim.time  # only when time moved: /clock never repeats
             self._pub_clock.publish(ClockMsg(clock=_stamp(self.sim.time)))
 
     def _now(self, sim_time: float) -> Time:
