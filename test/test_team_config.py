@@ -26,7 +26,8 @@ import os
 
 import pytest
 from region_tracking.nodes import robot
-from region_tracking.tools.sim_team import robot_names, start_poses
+from region_tracking.tools.sim_team import (parse_args, robot_command, robot_names, sim_command,
+                                            start_poses)
 import yaml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -96,3 +97,26 @@ def test_start_poses_spread_the_team():
     xs = poses[0::3]
     assert xs == sorted(xs) and len(set(xs)) == 3 and all(0 < x < 50 for x in xs)
     assert robot_names(2, first=4) == ['robot4', 'robot5']
+
+
+def test_sim_team_command_lines():
+    sim = sim_command(['robot1', 'robot2'], 7, 5, 2.0, ['scan_rate:=0.0'])
+    assert sim[:3] == ['-m', 'region_tracking.nodes.sim_world_node', '--ros-args']
+    joined = ' '.join(sim)
+    for item in ('publish_clock:=true', 'robot_names:=[robot1, robot2]', 'num_targets:=7',
+                 'seed:=5', 'real_time_factor:=2.0', 'scan_rate:=0.0'):
+        assert item in joined
+    assert joined.index('publish_clock:=true') < joined.index('scan_rate:=0.0')
+    robot_args = robot_command('robot2', 'cog_following', ['peer_timeout:=2.0'])
+    assert '__ns:=/robot2' in robot_args and 'use_sim_time:=true' in robot_args
+    assert 'strategy:=cog_following' in robot_args and 'peer_timeout:=2.0' in robot_args
+    assert 'use_sim_time:=false' in robot_command('robot1', 'global_max', sim_time=False)
+
+
+@pytest.mark.parametrize('bad', [['--robots', '0'], ['--duration', '0'],
+                                 ['--real-time-factor', '500'], ['--sim-param', 'seed=1'],
+                                 ['--strategy', 'teleport']])
+def test_sim_team_refuses_bad_arguments(bad):
+    with pytest.raises(SystemExit) as stop:
+        parse_args(bad)
+    assert stop.value.code == 2
