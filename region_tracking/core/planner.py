@@ -333,9 +333,6 @@ class RegionPlanner:
         if plus.prior:
             d_t = d_t + strategies_plus.prior_density(memory, self.grid, self.region,
                                                       view.positions, now, plus)
-        fields_, at = strategies_plus.robot_fields(self.grid, self.region, view,
-                                                   cfg.robot_model, cfg.robot_sigma,
-                                                   cfg.gaussian_cutoff)
         d_r = self.robot_density(view)
         u = urgency(d_t, d_r, self.region.peak(), cfg.regularisation)
         big_u = utility(u, self.grid, me.x, me.y, cfg.cost_scale)
@@ -346,6 +343,9 @@ class RegionPlanner:
             plan.exploring = True
         else:
             if plus.goals:
+                fields_, at = strategies_plus.robot_fields(self.grid, self.region, view,
+                                                           cfg.robot_model, cfg.robot_sigma,
+                                                           cfg.gaussian_cutoff)
                 goal, u, big_u = strategies_plus.place_team(
                     self.grid, d_t, fields_, at, view.positions, view.self_index,
                     self.region.peak(), cfg.regularisation, cfg.cost_scale)
