@@ -38,7 +38,8 @@ from region_tracking.core.planner import PlannerConfig, RegionPlanner  # noqa: E
 from region_tracking.core.team import TeamState  # noqa: E402
 from region_tracking.sim.oracle import greedy_cover  # noqa: E402
 
-SIZES = [('3 robots, 12 targets, 50 m', 50.0, 3, 12), ('6 robots, 30 targets, 100 m', 100.0, 6, 30)]
+SIZES = [('3 robots, 12 targets, 50 m', 50.0, 3, 12),
+         ('6 robots, 30 targets, 100 m', 100.0, 6, 30)]
 STRATEGIES = ['global_max', 'acmommt', 'region_plus']
 GOAL_MS = 50.0
 
