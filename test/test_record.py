@@ -114,3 +114,35 @@ def test_record_refuses_existing_directory(ros_env, tmp_path):
     recorder = ros_env.start_module(RECORD, '-o', str(tmp_path))
     assert recorder.wait_exit(timeout=60) == 2
     assert 'exists' in recorder.output
+
+
+def test_record_matches_late_and_mixed_qos_publishers(ros_env, tmp_path):
+    """A topic first seen through a subscriber, and a best-effort publisher joining late."""
+    bag = str(tmp_path / 'bag')
+    # /sim/targets exists in the graph before its (best-effort) publisher does.
+    ros_env.start_module('region_tracking.tools.topic', 'echo', '/sim/targets',
+                         'geometry_msgs/msg/PoseArray')
+    recorder = ros_env.start_module(RECORD, '-o', bag)
+    recorder.wait_for('/sim/targets: waiting for a publisher', timeout=60)
+    targets = json.dumps({'header': {'frame_id': 'map'}, 'poses': [{}]})
+    late = ros_env.start([PROBE, '/sim/targets', 'geometry_msgs/msg/PoseArray', targets, '20',
+                          '--best-effort', '--subscribers', '2'], name='late')
+    # /robot3/cmd_vel: a reliable publisher first, then a best-effort one.
+    twist = json.dumps({'angular': {'z': 0.5}})
+    first = ros_env.start([PROBE, '/robot3/cmd_vel', 'geometry_msgs/msg/Twist', twist, '10',
+                           '--index-field', 'linear.x'], name='reliable')
+    assert first.wait_exit(timeout=90) == 0, first.output
+    second = ros_env.start([PROBE, '/robot3/cmd_vel', 'geometry_msgs/msg/Twist',
+                            json.dumps({'linear': {'z': 1.0}}), '10', '--best-effort',
+                            '--index-field', 'linear.y'], name='best_effort')
+    for probe in (late, second):
+        assert probe.wait_exit(timeout=90) == 0, probe.output + recorder.output
+    recorder.stop()
+    assert recorder.popen.returncode == 0, recorder.output
+    assert 'now best effort' in recorder.output, recorder.output
+    _, messages = read_bag(bag)
+    assert 15 <= len(messages['/sim/targets']) <= 20
+    cmds = messages['/robot3/cmd_vel']
+    assert [m.linear.x for m in cmds if m.linear.z == 0.0] == [float(i) for i in range(10)]
+    late_ones = [m.linear.y for m in cmds if m.linear.z == 1.0]
+    assert 8 <= len(late_ones) <= 10 and late_ones == sorted(late_ones)

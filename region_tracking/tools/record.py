@@ -19,10 +19,12 @@ Record the team's topics into a rosbag2 directory with MCAP storage (a `ros2 bag
         [--all] [--ros-args -p use_sim_time:=true]
 
 The graph is watched once a second, so robots that join later are recorded from the moment
-they appear. Messages are taken as raw CDR bytes (no deserialisation) and written with
-rosbags; `ros2 bag info` / `ros2 bag play` on Jazzy read the result. Timestamps are the
-recorder's clock at reception: sim time under use_sim_time (messages before the first /clock
-are skipped), else wall time. SIGINT or SIGTERM (or --duration) closes the bag properly.
+they appear. Each subscription matches the QoS its publishers offer (reliable only if all
+are); should a later publisher offer less, the topic is re-subscribed best effort.
+Messages are taken as raw CDR bytes (no deserialisation) and written with rosbags;
+`ros2 bag info` / `ros2 bag play` on Jazzy read the result. Timestamps are the recorder's
+clock at reception: sim time under use_sim_time (messages before the first /clock are
+skipped), else wall time. SIGINT or SIGTERM (or --duration) closes the bag properly.
 """
 
 from __future__ import annotations
@@ -35,6 +37,7 @@ from typing import Iterable, Optional
 
 import rclpy
 from rclpy.clock import Clock, ClockType
+from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import (QoSDurabilityPolicy, QoSHistoryPolicy, QoSProfile,
@@ -82,6 +85,10 @@ class Recorder(Node):
         self.connections: dict = {}
         self.subscriptions_by_topic: dict = {}
         self.counts: dict[str, int] = {}
+        self.classes: dict = {}
+        self.fallback: set[str] = set()      # topics re-subscribed best effort / volatile
+        self.incompatible: set[str] = set()  # topics waiting for that re-subscription
+        self.waiting: set[str] = set()       # topics seen without a publisher
         self.skipped_types: set[str] = set()
         self.start_time: Optional[int] = None
         self.done = False
@@ -92,8 +99,10 @@ class Recorder(Node):
     def _qos_for(self, topic: str) -> QoSProfile:
         """Match the publishers: best effort if any is, transient local only if all are."""
         infos = self.get_publishers_info_by_topic(topic)
-        reliable = all(i.qos_profile.reliability == QoSReliabilityPolicy.RELIABLE
-                       for i in infos)
+        if topic in self.fallback:
+            infos = []
+        reliable = bool(infos) and all(
+            i.qos_profile.reliability == QoSReliabilityPolicy.RELIABLE for i in infos)
         latched = bool(infos) and all(
             i.qos_profile.durability == QoSDurabilityPolicy.TRANSIENT_LOCAL for i in infos)
         return QoSProfile(
@@ -122,8 +131,14 @@ class Recorder(Node):
                                               'Jazzy typestore, not recorded')
                     self.skipped_types.add(type_name)
                 continue
+            if self.count_publishers(topic) == 0:
+                # Seen through a subscriber only: the QoS to match is unknown yet.
+                if topic not in self.waiting:
+                    self.waiting.add(topic)
+                    self.get_logger().info(f'{topic}: waiting for a publisher')
+                continue
             try:
-                cls = message_class(type_name)
+                self.classes[topic] = message_class(type_name)
             except (ImportError, AttributeError, ValueError) as error:
                 self.get_logger().warning(f'{topic}: cannot import {type_name}: {error}')
                 self.skipped_types.add(type_name)
@@ -131,10 +146,29 @@ class Recorder(Node):
             self.connections[topic] = self.writer.add_connection(
                 topic, type_name, typestore=self.typestore)
             self.counts[topic] = 0
-            self.subscriptions_by_topic[topic] = self.create_subscription(
-                cls, topic, lambda data, t=topic: self._write(t, data), self._qos_for(topic),
-                raw=True)
+            self._subscribe(topic)
             self.get_logger().info(f'recording {topic} [{type_name}]')
+        for topic in sorted(self.incompatible):
+            # A publisher that joined later offers less (best effort / volatile): take the
+            # lowest common QoS, which matches every publisher.
+            self.incompatible.discard(topic)
+            self.fallback.add(topic)
+            self.destroy_subscription(self.subscriptions_by_topic.pop(topic))
+            self._subscribe(topic)
+            self.get_logger().info(f'{topic}: a publisher offers less; now best effort')
+
+    def _subscribe(self, topic: str) -> None:
+        """Subscribe raw to topic with the QoS its publishers offer."""
+        events = SubscriptionEventCallbacks(
+            incompatible_qos=lambda _info, t=topic: self._on_incompatible(t))
+        self.subscriptions_by_topic[topic] = self.create_subscription(
+            self.classes[topic], topic, lambda data, t=topic: self._write(t, data),
+            self._qos_for(topic), raw=True, event_callbacks=events)
+
+    def _on_incompatible(self, topic: str) -> None:
+        """Note a publisher this subscription cannot match; re-subscribe in _discover."""
+        if topic not in self.fallback:
+            self.incompatible.add(topic)
 
     def _write(self, topic: str, data: bytes) -> None:
         """Write one raw message, stamped with the recorder clock at reception."""
