@@ -176,5 +176,9 @@ def test_isolation_and_overlap_diagnostics():
     assert _isolated(robots, math.inf) == 0.0
     targets = np.array([[2.5, 0.0], [30.0, 1.0], [100.0, 0.0]])
     assert _overlap(robots, targets, 8.0) == pytest.approx(1.0 / 3.0)
-    result = run_once(small(), 'global_max', 8.0, 2)
-    assert 0.0 <= result.isolated <= 1.0 and 0.0 <= result.overlap <= 1.0
+    alone = run_once(small(robots=1), 'global_max', 8.0, 2)
+    assert alone.isolated == 1.0 and alone.overlap == 0.0
+    # robots and targets all in one spot: nobody isolated, every target seen by all
+    crowd = small(world={'bounds': [0.0, 0.0, 3.0, 3.0], 'target_speed': 0.0})
+    together = run_once(crowd, 'global_max', 8.0, 2)
+    assert together.isolated == 0.0 and together.overlap == 1.0

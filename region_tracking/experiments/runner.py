@@ -126,6 +126,9 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
                 for other, pose, seen in reports:
                     team.update_pose(other, pose, None, now)
                     team.update_targets(other, seen, now)
+            periods += 1
+            isolated += _isolated(poses[:, :2], comm_range)
+            overlap += _overlap(poses[:, :2], targets, sensing)
             if strategy == 'oracle':
                 goals = greedy_cover(poses[:, :2], targets, world.bounds, oracle).goals
                 plans += len(names)
