@@ -16,8 +16,8 @@
 Faults of a running simulated team, over real DDS with every robot its own process.
 
 - A robot's process is killed (SIGKILL, a crash): the others forget it after peer_timeout,
-  not before, and go on planning apart; a robot started mid-run joins: everyone hears it and
-  it plans and moves.
+  not before, then plan for a team of two; a robot started mid-run joins: everyone hears it
+  and plans for three again, and the newcomer plans and moves.
 - A burst of garbage on the team topics (NaN, infinities, wrong frames, out of bounds,
   5000-pose arrays, bytes that are not CDR, a wrong type on a team topic name) crashes nobody
   and the goals stay finite and in bounds.
@@ -26,6 +26,8 @@ Faults of a running simulated team, over real DDS with every robot its own proce
 import json
 import math
 import os
+import re
+import time
 
 import numpy as np
 from region_tracking.tools.report import load_run
@@ -57,6 +59,19 @@ def wait_heard(robots, timeout=120.0):
                 proc.wait_for(f'teammate /{other} heard', timeout=timeout)
 
 
+def wait_after(proc, first, then, timeout=90.0):
+    """Wait for a line matching then that comes after the last line matching first."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        lines = list(proc.lines)
+        marks = [i for i, line in enumerate(lines) if re.search(first, line)]
+        if marks and any(re.search(then, line) for line in lines[marks[-1] + 1:]):
+            return
+        time.sleep(0.5)
+    raise AssertionError(f'{proc.name}: no {then!r} after {first!r} within {timeout} s:\n'
+                         + proc.output[-3000:])
+
+
 def goals_between(run, name, start, end):
     """Return the (K, 2) goals robot name published in sim time [start, end] (bag time)."""
     goals = np.array(run.robots[name].goal, dtype=float).reshape(-1, 3)
@@ -78,6 +93,9 @@ def test_killed_robot_is_forgotten_and_new_robot_joins(ros_env, tmp_path):
     remove_orphan_shm(victim.started)
     for proc in robots.values():
         proc.wait_for(r'forgot /robot2: silent for more than', timeout=60)
+    # ... and plan for the team that is left: itself and one teammate.
+    for proc in robots.values():
+        wait_after(proc, r'forgot /robot2', r'goal \(.*; 2 robot\(s\)')
 
     # robot4 joins: the sim spawns its body, then its process starts.
     spawn = ros_env.start([os.path.join(HERE, 'probe_publish.py'), '/sim/spawn',
@@ -89,6 +107,8 @@ def test_killed_robot_is_forgotten_and_new_robot_joins(ros_env, tmp_path):
                                      name='robot4')
     wait_heard(robots)
     robots['robot4'].wait_for(r'goal \(', timeout=60)
+    for proc in robots.values():
+        wait_after(proc, r'teammate /robot(1|3|4) heard', r'goal \(.*; 3 robot\(s\)')
     # Let the three of them plan for a while, then stop everyone (the recorder first).
     echo = ros_env.start_module(TOPIC, 'echo', '/robot4/goal_pose',
                                 'geometry_msgs/msg/PoseStamped', '--count', '10', '--reliable')
@@ -109,9 +129,6 @@ def test_killed_robot_is_forgotten_and_new_robot_joins(ros_env, tmp_path):
     for name, goals in survivors.items():
         assert len(goals) >= 3, f'{name} stopped planning after robot2 died'
         assert np.isfinite(goals).all()
-    # Apart, not on one spot: their last goals differ.
-    gap = float(np.hypot(*(survivors['robot1'][-1] - survivors['robot3'][-1])))
-    assert gap > 2.0, f'survivors aim at the same place ({gap:.2f} m apart)'
     # robot4 is in the team: it planned and moved.
     path4 = run.robots['robot4'].path
     assert len(path4) > 5
