@@ -50,7 +50,7 @@ def run() -> list:
     """Return the benchmark rows."""
     from region_tracking.experiments.runner import run_once
     from region_tracking.experiments.scenario import load
-    from region_tracking.experiments.sweep import jobs
+    from region_tracking.experiments.sweep import jobs, RANGE_FREE
     scenario = load('fig3')
     rows = [_world_rate()]
     per_run = {}
@@ -61,21 +61,31 @@ def run() -> list:
                      'unit': 'sim s / wall s', 'goal': '', 'met': None,
                      'note': f'{result.sim_time:.0f} sim s in {result.wall_time:.2f} s, '
                              f'Observation {result.observation:.1f} %'})
-    total = sum(per_run[job[1]] for job in jobs(scenario))
+    todo = [job for job in jobs(scenario) if not (scenario.reuse_range_free and job[1] in
+                                                   RANGE_FREE and job[2] != scenario.comm_ranges[0])]
+    total = sum(per_run[job[1]] for job in todo)
     workers = 2
     estimate = total / workers
     rows.append({'name': 'fig3 sweep wall time, estimated (2 workers)', 'value': estimate,
                  'unit': 's', 'goal': '< 300 s', 'met': estimate < 300.0,
-                 'note': f'{len(jobs(scenario))} runs x measured per-run cost / {workers} '
-                         'workers; assumes 2 free cores'})
+                 'note': f'{len(todo)} runs executed ({len(jobs(scenario))} results) x measured '
+                         f'per-run cost / {workers} workers; assumes 2 free cores'})
     meta_path = os.path.join(ROOT, 'output', 'fig3', 'meta.json')
     if os.path.exists(meta_path):
         with open(meta_path, encoding='utf-8') as handle:
             meta = json.load(handle)
+        load = meta.get('load_average', ['?'])[0]
         rows.append({'name': 'fig3 sweep wall time, measured', 'value': meta['wall_time_s'],
                      'unit': 's', 'goal': '< 300 s', 'met': meta['wall_time_s'] < 300.0,
                      'note': f"{meta['runs']} runs on {meta['workers']} workers, "
-                             f"{meta['date']} ({meta_path})"})
+                             f"{meta['date']}, machine load average {load} at the end "
+                             f'({meta_path})'})
+        if 'cpu_time_s' in meta:
+            rows.append({'name': 'fig3 sweep CPU time / 2 cores', 'value':
+                         meta['cpu_time_s'] / 2.0, 'unit': 's', 'goal': '< 300 s',
+                         'met': meta['cpu_time_s'] / 2.0 < 300.0,
+                         'note': f"{meta['cpu_time_s']:.0f} CPU s in all workers: the wall "
+                                 'time on two otherwise idle cores'})
     return rows
 
 

@@ -182,3 +182,17 @@ def test_isolation_and_overlap_diagnostics():
     crowd = small(world={'bounds': [0.0, 0.0, 3.0, 3.0], 'target_speed': 0.0})
     together = run_once(crowd, 'global_max', 8.0, 2)
     assert together.isolated == 0.0 and together.overlap == 1.0
+
+
+def test_range_free_strategies_are_run_once_and_reused_exactly():
+    reused, _ = run_sweep(small(strategies=['cog_following'], comm_ranges=['inf', 16, 8]),
+                          progress=False)
+    full, _ = run_sweep(small(strategies=['cog_following'], comm_ranges=['inf', 16, 8],
+                              reuse_range_free=False), progress=False)
+    assert [r['observation'] for r in reused] == [r['observation'] for r in full]
+    assert [r['comm_range'] for r in reused] == [r['comm_range'] for r in full]
+    copies = [r for r in reused if r['reused_from']]
+    assert len(copies) == 2 * 2 and {r['reused_from'] for r in copies} == {'inf'}
+    assert not any(r['reused_from'] for r in full)
+    with pytest.raises(ValueError, match='reuse_range_free'):
+        small(reuse_range_free='yes')

@@ -35,6 +35,7 @@ A scenario file (config/experiments/<name>.yaml) looks like::
     seed: 1000          # run i uses seed + i, the same for every strategy and range
     workers: 2
     track_memory: 0.0   # s a robot keeps reporting a target it lost (0 = only what it sees)
+    reuse_range_free: true  # COG Following / oracle: run once per seed, reuse for every range
 
 Every key is optional (defaults: the paper's Section 4.1 study). Unknown keys are refused,
 so a typo does not silently run the default. Besides the planner's STRATEGIES, ``strategies``
@@ -96,6 +97,9 @@ class Scenario:
     #: s; > 0: each robot keeps reporting a target it lost for this long, at the last place it
     #: saw it (a coasting tracker; needs the perfect sensor). 0 = report what is in view now.
     track_memory: float = 0.0
+    #: Run strategies that ignore the comm range (COG Following, oracle) once per seed, at
+    #: the first range, and reuse that run for the others (their results are identical).
+    reuse_range_free: bool = True
     #: label -> {'strategy': a planner strategy, 'planner': {PlannerConfig fields}}.
     variants: dict = field(default_factory=dict)
 
@@ -106,6 +110,9 @@ class Scenario:
 
     def validate(self) -> None:
         """Raise ValueError with a clear reason when the scenario cannot run."""
+        if not isinstance(self.reuse_range_free, bool):
+            raise ValueError(f'reuse_range_free must be true or false, '
+                             f'got {self.reuse_range_free!r}')
         for name in ('robots', 'targets', 'runs', 'workers', 'seed'):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int) or value < 0:

@@ -43,7 +43,11 @@ LABELS = {'global_max': 'Global Max', 'local_gradient': 'Local Gradient',
           'acmommt': 'A-CMOMMT', 'region_plus': 'Region Plus', 'oracle': 'Oracle',
           'cog_following': 'COG Following'}
 CSV_FIELDS = ['scenario', 'strategy', 'comm_range', 'run', 'seed', 'observation', 'sim_time',
-              'wall_time', 'plans', 'exploring', 'isolated', 'overlap']
+              'wall_time', 'plans', 'exploring', 'isolated', 'overlap', 'reused_from']
+#: Strategies whose runs do not depend on the comm range: COG Following uses no
+#: communication (paper Sec. 4.1) and the oracle knows every target. With reuse_range_free
+#: they run once per seed, at the first range, and that run stands for every range.
+RANGE_FREE = ('cog_following', 'oracle')
 
 
 def jobs(scenario: Scenario) -> list[tuple]:
@@ -56,8 +60,17 @@ def jobs(scenario: Scenario) -> list[tuple]:
 
 def run_sweep(scenario: Scenario, workers: Optional[int] = None, progress: bool = True,
               on_row: Optional[Callable[[dict], None]] = None) -> tuple[list[dict], float]:
-    """Run every job (on workers processes; 1 = in this process); return (rows, wall s)."""
+    """
+    Run every job (on workers processes; 1 = in this process); return (rows, wall s).
+
+    With scenario.reuse_range_free, a RANGE_FREE strategy runs at the first range only and
+    its rows are copied to the other ranges (reused_from names the range run; the
+    isolated diagnostic, which depends on the range, is left empty in the copies).
+    """
     todo = jobs(scenario)
+    first = scenario.comm_ranges[0]
+    if scenario.reuse_range_free:
+        todo = [j for j in todo if j[1] not in RANGE_FREE or j[2] == first]
     workers = max(1, min(workers or scenario.workers, len(todo)))
     start = time.perf_counter()
     rows: list[dict] = []
@@ -74,7 +87,12 @@ def run_sweep(scenario: Scenario, workers: Optional[int] = None, progress: bool 
             # long jobs first keeps the two workers busy to the end
             results = pool.imap_unordered(run_job, sorted(todo, key=_cost, reverse=True))
         for row in results:
+            row['reused_from'] = ''
             rows.append(row)
+            if scenario.reuse_range_free and row['strategy'] in RANGE_FREE:
+                for comm in scenario.comm_ranges[1:]:
+                    rows.append({**row, 'comm_range': range_label(comm), 'wall_time': 0.0,
+                                 'isolated': '', 'reused_from': range_label(first)})
             if on_row is not None:
                 on_row(row)
             if bar is not None:
@@ -167,8 +185,9 @@ def read_rows(path: str) -> list[dict]:
                 'observation': float(row['observation']), 'sim_time': float(row['sim_time']),
                 'wall_time': float(row['wall_time']), 'plans': int(row['plans']),
                 'exploring': float(row['exploring']),
-                'isolated': float(row.get('isolated') or 'nan'),
-                'overlap': float(row.get('overlap') or 'nan')})
+                'isolated': float(row['isolated']) if row.get('isolated') else '',
+                'overlap': float(row.get('overlap') or 'nan'),
+                'reused_from': row.get('reused_from', '')})
     return rows
 
 
