@@ -61,8 +61,9 @@ def run() -> list:
                      'unit': 'sim s / wall s', 'goal': '', 'met': None,
                      'note': f'{result.sim_time:.0f} sim s in {result.wall_time:.2f} s, '
                              f'Observation {result.observation:.1f} %'})
-    todo = [job for job in jobs(scenario) if not (scenario.reuse_range_free and job[1] in
-                                                   RANGE_FREE and job[2] != scenario.comm_ranges[0])]
+    first = scenario.comm_ranges[0]
+    todo = [job for job in jobs(scenario)
+            if not (scenario.reuse_range_free and job[1] in RANGE_FREE and job[2] != first)]
     total = sum(per_run[job[1]] for job in todo)
     workers = 2
     estimate = total / workers
