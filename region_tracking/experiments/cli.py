@@ -55,7 +55,8 @@ def _sweep(name: str, args) -> int:
     print(markdown(result['summary'], scenario))
     sim = result['meta']['sim_time_s']
     names = ', '.join(sorted(os.path.basename(p) for p in result['paths'].values()))
-    print(f'{len(rows)} runs, {sim:.0f} simulated s in {wall:.1f} s wall '
+    print(f"{len(rows)} results ({result['meta']['runs_executed']} runs executed), "
+          f'{sim:.0f} simulated s in {wall:.1f} s wall '
           f'({sim / wall:.0f}x real time, {scenario.workers} workers); '
           f'outputs in {out}/ ({names})')
     return 0

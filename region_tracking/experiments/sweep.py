@@ -257,7 +257,8 @@ def write_outputs(rows: list[dict], scenario: Scenario, out_dir: str, wall: floa
             'wall_time_s': wall, 'workers': workers, 'cpus': os.cpu_count(),
             'cpu_time_s': float(sum(u.ru_utime + u.ru_stime for u in usage)),
             'load_average': os.getloadavg(),
-            'runs': len(rows), 'sim_time_s': float(sum(r['sim_time'] for r in rows)),
+            'runs': len(rows), 'runs_executed': sum(1 for r in rows if not r.get('reused_from')),
+            'sim_time_s': float(sum(r['sim_time'] for r in rows if not r.get('reused_from'))),
             'python': platform.python_version(), 'machine': platform.machine()}
     with open(paths['meta.json'], 'w', encoding='utf-8') as handle:
         json.dump(meta, handle, indent=2)

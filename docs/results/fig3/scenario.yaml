@@ -40,3 +40,5 @@ plan_rate: 1.0
 seed: 1000
 workers: 2
 track_memory: 0.0
+reuse_range_free: true
+variants: {}
