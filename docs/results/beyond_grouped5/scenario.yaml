@@ -1,0 +1,66 @@
+name: grouped_targets
+description: 100 x 100 m, 6 robots, 30 targets in groups of 5 (issue 9)
+world:
+  bounds:
+  - 0.0
+  - 0.0
+  - 100.0
+  - 100.0
+  target_model: groups
+  target_speed: 0.5
+  group_size: 5
+  group_spread: 2.0
+  group_split_rate: 0.0083
+  group_join_prob: 0.3
+  group_merge_radius: 2.0
+  robot_max_speed: 1.0
+  robot_max_turn_rate: 1.5
+obstacles: {}
+robots: 6
+targets: 30
+sensor:
+  max_range: 8.0
+  noise_std: 0.0
+  miss_prob: 0.0
+  false_alarm_rate: 0.0
+planner:
+  grid_resolution: 1.0
+  bounds:
+  - 0.0
+  - 0.0
+  - 100.0
+  - 100.0
+strategies:
+- oracle
+- region_plus
+- global_max
+- acmommt
+comm_ranges:
+- inf
+- 32
+- 16
+- 8
+runs: 5
+duration: 600.0
+dt: 0.1
+plan_rate: 1.0
+seed: 3000
+workers: 2
+track_memory: 0.0
+reuse_range_free: true
+variants:
+  plus_goals_only:
+    strategy: region_plus
+    planner:
+      plus_memory: false
+      plus_prior: false
+  plus_memory_only:
+    strategy: region_plus
+    planner:
+      plus_goals: false
+      plus_prior: false
+  plus_prior_only:
+    strategy: region_plus
+    planner:
+      plus_goals: false
+      plus_memory: false
