@@ -24,7 +24,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 import math
+import re
 import sys
+import time
 from typing import Any, Callable, Optional, Sequence
 
 from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
@@ -100,6 +102,34 @@ def float_list(length: int) -> Validator:
             return f'must be a list of {length} finite numbers, got {value!r}'
         return None
     return check
+
+
+_NUMBERS = re.compile(r'[-+]?\d[\d.e+-]*')
+
+
+class ThrottledWarnings:
+    """
+    Log each kind of warning at most once per period.
+
+    rclpy's throttle_duration_sec throttles per call site, so one shared warn() helper would
+    let one kind of warning silence another. Here the kind is the text with its numbers
+    masked (or an explicit key), timed on the steady clock.
+    """
+
+    def __init__(self, logger, period: float = 5.0):
+        self.logger = logger
+        self.period = period
+        self._last: dict = {}
+
+    def __call__(self, text: str, key: Optional[str] = None) -> bool:
+        """Log text as a warning unless its kind was logged less than period ago."""
+        kind = _NUMBERS.sub('#', text) if key is None else key
+        now = time.monotonic()
+        if now - self._last.get(kind, -math.inf) < self.period:
+            return False
+        self._last[kind] = now
+        self.logger.warning(text)
+        return True
 
 
 class ParameterError(RuntimeError):

@@ -33,9 +33,7 @@ the first fix, nor when no sensor has spoken for `sensor_timeout` s.
 from __future__ import annotations
 
 import math
-import re
 import sys
-import time
 from typing import Optional
 
 from nav_msgs.msg import Odometry
@@ -49,7 +47,7 @@ from region_tracking.core.geodesy import Datum, enu_from_geodetic
 from region_tracking.core.geometry import quaternion_from_yaw
 from region_tracking.nodes.common import (declare_parameters, float_list, in_range, Param,
                                           ParameterError, positive, RELIABLE_QOS, run_node,
-                                          SENSOR_QOS)
+                                          SENSOR_QOS, ThrottledWarnings)
 from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 
 MAP_FRAME = 'map'
@@ -57,7 +55,6 @@ MAP_FRAME = 'map'
 PLANAR_VARIANCE = 1e-6
 #: Repeats of one kind of warning are logged at most this often, s (steady time).
 WARN_PERIOD = 5.0
-_NUMBERS = re.compile(r'[-+]?\d[\d.e+-]*')
 
 
 def _datum(value) -> Optional[str]:
@@ -190,7 +187,7 @@ class LocalizerNode(Node):
 
     def __init__(self, **kwargs):
         super().__init__('localizer', **kwargs)
-        self._warned: dict = {}
+        self._warn = ThrottledWarnings(self.get_logger(), WARN_PERIOD)
         self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
         self.ekf = UnicycleEkf(self._ekf_config())
         self.datum: Optional[Datum] = None
@@ -222,14 +219,6 @@ class LocalizerNode(Node):
             self._timer = self.create_timer(1.0 / changed['publish_rate'], self._publish)
 
     # ------------------------------------------------------------------ helpers
-    def _warn(self, text: str) -> None:
-        """Log a warning at most once per WARN_PERIOD per kind (the text without numbers)."""
-        key = _NUMBERS.sub('#', text)
-        now = time.monotonic()
-        if now - self._warned.get(key, -math.inf) >= WARN_PERIOD:
-            self._warned[key] = now
-            self.get_logger().warning(text)
-
     def _stamp(self, header, what: str) -> Optional[float]:
         """Return the message time in s (a zero stamp is now), or None if in the future."""
         now = self.get_clock().now().nanoseconds * 1e-9

@@ -44,7 +44,7 @@ from region_tracking.core.geometry import compose, Pose2D, yaw_from_quaternion
 from region_tracking.core.vfh import VfhParams, VfhPlus
 from region_tracking.nodes.common import (declare_parameters, in_range, LATCHED_QOS, Param,
                                           ParameterError, positive, RELIABLE_QOS, run_node,
-                                          SENSOR_QOS)
+                                          SENSOR_QOS, ThrottledWarnings)
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
 
@@ -100,6 +100,7 @@ class NavigatorNode(Node):
     def __init__(self, **kwargs) -> None:
         """Declare parameters, build VFH+, open topics, start the control timer."""
         super().__init__('navigator', **kwargs)
+        self._warn = ThrottledWarnings(self.get_logger(), _THROTTLE)
         self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
         try:
             vfh_params = self._vfh_params(self.params)
@@ -156,9 +157,6 @@ class NavigatorNode(Node):
 
     def _now(self) -> float:
         return self.get_clock().now().nanoseconds * 1e-9
-
-    def _warn(self, text: str) -> None:
-        self.get_logger().warning(text, throttle_duration_sec=_THROTTLE)
 
     def _on_goal(self, msg: PoseStamped) -> None:
         frame = self.params['global_frame']

@@ -35,7 +35,6 @@ import array
 import dataclasses
 import math
 import re
-import time
 
 from geometry_msgs.msg import PoseArray, PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import OccupancyGrid, Odometry
@@ -47,7 +46,7 @@ from region_tracking.core.planner import PlannerConfig, RegionPlanner, STRATEGIE
 from region_tracking.core.team import TeamState, valid_covariance
 from region_tracking.nodes.common import (declare_parameters, float_list, in_range, one_of,
                                           Param, ParameterError, positive, RELIABLE_QOS,
-                                          run_node, SENSOR_QOS)
+                                          run_node, SENSOR_QOS, ThrottledWarnings)
 
 _DEFAULTS = PlannerConfig()
 POSE_TYPE = 'geometry_msgs/msg/PoseWithCovarianceStamped'
@@ -197,7 +196,7 @@ class PlannerNode(Node):
         self.create_subscription(Odometry, 'odometry/filtered', self._on_odometry, SENSOR_QOS)
         self.team_subs: dict[str, object] = {}
         self.heard: set[str] = set()
-        self._warned: dict[str, float] = {}
+        self._warn = ThrottledWarnings(self.get_logger(), WARN_PERIOD)
         self.last_plan = None
         self.last_reason = None
         self.plan_timer = self.map_timer = None
@@ -263,14 +262,6 @@ class PlannerNode(Node):
     # Inputs --------------------------------------------------------------------------------
     def _now(self) -> float:
         return _stamp_seconds(self.get_clock().now())
-
-    def _warn(self, text: str, key: str | None = None) -> None:
-        """Log a warning at most once per 5 s per key (default: the text itself)."""
-        key = text if key is None else key
-        now = time.monotonic()
-        if now - self._warned.get(key, -math.inf) >= WARN_PERIOD:
-            self._warned[key] = now
-            self.get_logger().warning(text)
 
     def _pose_in(self, name: str, frame: str, pose, covariance, source: str) -> None:
         if frame != self.frame:

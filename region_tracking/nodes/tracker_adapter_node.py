@@ -32,9 +32,7 @@ latest set is older than `detection_timeout` or there is none, so teammates know
 from __future__ import annotations
 
 import math
-import re
 import sys
-import time
 from typing import Optional
 
 from geometry_msgs.msg import Pose, PoseArray, PoseWithCovarianceStamped
@@ -48,12 +46,12 @@ from region_tracking.core.detections import detections_to_targets, TargetSet, va
 from region_tracking.core.geometry import Pose2D, quaternion_from_yaw, yaw_from_quaternion
 from region_tracking.core.pose_history import PoseHistory
 from region_tracking.nodes.common import (declare_parameters, float_list, in_range, Param,
-                                          positive, RELIABLE_QOS, run_node, SENSOR_QOS)
+                                          positive, RELIABLE_QOS, run_node, SENSOR_QOS,
+                                          ThrottledWarnings)
 
 MAP_FRAME = 'map'
 #: Repeats of one kind of warning are logged at most this often, s (steady time).
 WARN_PERIOD = 5.0
-_NUMBERS = re.compile(r'[-+]?\d[\d.e+-]*')
 
 
 def _bounds(value) -> Optional[str]:
@@ -114,7 +112,7 @@ class TrackerAdapterNode(Node):
 
     def __init__(self, **kwargs):
         super().__init__('tracker_adapter', **kwargs)
-        self._warned: dict = {}
+        self._warn = ThrottledWarnings(self.get_logger(), WARN_PERIOD)
         self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
         self.history = PoseHistory(self.params['history_duration'],
                                    self.params['max_pose_extrapolation'])
@@ -141,14 +139,6 @@ class TrackerAdapterNode(Node):
             self._timer.cancel()
             self.destroy_timer(self._timer)
             self._timer = self.create_timer(1.0 / changed['broadcast_rate'], self._broadcast)
-
-    def _warn(self, text: str) -> None:
-        """Log a warning at most once per WARN_PERIOD per kind (the text without numbers)."""
-        key = _NUMBERS.sub('#', text)
-        now = time.monotonic()
-        if now - self._warned.get(key, -math.inf) >= WARN_PERIOD:
-            self._warned[key] = now
-            self.get_logger().warning(text)
 
     def _now(self) -> float:
         return self.get_clock().now().nanoseconds * 1e-9
