@@ -188,6 +188,32 @@ def declare_parameters(node: Node, params: Sequence[Param],
     return values
 
 
+def add_combination_check(node: Node, values: dict, build: Callable[[dict], Any]) -> None:
+    """
+    Refuse run-time changes that make the parameters inconsistent as a whole.
+
+    build(proposed) gets the current values with the changes applied (ints coerced to float
+    where the current value is a float) and raises ValueError or TypeError with the reason
+    when the combination is invalid (e.g. a config dataclass's validate()).
+    """
+    def check(changes) -> SetParametersResult:
+        proposed = dict(values)
+        for change in changes:
+            if change.name in proposed:
+                value = change.value
+                if isinstance(proposed[change.name], float) and isinstance(value, int) \
+                        and not isinstance(value, bool):
+                    value = float(value)
+                proposed[change.name] = value
+        try:
+            build(proposed)
+        except (ValueError, TypeError) as error:
+            return SetParametersResult(successful=False, reason=str(error))
+        return SetParametersResult(successful=True)
+
+    node.add_on_set_parameters_callback(check)
+
+
 def spin_nodes(nodes: Sequence[Node]) -> None:
     """Spin nodes on one executor until shutdown (SIGINT or SIGTERM), then destroy them."""
     executor = rclpy.executors.SingleThreadedExecutor()

@@ -38,13 +38,12 @@ from typing import Optional
 from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from nav_msgs.msg import Odometry
 import numpy as np
-from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
 from region_tracking.core.geometry import compose, Pose2D, yaw_from_quaternion
 from region_tracking.core.vfh import VfhParams, VfhPlus
-from region_tracking.nodes.common import (declare_parameters, in_range, LATCHED_QOS, Param,
-                                          ParameterError, positive, RELIABLE_QOS, run_node,
-                                          SENSOR_QOS, ThrottledWarnings)
+from region_tracking.nodes.common import (add_combination_check, declare_parameters, in_range,
+                                          LATCHED_QOS, Param, ParameterError, positive,
+                                          RELIABLE_QOS, run_node, SENSOR_QOS, ThrottledWarnings)
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
 
@@ -106,7 +105,7 @@ class NavigatorNode(Node):
             vfh_params = self._vfh_params(self.params)
         except ValueError as error:
             raise ParameterError(f'VFH+ parameters are inconsistent: {error}') from error
-        self.add_on_set_parameters_callback(self._check_combination)
+        add_combination_check(self, self.params, self._vfh_params)
         self.vfh = VfhPlus(vfh_params)
         self._pose: Optional[Pose2D] = None
         self._speed = 0.0
@@ -133,21 +132,6 @@ class NavigatorNode(Node):
     def _vfh_params(values: dict) -> VfhParams:
         """Build VfhParams from parameter values (raises ValueError when inconsistent)."""
         return VfhParams(**{name: values[name] for name in VFH_NAMES})
-
-    def _check_combination(self, changes) -> SetParametersResult:
-        """Refuse a run-time change that makes the VFH+ parameters inconsistent."""
-        values = dict(self.params)
-        for change in changes:
-            if change.name in values:
-                value = change.value
-                if isinstance(values[change.name], float) and isinstance(value, int):
-                    value = float(value)
-                values[change.name] = value
-        try:
-            self._vfh_params(values)
-        except (ValueError, TypeError) as error:
-            return SetParametersResult(successful=False, reason=str(error))
-        return SetParametersResult(successful=True)
 
     def _on_params(self, changed: dict) -> None:
         if any(name in VFH_NAMES for name in changed):

@@ -39,14 +39,13 @@ import re
 from geometry_msgs.msg import PoseArray, PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import OccupancyGrid, Odometry
 import numpy as np
-from rcl_interfaces.msg import SetParametersResult
 from rclpy.node import Node
 from region_tracking.core.geometry import Pose2D, quaternion_from_yaw, yaw_from_quaternion
 from region_tracking.core.planner import PlannerConfig, RegionPlanner, STRATEGIES
 from region_tracking.core.team import TeamState, valid_covariance
-from region_tracking.nodes.common import (declare_parameters, float_list, in_range, one_of,
-                                          Param, ParameterError, positive, RELIABLE_QOS,
-                                          run_node, SENSOR_QOS, ThrottledWarnings)
+from region_tracking.nodes.common import (add_combination_check, declare_parameters, float_list,
+                                          in_range, one_of, Param, ParameterError, positive,
+                                          RELIABLE_QOS, run_node, SENSOR_QOS, ThrottledWarnings)
 
 _DEFAULTS = PlannerConfig()
 POSE_TYPE = 'geometry_msgs/msg/PoseWithCovarianceStamped'
@@ -179,7 +178,7 @@ class PlannerNode(Node):
         """Declare parameters, build the planner, subscribe to own odometry, start timers."""
         super().__init__('planner', **kwargs)
         self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
-        self.add_on_set_parameters_callback(self._check_config)
+        add_combination_check(self, self.params, lambda values: self._config(values).validate())
         config = self._config(self.params)
         try:
             config.validate()
@@ -219,20 +218,6 @@ class PlannerNode(Node):
     def _team(config: PlannerConfig) -> TeamState:
         return TeamState(config.peer_timeout, config.merge_radius, config.comm_range,
                          bounds=config.bounds)
-
-    def _check_config(self, changes) -> SetParametersResult:
-        values = dict(self.params)
-        for change in changes:
-            if change.name in values:
-                value = change.value
-                if isinstance(values[change.name], float) and isinstance(value, int):
-                    value = float(value)
-                values[change.name] = value
-        try:
-            self._config(values).validate()
-        except (ValueError, TypeError) as error:
-            return SetParametersResult(successful=False, reason=str(error))
-        return SetParametersResult(successful=True)
 
     def _on_params(self, changed: dict) -> None:
         config = self._config(self.params)
