@@ -27,13 +27,14 @@ import fcntl
 import os
 import queue
 import re
-import signal
 import subprocess
 import sys
 import tempfile
 import threading
 import time
 from typing import Optional
+
+from region_tracking.tools.processes import stop_process
 
 DOMAIN_RANGE = range(20, 101)
 _LOCK_DIR = os.path.join(tempfile.gettempdir(), 'region_tracking_domains')
@@ -110,50 +111,10 @@ class RosProcess:
 
     def stop(self, grace: float = 10.0) -> Optional[int]:
         """Stop: SIGINT, then SIGTERM, then SIGKILL and shared-memory clean-up."""
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            if not self.alive():
-                break
-            self.popen.send_signal(sig)
-            try:
-                self.popen.wait(timeout=grace)
-            except subprocess.TimeoutExpired:
-                continue
-        if self.alive():
-            self.popen.kill()
-            self.popen.wait(timeout=grace)
-            remove_orphan_shm(self.started)
+        self.popen.started_at = self.started
+        code = stop_process(self.popen, grace)
         self._reader.join(timeout=2.0)
-        return self.popen.returncode
-
-
-def remove_orphan_shm(since: float) -> None:
-    """Remove /dev/shm/fastrtps_* files made after since that no live process holds open."""
-    try:
-        names = [n for n in os.listdir('/dev/shm') if n.startswith(('fastrtps_', 'sem.fastrtps_'))]
-    except FileNotFoundError:
-        return
-    held = set()
-    for pid in filter(str.isdigit, os.listdir('/proc')):
-        try:
-            for fd in os.listdir(f'/proc/{pid}/fd'):
-                held.add(os.readlink(f'/proc/{pid}/fd/{fd}'))
-        except OSError:
-            continue
-        # Fast DDS keeps only the *_el lock files open; the segments and ports themselves
-        # are only mmapped. Unlinking a live one cuts that process off from new peers.
-        try:
-            with open(f'/proc/{pid}/maps', encoding='utf-8', errors='replace') as maps:
-                held.update(line.split(None, 5)[5].strip() for line in maps
-                            if '/dev/shm/' in line and len(line.split(None, 5)) == 6)
-        except OSError:
-            continue
-    for name in names:
-        path = os.path.join('/dev/shm', name)
-        try:
-            if os.stat(path).st_mtime >= since - 1.0 and path not in held:
-                os.unlink(path)
-        except OSError:
-            pass
+        return code
 
 
 class RosEnv:

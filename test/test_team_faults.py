@@ -30,9 +30,9 @@ import re
 import time
 
 import numpy as np
+from region_tracking.tools.processes import remove_orphan_shm
 from region_tracking.tools.report import load_run
 from region_tracking.tools.sim_team import record_command, robot_command, sim_command
-from ros_harness import remove_orphan_shm
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOPIC = 'region_tracking.tools.topic'

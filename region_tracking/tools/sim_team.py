@@ -36,7 +36,6 @@ import datetime
 import json
 import math
 import os
-import signal
 import subprocess
 import sys
 import time
@@ -49,6 +48,7 @@ from rclpy.node import Node
 from region_tracking.core.metrics import observation
 from region_tracking.core.planner import STRATEGIES
 from region_tracking.nodes.common import RELIABLE_QOS, SENSOR_QOS
+from region_tracking.tools.processes import stop_process
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Float64, Int32
 
@@ -138,19 +138,8 @@ class Child:
         return self.popen.poll() is None
 
     def stop(self, grace: float = 10.0) -> Optional[int]:
-        """SIGINT, then SIGTERM, then SIGKILL; return the exit code."""
-        for sig in (signal.SIGINT, signal.SIGTERM):
-            if not self.alive():
-                break
-            self.popen.send_signal(sig)
-            try:
-                self.popen.wait(timeout=grace)
-            except subprocess.TimeoutExpired:
-                continue
-        if self.alive():
-            self.popen.kill()
-            self.popen.wait(timeout=grace)
-        return self.popen.returncode
+        """SIGINT, then SIGTERM, then SIGKILL (+ shm clean-up); return the exit code."""
+        return stop_process(self.popen, grace)
 
     def tail(self, lines: int = 20) -> str:
         """Return the last lines of the log."""
