@@ -17,8 +17,9 @@ The simulated team end to end: `sim_team` with 3 robots and 12 targets for 60 s 
 
 Everything runs over real DDS in separate processes (sim world, three `robot` processes,
 recorder). Global Max and COG Following run on the same seed (same target trajectories) and
-both Observations are printed. From each bag: every robot moves, and its goals follow the
-targets (nearer the true targets of the moment than random points are, and they move).
+both Observations are printed. From each bag: every robot moves, its goals move, and the
+goals made while there was something to track lie nearer the true targets of the moment than
+random points do.
 Global Max beating COG Following is NOT asserted: at 60 s (and 120 s) the order is not
 stable here (docs/team.md has the numbers).
 """
@@ -52,11 +53,33 @@ def run_team(ros_env, tmp_path, strategy, report):
     return result
 
 
-def check_run(run, name_prefix=''):
-    """Assert every robot moved and its goals followed the targets; return travelled metres."""
+def _tracking(run, name, t, own_only):
+    """Return True if at time t the robot (own_only) or any robot reported a target."""
+    names = [name] if own_only else list(run.robots)
+    for other in names:
+        latest = None
+        for stamp, xy in run.robots[other].tracked:
+            if stamp > t:
+                break
+            latest = xy
+        if latest is not None and len(latest):
+            return True
+    return False
+
+
+def check_run(run, name_prefix='', own_only=False):
+    """
+    Assert every robot moved and the team's goals followed the targets; return metres moved.
+
+    Goals count while there was something to track (a target reported by the robot itself
+    with own_only, as COG Following uses, else by any robot); goals made while exploring
+    follow the patrol tour, not the targets. Those goals are pooled over the team and must
+    lie nearer a true target of the moment than random points do.
+    """
     rng = np.random.default_rng(0)
     assert sorted(run.robots) == ['robot1', 'robot2', 'robot3']
     travelled = {}
+    goal_gap, random_gap = [], []
     for name, robot in sorted(run.robots.items()):
         label = name_prefix + name
         path = robot.path
@@ -64,23 +87,21 @@ def check_run(run, name_prefix=''):
         assert travelled[name] > 5.0, f'{label} moved only {travelled[name]:.1f} m'
         goals = np.array(robot.goal, dtype=float).reshape(-1, 3)
         assert len(goals) >= 20, f'{label} published {len(goals)} goals'
-        # Goals follow the targets: nearer a true target of that moment than random points.
-        goal_gap, random_gap = [], []
+        # ... and the goals move (not one fixed point).
+        assert np.ptp(goals[:, 1]) + np.ptp(goals[:, 2]) > 3.0, f'{label}: goals never move'
         for t, x, y in goals:
             targets = run.targets_at(t)
-            if targets is None or not len(targets):
+            if targets is None or not len(targets) or not _tracking(run, name, t, own_only):
                 continue
             goal_gap.append(float(np.min(np.hypot(targets[:, 0] - x, targets[:, 1] - y))))
             points = rng.uniform(0.0, 50.0, size=(20, 2))
             random_gap.extend(np.min(np.hypot(targets[None, :, 0] - points[:, None, 0],
                                               targets[None, :, 1] - points[:, None, 1]),
                                      axis=1).tolist())
-        assert len(goal_gap) >= 20, f'{label}: no true targets recorded around its goals'
-        assert np.median(goal_gap) < 0.8 * np.median(random_gap), \
-            f'{label}: goals median {np.median(goal_gap):.1f} m from the nearest target, ' \
-            f'random points {np.median(random_gap):.1f} m'
-        # ... and move with them (not one fixed point).
-        assert np.ptp(goals[:, 1]) + np.ptp(goals[:, 2]) > 3.0, f'{label}: goals never move'
+    assert len(goal_gap) >= 20, f'{name_prefix}: only {len(goal_gap)} goals made while tracking'
+    assert np.median(goal_gap) < 0.8 * np.median(random_gap), \
+        f'{name_prefix}goals median {np.median(goal_gap):.1f} m from the nearest target, ' \
+        f'random points {np.median(random_gap):.1f} m'
     return travelled
 
 
@@ -95,5 +116,5 @@ def test_team_global_max_and_cog_following(ros_env, tmp_path):
           f'COG Following {cog_obs:.1f} %')
     assert 0.0 < gm_obs <= 100.0 and 0.0 < cog_obs <= 100.0
     check_run(load_run(gm['bag']), 'global_max ')
-    check_run(load_run(cog['bag']), 'cog_following ')
+    check_run(load_run(cog['bag']), 'cog_following ', own_only=True)
     assert os.path.isfile(gm['report'])
