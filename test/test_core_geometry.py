@@ -21,7 +21,8 @@ from hypothesis import strategies as st
 import numpy as np
 import pytest
 from region_tracking.core.geodesy import Datum, enu_from_geodetic, geodetic_from_enu
-from region_tracking.core.geometry import (compose, Pose2D, quaternion_from_yaw, to_global,
+from region_tracking.core.geometry import (compose, Pose2D, quaternion_from_rpy,
+                                           quaternion_from_yaw, to_global,
                                            to_local, wrap_angle, yaw_from_quaternion)
 
 angles = st.floats(-10.0, 10.0)
@@ -80,3 +81,14 @@ def test_nan_altitude_is_datum_altitude():
 def test_bad_datum_refused(bad):
     with pytest.raises(ValueError):
         Datum(*bad)
+
+
+@given(st.floats(-3.0, 3.0), st.floats(-1.5, 1.5), angles)
+def test_quaternion_from_rpy_is_unit_and_matches_yaw(roll, pitch, yaw):
+    q = quaternion_from_rpy(roll, pitch, yaw)
+    assert math.isclose(sum(v * v for v in q), 1.0, abs_tol=1e-9)
+    np.testing.assert_allclose(quaternion_from_rpy(0.0, 0.0, yaw), quaternion_from_yaw(yaw),
+                               atol=1e-12)
+    # Rotating x by pitch about y tilts it down: z = -sin(pitch) (right-handed).
+    x, y, z, w = quaternion_from_rpy(0.0, pitch, 0.0)
+    assert math.isclose(2.0 * (x * z - w * y), -math.sin(pitch), abs_tol=1e-9)

@@ -60,6 +60,16 @@ def quaternion_from_yaw(yaw: float) -> tuple[float, float, float, float]:
     return 0.0, 0.0, math.sin(half), math.cos(half)
 
 
+def quaternion_from_rpy(roll: float, pitch: float,
+                        yaw: float) -> tuple[float, float, float, float]:
+    """Return the unit quaternion (x, y, z, w) of roll about x, pitch about y, yaw about z."""
+    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
+    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
+    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
+    return (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
+            cr * cp * sy - sr * sp * cy, cr * cp * cy + sr * sp * sy)
+
+
 def to_global(pose: Pose2D, local_xy: np.ndarray | Iterable[Iterable[float]]) -> np.ndarray:
     """
     Transform points given in the frame of pose (x forward, y left) into pose's parent frame.

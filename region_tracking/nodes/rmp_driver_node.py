@@ -38,7 +38,7 @@ from nav_msgs.msg import Odometry
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from region_tracking.core import rmp_protocol as rp
-from region_tracking.core.geometry import quaternion_from_yaw
+from region_tracking.core.geometry import quaternion_from_rpy, quaternion_from_yaw
 from region_tracking.core.rmp_kinematics import CommandShaper, WheelOdometry
 from region_tracking.drivers.can_transport import CanTransport
 from region_tracking.drivers.link import RmpLink
@@ -141,15 +141,6 @@ PARAMS = [
     Param('battery_full_voltage', 80.0, 'Powerbase voltage reported as 100 % charge, V',
           in_range(0.0, 200.0)),
 ]
-
-
-def quaternion_from_rpy(roll: float, pitch: float, yaw: float) -> tuple:
-    """Return (x, y, z, w) of the rotation roll about x, pitch about y, yaw about z (ZYX)."""
-    cr, sr = math.cos(roll / 2), math.sin(roll / 2)
-    cp, sp = math.cos(pitch / 2), math.sin(pitch / 2)
-    cy, sy = math.cos(yaw / 2), math.sin(yaw / 2)
-    return (sr * cp * cy - cr * sp * sy, cr * sp * cy + sr * cp * sy,
-            cr * cp * sy - sr * sp * cy, cr * cp * cy + sr * sp * sy)
 
 
 def _finite_status(s: rp.RmpStatus) -> bool:
