@@ -84,6 +84,16 @@ def positive(value: Any) -> Optional[str]:
     return in_range(0.0, math.inf, low_open=True)(value) if value != math.inf else 'must be finite'
 
 
+def non_negative(value: Any) -> Optional[str]:
+    """Validate a finite number >= 0."""
+    return in_range(0.0, math.inf)(value) if value != math.inf else 'must be finite'
+
+
+def boolean(value: Any) -> Optional[str]:
+    """Validate true or false."""
+    return None if isinstance(value, bool) else f'must be true or false, got {value!r}'
+
+
 def one_of(*choices: str) -> Validator:
     """Validate a value among choices."""
     def check(value: Any) -> Optional[str]:

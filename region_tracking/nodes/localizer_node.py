@@ -45,9 +45,9 @@ from region_tracking.core.ekf import (EkfConfig, gps_covariance, GpsMeasurement,
                                       imu_yaw, ImuMeasurement, SpeedMeasurement, UnicycleEkf)
 from region_tracking.core.geodesy import Datum, enu_from_geodetic
 from region_tracking.core.geometry import quaternion_from_yaw
-from region_tracking.nodes.common import (declare_parameters, float_list, in_range, Param,
-                                          ParameterError, positive, RELIABLE_QOS, run_node,
-                                          SENSOR_QOS, ThrottledWarnings)
+from region_tracking.nodes.common import (boolean, declare_parameters, float_list, in_range,
+                                          non_negative, Param, ParameterError, positive,
+                                          RELIABLE_QOS, run_node, SENSOR_QOS, ThrottledWarnings)
 from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 
 MAP_FRAME = 'map'
@@ -75,18 +75,10 @@ def _antenna(value) -> Optional[str]:
     return reason
 
 
-def _non_negative(value) -> Optional[str]:
-    return in_range(0.0, 1e9)(value)
-
-
 def _frame(value) -> Optional[str]:
     if not isinstance(value, str) or not value.strip() or value == MAP_FRAME:
         return f'must be a non-empty frame name other than {MAP_FRAME!r}, got {value!r}'
     return None
-
-
-def _boolean(value) -> Optional[str]:
-    return None if isinstance(value, bool) else f'must be true or false, got {value!r}'
 
 
 _D = EkfConfig()
@@ -95,7 +87,7 @@ PARAMS = [
     Param('base_frame', 'base_link', 'child_frame_id of odometry/filtered.', _frame),
     Param('use_fixed_datum', True,
           'true: the map frame is ENU at `datum` (a team must share one datum); false: at '
-          'the first good GPS fix.', _boolean, read_only=True),
+          'the first good GPS fix.', boolean, read_only=True),
     Param('datum', [34.0205, -118.2856, 0.0],
           'Map-frame origin [latitude deg, longitude deg, ellipsoid altitude m], WGS84 '
           '(default: gps_datum of the sim world).', _datum, read_only=True),
@@ -107,18 +99,18 @@ PARAMS = [
     Param('gps_gate', _D.gps_gate,
           'Chi-square threshold on the squared Mahalanobis distance of a GPS innovation '
           '(2 dof; 13.8 = 99.9 %); fixes beyond it are rejected as outliers; 0 = no gate.',
-          _non_negative),
+          non_negative),
     Param('gps_reset_timeout', _D.gps_reset_timeout,
           'After this many seconds of nothing but rejected fixes the filter re-centres on GPS.',
           positive),
-    Param('use_imu_orientation', True, 'Use the IMU orientation (yaw).', _boolean),
+    Param('use_imu_orientation', True, 'Use the IMU orientation (yaw).', boolean),
     Param('imu_yaw_gate', _D.imu_yaw_gate,
           'Chi-square threshold (1 dof; 10.8 = 99.9 %) on an IMU yaw innovation (magnetic '
-          'disturbances); 0 = no gate. The gyro is never gated.', _non_negative),
+          'disturbances); 0 = no gate. The gyro is never gated.', non_negative),
     Param('imu_reset_timeout', _D.imu_reset_timeout,
           'After this many seconds of nothing but rejected IMU yaw the heading is set to it.',
           positive),
-    Param('use_imu_yaw_rate', True, 'Use the IMU angular velocity about z.', _boolean),
+    Param('use_imu_yaw_rate', True, 'Use the IMU angular velocity about z.', boolean),
     Param('imu_yaw_stddev', 0.05,
           'IMU yaw stddev (rad) when its orientation covariance is all zeros (unknown).',
           positive),
@@ -133,7 +125,7 @@ PARAMS = [
           'map yaw = imu yaw + yaw_offset - magnetic_declination.',
           in_range(-math.pi, math.pi)),
     Param('use_odom', True, 'Use the speed of wheel odometry (odom twist.twist.linear.x).',
-          _boolean, read_only=True),
+          boolean, read_only=True),
     Param('odom_speed_stddev', 0.05,
           'Odometry speed stddev (m/s) when its twist covariance[0] is 0 (unknown).', positive),
     Param('accel_stddev', _D.accel_stddev, 'Process noise: white forward acceleration, m/s^2.',
@@ -142,9 +134,9 @@ PARAMS = [
           'Process noise: white yaw acceleration, rad/s^2.', positive),
     Param('slip_stddev', _D.slip_stddev,
           'Process noise: position random walk not explained by the unicycle, m/sqrt(s).',
-          _non_negative),
+          non_negative),
     Param('gyro_bias_walk', _D.gyro_bias_walk,
-          'Process noise: random walk of the gyro bias, rad/s/sqrt(s).', _non_negative),
+          'Process noise: random walk of the gyro bias, rad/s/sqrt(s).', non_negative),
     Param('initial_yaw', _D.initial_yaw,
           'Heading at the first fix when no IMU orientation has been seen (rad).',
           in_range(-math.pi, math.pi)),

@@ -44,8 +44,9 @@ from region_tracking.core.geometry import Pose2D, quaternion_from_yaw, yaw_from_
 from region_tracking.core.planner import PlannerConfig, RegionPlanner, STRATEGIES
 from region_tracking.core.team import TeamState, valid_covariance
 from region_tracking.nodes.common import (add_combination_check, declare_parameters, float_list,
-                                          in_range, one_of, Param, ParameterError, positive,
-                                          RELIABLE_QOS, run_node, SENSOR_QOS, ThrottledWarnings)
+                                          in_range, non_negative, one_of, Param, ParameterError,
+                                          positive, RELIABLE_QOS, run_node, SENSOR_QOS,
+                                          ThrottledWarnings)
 
 _DEFAULTS = PlannerConfig()
 POSE_TYPE = 'geometry_msgs/msg/PoseWithCovarianceStamped'
@@ -60,10 +61,6 @@ def _comm_range(value) -> str | None:
     if reason is None and not (value > 0.0 or value == -1.0):
         return f'must be > 0 m or -1 (unlimited), got {value!r}'
     return reason
-
-
-def _non_negative(value) -> str | None:
-    return in_range(0.0, 1e7)(value)
 
 
 PARAMS = [
@@ -87,10 +84,10 @@ PARAMS = [
           'Radius r of the binary region, m (>= grid_resolution).', positive),
     Param('region_sigma', _DEFAULTS.region_sigma, 'Sigma of the Gaussian region, m.', positive),
     Param('target_sigma', _DEFAULTS.target_sigma,
-          'Position sigma of every target in the Gaussian target model, m.', _non_negative),
+          'Position sigma of every target in the Gaussian target model, m.', non_negative),
     Param('robot_sigma', _DEFAULTS.robot_sigma,
           'Robot position sigma used when a pose carries no usable covariance, m.',
-          _non_negative),
+          non_negative),
     Param('grid_resolution', _DEFAULTS.grid_resolution, 'Grid cell size, m.', positive),
     Param('bounds', [float(v) for v in _DEFAULTS.bounds],
           'Environment bounds [xmin, ymin, xmax, ymax] in the map frame, m (floats).',
@@ -102,7 +99,7 @@ PARAMS = [
           'A teammate (or own pose) not heard from for this long is forgotten, s.', positive),
     Param('merge_radius', _DEFAULTS.merge_radius,
           'Targets reported by different robots closer than this count once, m.',
-          _non_negative),
+          non_negative),
     Param('cost_scale', _DEFAULTS.cost_scale,
           'Travel cost scale: c_r(d) = 1 + d / cost_scale, m.', positive),
     Param('regularisation', _DEFAULTS.regularisation,
@@ -116,7 +113,7 @@ PARAMS = [
           'Gaussian stamps are truncated at this many sigmas.', in_range(2.0, 10.0)),
     # acmommt and region_plus (issue 9): ranges and switches; validated by PlannerConfig.
     Param('acmommt_do1', _DEFAULTS.acmommt_do1,
-          'acmommt: targets nearer than this repel the robot, m.', _non_negative),
+          'acmommt: targets nearer than this repel the robot, m.', non_negative),
     Param('acmommt_do2', _DEFAULTS.acmommt_do2,
           'acmommt: target attraction rises linearly from do1 to 1 at do2, m.', positive),
     Param('acmommt_do3', _DEFAULTS.acmommt_do3,
@@ -124,11 +121,11 @@ PARAMS = [
     Param('acmommt_do4', _DEFAULTS.acmommt_do4,
           'acmommt: attraction falls to 0 at do4 (the predictive range), m.', positive),
     Param('acmommt_dr1', _DEFAULTS.acmommt_dr1,
-          'acmommt: teammates nearer than this repel with full force, m.', _non_negative),
+          'acmommt: teammates nearer than this repel with full force, m.', non_negative),
     Param('acmommt_dr2', _DEFAULTS.acmommt_dr2,
           'acmommt: teammate repulsion falls to 0 at dr2, m.', positive),
     Param('acmommt_robot_weight', _DEFAULTS.acmommt_robot_weight,
-          'acmommt: weight of the teammate repulsion.', _non_negative),
+          'acmommt: weight of the teammate repulsion.', non_negative),
     Param('acmommt_weighting', _DEFAULTS.acmommt_weighting,
           'acmommt: weight of a target teammates observe: inverse (1 / (1 + observers)), '
           'fixed (acmommt_observed_weight) or none.', one_of('inverse', 'fixed', 'none')),
@@ -149,11 +146,11 @@ PARAMS = [
     Param('sensing_range', _DEFAULTS.sensing_range,
           'region_plus: target sensor range of every robot, m.', positive),
     Param('target_speed', _DEFAULTS.target_speed,
-          'region_plus: growth rate of the sigma of a lost target, m/s.', _non_negative),
+          'region_plus: growth rate of the sigma of a lost target, m/s.', non_negative),
     Param('memory_horizon', _DEFAULTS.memory_horizon,
           'region_plus: a lost target is forgotten after this long, s.', positive),
     Param('prior_weight', _DEFAULTS.prior_weight,
-          'region_plus: prior density of long-unseen space, fraction of R(0).', _non_negative),
+          'region_plus: prior density of long-unseen space, fraction of R(0).', non_negative),
     Param('prior_tau', _DEFAULTS.prior_tau,
           'region_plus: time for seen space to regain the full prior, s.', positive),
     Param('update_rate', 2.0, 'Rate of planning and of goal_pose, Hz.', in_range(0.01, 100.0)),

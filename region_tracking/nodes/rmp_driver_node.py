@@ -44,15 +44,11 @@ from region_tracking.drivers.can_transport import CanTransport
 from region_tracking.drivers.link import RmpLink
 from region_tracking.drivers.serial_transport import SerialTransport
 from region_tracking.drivers.transport import Backoff
-from region_tracking.nodes.common import (declare_parameters, in_range, one_of, Param,
+from region_tracking.nodes.common import (boolean, declare_parameters, in_range, one_of, Param,
                                           ParameterError, positive, RELIABLE_QOS, run_node,
                                           SENSOR_QOS)
 from sensor_msgs.msg import BatteryState, Imu
 from std_srvs.srv import SetBool, Trigger
-
-
-def _is_bool(value) -> str | None:
-    return None if isinstance(value, bool) else f'must be true or false, got {value!r}'
 
 
 def _non_empty(value) -> str | None:
@@ -111,7 +107,7 @@ PARAMS = [
           'heavy', one_of(*rp.GAIN_SCHEDULES)),
     Param('current_limit_scale', 1.0, 'RMP current limit scale (config command 14), 0..1',
           in_range(0.0, 1.0)),
-    Param('balance_lockout', False, 'Lock out balance mode (config command 15)', _is_bool),
+    Param('balance_lockout', False, 'Lock out balance mode (config command 15)', boolean),
     Param('operational_mode', 'keep', 'Operational mode to set (config command 16): keep '
           '(send nothing), tractor, balance, disabled',
           one_of('keep', 'tractor', 'balance', 'disabled')),
@@ -128,7 +124,7 @@ PARAMS = [
     Param('reconnect_max', 5.0, 'Largest reconnect back-off delay, s', in_range(0.05, 300.0),
           read_only=True),
     Param('start_enabled', True, 'Accept cmd_vel from start (else call ~/enable first)',
-          _is_bool, read_only=True),
+          boolean, read_only=True),
     Param('odom_frame', 'odom', 'Frame of the odometry pose', _non_empty, read_only=True),
     Param('base_frame', 'base_link', 'Child frame of odom, frame of rmp/imu', _non_empty,
           read_only=True),

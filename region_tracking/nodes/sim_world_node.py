@@ -44,8 +44,8 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from region_tracking.core.geodesy import Datum
 from region_tracking.core.geometry import Pose2D, quaternion_from_yaw
-from region_tracking.nodes.common import (declare_parameters, float_list, in_range, one_of,
-                                          Param, ParameterError, positive, RELIABLE_QOS,
+from region_tracking.nodes.common import (declare_parameters, float_list, in_range, non_negative,
+                                          one_of, Param, ParameterError, positive, RELIABLE_QOS,
                                           run_node, SENSOR_QOS)
 from region_tracking.sim.obstacles import ObstacleMap
 from region_tracking.sim.sensors import (GpsSensor, ImuSensor, LaserScanner, TargetSensor,
@@ -58,10 +58,6 @@ from std_msgs.msg import ColorRGBA, Float64, Int32, String
 from visualization_msgs.msg import Marker, MarkerArray
 
 NAME_RE = re.compile(r'^[A-Za-z][A-Za-z0-9_]*$')
-
-
-def _nonneg(value) -> Optional[str]:
-    return in_range(0.0, math.inf)(value) if value != math.inf else 'must be finite'
 
 
 def _prob(value) -> Optional[str]:
@@ -123,9 +119,9 @@ PARAMS = [
           read_only=True),
     Param('target_model', 'random', f'Target motion model: {", ".join(TARGET_MODELS)}.',
           one_of(*TARGET_MODELS), read_only=True),
-    Param('target_speed', 0.5, 'Target walking speed (m/s).', _nonneg, read_only=True),
+    Param('target_speed', 0.5, 'Target walking speed (m/s).', non_negative, read_only=True),
     Param('heading_change_rate', 0.1, "Random heading changes per second ('random').",
-          _nonneg, read_only=True),
+          non_negative, read_only=True),
     Param('seed', 0, 'Random seed: same seed, same world.', in_range(0, 2 ** 31 - 1),
           read_only=True),
     Param('step', 0.05, 'World time step (simulated s).', in_range(0.001, 0.5),
@@ -145,21 +141,21 @@ PARAMS = [
           positive, read_only=True),
     Param('sensing_range', 8.0, 'Target sensor range (m); also the Observation range.',
           positive, read_only=True),
-    Param('detection_noise_std', 0.0, 'Detection position noise (m, per axis).', _nonneg,
+    Param('detection_noise_std', 0.0, 'Detection position noise (m, per axis).', non_negative,
           read_only=True),
     Param('detection_miss_prob', 0.0, 'Chance a target in range is missed.', _prob,
           read_only=True),
     Param('detection_false_alarm_rate', 0.0, 'Expected clutter detections per message.',
-          _nonneg, read_only=True),
+          non_negative, read_only=True),
     Param('detection_occlusion', False, 'Obstacles hide targets behind them.', read_only=True),
     Param('gps_datum', [34.0205, -118.2856, 0.0], 'Map origin [lat, lon, alt] (WGS84 deg, m).',
           float_list(3), read_only=True),
-    Param('gps_noise_std', 0.5, 'GPS horizontal noise (m).', _nonneg, read_only=True),
+    Param('gps_noise_std', 0.5, 'GPS horizontal noise (m).', non_negative, read_only=True),
     Param('gps_dropout_prob', 0.0, 'Chance a GPS fix is missing.', _prob, read_only=True),
-    Param('imu_orientation_noise_std', 0.01, 'IMU yaw noise (rad).', _nonneg, read_only=True),
-    Param('imu_gyro_noise_std', 0.005, 'Gyro noise (rad/s).', _nonneg, read_only=True),
+    Param('imu_orientation_noise_std', 0.01, 'IMU yaw noise (rad).', non_negative, read_only=True),
+    Param('imu_gyro_noise_std', 0.005, 'Gyro noise (rad/s).', non_negative, read_only=True),
     Param('imu_gyro_bias', 0.0, 'Gyro z bias (rad/s).', in_range(-1.0, 1.0), read_only=True),
-    Param('imu_accel_noise_std', 0.05, 'Accelerometer noise (m/s^2).', _nonneg,
+    Param('imu_accel_noise_std', 0.05, 'Accelerometer noise (m/s^2).', non_negative,
           read_only=True),
     Param('imu_accel_bias', 0.0, 'Accelerometer forward bias (m/s^2).', in_range(-5.0, 5.0),
           read_only=True),
@@ -167,15 +163,15 @@ PARAMS = [
           in_range(-0.4, 0.4), read_only=True),
     Param('odom_yaw_rate_bias', 0.002, 'Wheel odometry turn-rate bias (rad/s).',
           in_range(-1.0, 1.0), read_only=True),
-    Param('odom_noise_v', 0.01, 'Wheel odometry speed noise (m/s).', _nonneg, read_only=True),
-    Param('odom_noise_w', 0.005, 'Wheel odometry turn-rate noise (rad/s).', _nonneg,
+    Param('odom_noise_v', 0.01, 'Wheel odometry speed noise (m/s).', non_negative, read_only=True),
+    Param('odom_noise_w', 0.005, 'Wheel odometry turn-rate noise (rad/s).', non_negative,
           read_only=True),
     Param('odom_origin', 'start', "Odom frame origin: 'start' (REP 105: the spawn pose) or "
           "'map' (odom = map pose at spawn).", one_of('start', 'map'), read_only=True),
     Param('scan_beams', 360, 'Laser beams over 360 degrees.', in_range(1, 4096),
           read_only=True),
     Param('scan_range_max', 20.0, 'Laser maximum range (m).', positive, read_only=True),
-    Param('scan_noise_std', 0.01, 'Laser range noise (m).', _nonneg, read_only=True),
+    Param('scan_noise_std', 0.01, 'Laser range noise (m).', non_negative, read_only=True),
     Param('odom_rate', 20.0, 'odom rate (Hz, sim time; 0 = off).', in_range(0.0, 200.0),
           read_only=True),
     Param('imu_rate', 50.0, 'imu/data rate (Hz, sim time; 0 = off).', in_range(0.0, 400.0),
