@@ -1,0 +1,208 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+A known map for the planner: free space, path lengths around walls and line of sight.
+
+An :class:`OccupancyMap` is a boolean grid of occupied cells (what a ``nav_msgs/OccupancyGrid``
+from map_server carries, thresholded). On the planner's grid it gives
+
+- :meth:`~FreeSpace.geodesic_distance`: the length of the shortest 16-connected path from the
+  robot to every cell around the occupied ones (Dijkstra from ``scipy.sparse.csgraph``; the
+  graph is built once per map), ``inf`` where no path exists. The travel cost of Eq. 11 then
+  uses this path length instead of the straight line;
+- :meth:`~FreeSpace.visible`: the cells a sensor at a point sees within a range, its rays cut
+  by occupied cells (the line-of-sight region).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+import math
+from typing import Optional
+
+import numpy as np
+from region_tracking.core.grid import Grid
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import dijkstra
+
+#: Occupancy values (0..100) at or above this are occupied; -1 (unknown) counts as free.
+OCCUPIED_THRESHOLD = 50
+
+
+@dataclass(frozen=True)
+class OccupancyMap:
+    """Occupied cells of a map: ``occupied[row, col]`` over ``grid`` (row = y, col = x)."""
+
+    grid: Grid
+    occupied: np.ndarray
+
+    def __post_init__(self) -> None:
+        """Refuse an array whose shape is not the grid's."""
+        if self.occupied.shape != self.grid.shape:
+            raise ValueError(f'occupancy shape {self.occupied.shape} is not the grid shape '
+                             f'{self.grid.shape}')
+
+    @classmethod
+    def from_values(cls, grid: Grid, values: np.ndarray,
+                    threshold: int = OCCUPIED_THRESHOLD) -> 'OccupancyMap':
+        """Build from OccupancyGrid values (row-major, 0..100, -1 unknown = free)."""
+        cells = np.asarray(values, dtype=np.int16).reshape(grid.shape)
+        return cls(grid, cells >= threshold)
+
+    def occupied_at(self, xy: np.ndarray) -> np.ndarray:
+        """Return whether each (x, y) lies in an occupied cell (outside the map: free)."""
+        pts = np.asarray(xy, dtype=float).reshape(-1, 2)
+        g = self.grid
+        cols = np.floor((pts[:, 0] - g.xmin) / g.resolution).astype(int)
+        rows = np.floor((pts[:, 1] - g.ymin) / g.resolution).astype(int)
+        inside = (cols >= 0) & (cols < g.nx) & (rows >= 0) & (rows < g.ny)
+        out = np.zeros(len(pts), dtype=bool)
+        out[inside] = self.occupied[rows[inside], cols[inside]]
+        return out
+
+    def on_grid(self, grid: Grid) -> np.ndarray:
+        """
+        Return the occupancy resampled onto another grid (boolean, grid.shape).
+
+        A planner cell is occupied when it overlaps an occupied map cell: sample points over
+        each planner cell catch map cells larger than it, and the corners of each occupied
+        map cell mark the planner cells it covers, so thin walls survive a coarser grid.
+        """
+        offsets = np.array([-1 / 3, 0.0, 1 / 3]) * grid.resolution
+        xs, ys = grid.xs(), grid.ys()
+        out = np.zeros(grid.shape, dtype=bool)
+        for oy in offsets:
+            for ox in offsets:
+                px, py = np.meshgrid(xs + ox, ys + oy)
+                out |= self.occupied_at(np.stack([px.ravel(), py.ravel()], axis=1)
+                                        ).reshape(grid.shape)
+        rows, cols = np.nonzero(self.occupied)
+        half = 0.499 * self.grid.resolution
+        cx = self.grid.xmin + (cols + 0.5) * self.grid.resolution
+        cy = self.grid.ymin + (rows + 0.5) * self.grid.resolution
+        for sx in (-half, half):
+            for sy in (-half, half):
+                gc = np.floor((cx + sx - grid.xmin) / grid.resolution).astype(int)
+                gr = np.floor((cy + sy - grid.ymin) / grid.resolution).astype(int)
+                ok = (gc >= 0) & (gc < grid.nx) & (gr >= 0) & (gr < grid.ny)
+                out[gr[ok], gc[ok]] = True
+        return out
+
+
+class FreeSpace:
+    """Path lengths and line of sight on one planner grid with a fixed occupancy."""
+
+    def __init__(self, grid: Grid, occupied: np.ndarray) -> None:
+        """Build the 16-connected graph of the free cells of ``occupied`` (shape grid.shape)."""
+        if occupied.shape != grid.shape:
+            raise ValueError(f'occupancy shape {occupied.shape} is not the grid shape '
+                             f'{grid.shape}')
+        self.grid = grid
+        self.occupied = np.asarray(occupied, dtype=bool)
+        self.free = ~self.occupied
+        self._graph = _grid_graph(self.free, grid.resolution)
+
+    def nearest_free(self, x: float, y: float) -> Optional[tuple[int, int]]:
+        """Return the free cell nearest (x, y) (its own cell when free), None on a full map."""
+        row, col = self.grid.cell_of(x, y)
+        if self.free[row, col]:
+            return row, col
+        rows, cols = np.nonzero(self.free)
+        if len(rows) == 0:
+            return None
+        xs = self.grid.xs()[cols]
+        ys = self.grid.ys()[rows]
+        best = int(np.argmin((xs - x) ** 2 + (ys - y) ** 2))
+        return int(rows[best]), int(cols[best])
+
+    def geodesic_distance(self, x: float, y: float) -> np.ndarray:
+        """
+        Return the shortest free-space path length from (x, y) to every cell, shape grid.shape.
+
+        The path starts at the free cell nearest (x, y) (plus the straight step to it); cells
+        that no free path reaches, occupied ones included, are ``inf``.
+        """
+        start = self.nearest_free(x, y)
+        out = np.full(self.grid.shape, math.inf)
+        if start is None:
+            return out
+        row, col = start
+        cx, cy = self.grid.centre(row, col)
+        source = row * self.grid.nx + col
+        dist = dijkstra(self._graph, directed=False, indices=source)
+        out = dist.reshape(self.grid.shape) + math.hypot(cx - x, cy - y)
+        out[self.occupied] = math.inf
+        return out
+
+    def visible(self, x: float, y: float, radius: float) -> np.ndarray:
+        """
+        Return the cells within radius of (x, y) that a sensor there sees (boolean, grid.shape).
+
+        A cell is seen when the straight line from (x, y) to its centre crosses no occupied
+        cell (sampled every half cell); occupied cells themselves are never seen.
+        """
+        g = self.grid
+        out = np.zeros(g.shape, dtype=bool)
+        rr = int(math.ceil(radius / g.resolution)) + 1
+        r0, c0 = g.cell_of(x, y)
+        rows = np.arange(max(0, r0 - rr), min(g.ny, r0 + rr + 1))
+        cols = np.arange(max(0, c0 - rr), min(g.nx, c0 + rr + 1))
+        cx, cy = np.meshgrid(g.xs()[cols], g.ys()[rows])
+        in_range = (cx - x) ** 2 + (cy - y) ** 2 <= radius * radius
+        tx, ty = cx[in_range], cy[in_range]
+        if len(tx) == 0:
+            return out
+        steps = max(2, int(math.ceil(2.0 * radius / g.resolution)) + 1)
+        t = np.linspace(0.0, 1.0, steps)[:, None]
+        px = x + t * (tx - x)[None, :]
+        py = y + t * (ty - y)[None, :]
+        pc = np.clip(np.floor((px - g.xmin) / g.resolution).astype(int), 0, g.nx - 1)
+        pr = np.clip(np.floor((py - g.ymin) / g.resolution).astype(int), 0, g.ny - 1)
+        blocked = self.occupied[pr, pc].any(axis=0)
+        seen = np.zeros_like(in_range)
+        seen[in_range] = ~blocked
+        out[np.ix_(rows, cols)] = seen
+        return out
+
+
+def _grid_graph(free: np.ndarray, resolution: float) -> coo_matrix:
+    """
+    Return the sparse 16-connected graph of free cells.
+
+    Straight, diagonal and knight moves (path lengths within 3 % of the straight line, where
+    8 neighbours give up to 8 %); a move is allowed only when every cell it passes is free,
+    so a path never squeezes between two occupied cells that touch at a corner.
+    """
+    ny, nx = free.shape
+    index = np.arange(ny * nx).reshape(ny, nx)
+    heads, tails, weights = [], [], []
+    # (drow, dcol, cells passed on the way besides the two ends)
+    moves = ((0, 1, ()), (1, 0, ()), (1, 1, ((1, 0), (0, 1))), (1, -1, ((1, 0), (0, -1))),
+             (1, 2, ((0, 1), (1, 1))), (2, 1, ((1, 0), (1, 1))),
+             (1, -2, ((0, -1), (1, -1))), (2, -1, ((1, 0), (1, -1))))
+    for dr, dc, passed in moves:
+        rows = slice(0, ny - dr)
+        c0, c1 = max(0, -dc), nx - max(0, dc)
+        if rows.stop <= 0 or c1 <= c0:
+            continue
+        ok = free[rows, c0:c1] & free[dr:ny, c0 + dc:c1 + dc]
+        for pr, pc in passed:
+            ok &= free[pr:ny - dr + pr, c0 + pc:c1 + pc]
+        heads.append(index[rows, c0:c1][ok])
+        tails.append(index[dr:ny, c0 + dc:c1 + dc][ok])
+        weights.append(np.full(int(ok.sum()), math.hypot(dr, dc) * resolution))
+    size = ny * nx
+    return coo_matrix((np.concatenate(weights), (np.concatenate(heads), np.concatenate(tails))),
+                      shape=(size, size)).tocsr()
