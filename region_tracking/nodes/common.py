@@ -22,19 +22,23 @@ reason) and refuses bad run-time changes with a reason the caller sees.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, is_dataclass
 import math
 import re
 import sys
 import time
-from typing import Any, Callable, Optional, Sequence
+from typing import Any, Callable, Optional, Sequence, Union
 
-from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
+from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
+                                SetParametersResult)
 import rclpy
+from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
+from rclpy.parameter import Parameter
 from rclpy.qos import (qos_profile_sensor_data, QoSDurabilityPolicy, QoSHistoryPolicy,
                        QoSProfile, QoSReliabilityPolicy)
+from region_tracking.core.params import check, coerce, ParamSpec, specs
 
 #: Sensor streams (gps/fix, imu/data, odom, scan, detections): best effort, keep last 5.
 SENSOR_QOS = qos_profile_sensor_data
@@ -146,53 +150,159 @@ class ParameterError(RuntimeError):
     """A start-up parameter value was refused."""
 
 
-def declare_parameters(node: Node, params: Sequence[Param],
+Source = Union[type, object, Sequence[Union[ParamSpec, 'Param']]]
+
+
+def _legacy_spec(p: 'Param') -> ParamSpec:
+    return ParamSpec(name=p.name, default=p.default, description=p.description,
+                     read_only=p.read_only)
+
+
+def param_specs(*sources: Source) -> list[ParamSpec]:
+    """
+    Return the ParamSpecs of sources: config dataclasses (class or instance) or spec lists.
+
+    A later source's spec of the same name replaces an earlier one (a node overriding a
+    default); the order is that of first appearance.
+    """
+    result: dict[str, ParamSpec] = {}
+    for source in sources:
+        items = specs(source) if is_dataclass(source) else list(source)
+        for item in items:
+            spec = _legacy_spec(item) if isinstance(item, Param) else item
+            result[spec.name] = spec
+    return list(result.values())
+
+
+def _checks(table: dict, sources) -> dict:
+    """Return {name: value -> reason or None}: check(spec) plus a legacy Param's validator."""
+    legacy = {item.name: item.validator for source in sources if not is_dataclass(source)
+              for item in source if isinstance(item, Param) and item.validator is not None}
+
+    def make(spec: ParamSpec) -> Validator:
+        extra = legacy.get(spec.name)
+        return lambda value: check(spec, value) or (extra(value) if extra else None)
+    return {name: make(spec) for name, spec in table.items()}
+
+
+def descriptor(spec: ParamSpec) -> ParameterDescriptor:
+    """
+    Return the ParameterDescriptor of spec: description with unit and range, read-only, range.
+
+    ROS ranges are closed intervals: an open or special-valued range gets the closest closed
+    one (the exact rule is in additional_constraints and is enforced by :func:`check`). List
+    parameters carry their element range in the text only (ROS ranges are for scalars).
+    """
+    text = spec.description.rstrip()
+    if spec.unit:
+        text += f' Unit: {spec.unit}.'
+    rule = spec.range_text()
+    if rule:
+        text += f' Range: {rule}.' if spec.choices is None else f' Allowed: {rule}.'
+    if spec.length is not None:
+        text += f' Length: {spec.length}.'
+    result = ParameterDescriptor(description=text, read_only=spec.read_only,
+                                 additional_constraints=rule)
+    if spec.kind in (int, float) and spec.choices is None and \
+            (spec.low is not None or spec.high is not None):
+        low = -sys.float_info.max if spec.low is None else spec.low
+        high = sys.float_info.max if spec.high is None else spec.high
+        low = min([low, *spec.special])
+        high = max([high, *spec.special])
+        if spec.kind is int:
+            from_value = int(math.ceil(low)) + (1 if spec.low_open and low == spec.low
+                                                and float(low).is_integer() else 0)
+            result.integer_range = [IntegerRange(from_value=from_value,
+                                                 to_value=int(math.floor(high)), step=0)]
+        else:
+            result.floating_point_range = [FloatingPointRange(from_value=float(low),
+                                                              to_value=float(high), step=0.0)]
+    return result
+
+
+def _coerced_parameter(spec: Optional[ParamSpec], parameter: Parameter) -> Parameter:
+    """Return parameter with whole numbers as floats where spec is a float (list)."""
+    if spec is None:
+        return parameter
+    if spec.kind is float and parameter.type_ == Parameter.Type.INTEGER:
+        return Parameter(parameter.name, Parameter.Type.DOUBLE, float(parameter.value))
+    if spec.kind is list and parameter.type_ == Parameter.Type.INTEGER_ARRAY and \
+            isinstance(coerce(spec, [0])[0], float):
+        return Parameter(parameter.name, Parameter.Type.DOUBLE_ARRAY,
+                         [float(v) for v in parameter.value])
+    return parameter
+
+
+def declare_parameters(node: Node, *sources: Source,
                        on_change: Optional[Callable[[dict], None]] = None) -> dict:
     """
-    Declare, validate and return the node's parameters as a {name: value} dict.
+    Declare the parameters of sources on node; return their values as a {name: value} dict.
 
-    Bad start-up values raise :class:`ParameterError`. Run-time changes are validated by the
-    same rules and refused with a reason; accepted ones update the returned dict in place and
-    then call on_change(changed) with the changed {name: value} items.
+    sources are core config dataclasses (their :func:`~region_tracking.core.params.param`
+    fields) and/or lists of ParamSpec. Each parameter is declared with a ParameterDescriptor
+    built by :func:`descriptor` (so ``ros2 param describe`` shows description, unit, range and
+    read-only). Whole numbers are accepted for float parameters, at start-up (``-p rate:=2``,
+    a YAML ``2``) and at run time (``ros2 param set ... 2``). A bad start-up value raises
+    :class:`ParameterError` with the reason. A bad run-time value is refused with the reason
+    from :func:`~region_tracking.core.params.check` (rclpy checks a descriptor's range before
+    any on-set callback, with a terse message of its own; ours goes first). Accepted changes
+    update the returned dict in place and then call on_change(changed) with the changed
+    {name: value} items.
     """
-    table = {p.name: p for p in params}
+    table = {spec.name: spec for spec in param_specs(*sources)}
+    checks = _checks(table, sources)
+    overrides = getattr(node, '_parameter_overrides', {})
     values: dict = {}
-    for p in params:
-        descriptor = ParameterDescriptor(description=p.description, read_only=p.read_only)
-        value = node.declare_parameter(p.name, p.default, descriptor).value
-        if isinstance(p.default, float) and isinstance(value, int) and not isinstance(value, bool):
-            value = float(value)
-        reason = p.validator(value) if p.validator else None
+    for spec in table.values():
+        value = spec.default
+        if spec.name in overrides:
+            value = coerce(spec, overrides[spec.name].value)
+        reason = checks[spec.name](value)
         if reason:
-            raise ParameterError(f"parameter '{p.name}' {reason}")
-        values[p.name] = value
+            raise ParameterError(f"parameter '{spec.name}' {reason}")
+        try:
+            declared = node.declare_parameter(spec.name, value, descriptor(spec),
+                                              ignore_override=True).value
+        except (InvalidParameterTypeException, InvalidParameterValueException,
+                TypeError, ValueError) as error:
+            raise ParameterError(f"parameter '{spec.name}': {error}") from error
+        values[spec.name] = coerce(spec, declared)
 
-    def validate(changes) -> SetParametersResult:
-        for change in changes:
-            p = table.get(change.name)
-            if p is None or p.validator is None:
+    def coerce_changes(parameters: list) -> list:
+        return [_coerced_parameter(table.get(p.name), p) for p in parameters]
+
+    def refusal(parameters) -> Optional[SetParametersResult]:
+        for p in parameters:
+            spec = table.get(p.name)
+            if spec is None or spec.read_only:
                 continue
-            value = change.value
-            if isinstance(p.default, float) and isinstance(value, int):
-                value = float(value)
-            reason = p.validator(value)
+            reason = checks[p.name](coerce(spec, p.value))
             if reason:
                 return SetParametersResult(successful=False,
-                                           reason=f"parameter '{change.name}' {reason}")
-        return SetParametersResult(successful=True)
+                                           reason=f"parameter '{p.name}' {reason}")
+        return None
 
-    def apply(changes) -> None:
+    def validate(parameters) -> SetParametersResult:
+        return refusal(parameters) or SetParametersResult(successful=True)
+
+    def apply(parameters) -> None:
         changed = {}
-        for change in changes:
-            if change.name in table:
-                value = change.value
-                if isinstance(table[change.name].default, float) and isinstance(value, int):
-                    value = float(value)
-                values[change.name] = value
-                changed[change.name] = value
+        for p in parameters:
+            if p.name in table:
+                values[p.name] = changed[p.name] = coerce(table[p.name], p.value)
         if changed and on_change is not None:
             on_change(changed)
 
+    rclpy_apply = getattr(node, '_apply_descriptors', None)
+    if rclpy_apply is not None:
+        def apply_descriptors(parameters, descriptors, check_read_only=True):
+            if check_read_only:      # a run-time change (declarations pass False)
+                result = refusal(parameters)
+                if result is not None:
+                    return result
+            return rclpy_apply(parameters, descriptors, check_read_only)
+        node._apply_descriptors = apply_descriptors
+    node.add_pre_set_parameters_callback(coerce_changes)
     node.add_on_set_parameters_callback(validate)
     node.add_post_set_parameters_callback(apply)
     return values

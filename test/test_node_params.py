@@ -1,0 +1,143 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""nodes/common.declare_parameters: descriptors with ranges, int-for-float, our reasons."""
+
+from dataclasses import dataclass
+
+import pytest
+from rcl_interfaces.msg import ParameterType
+import rclpy
+from rclpy.node import Node
+from rclpy.parameter import Parameter
+from region_tracking.core.params import param
+from region_tracking.nodes.common import (add_combination_check, declare_parameters,
+                                          descriptor, param_specs, ParameterError)
+
+pytestmark = pytest.mark.ros
+
+
+@dataclass
+class DemoConfig:
+    """A config as the nodes' are."""
+
+    rate: float = param(2.0, 'Update rate.', unit='Hz', low=0.0, high=100.0, low_open=True)
+    count: int = param(3, 'Things.', low=0, high=10)
+    mode: str = param('a', 'Mode.', choices=('a', 'b'))
+    reach: float = param(-1.0, 'Radio range.', unit='m', low=0.0, high=1e6, low_open=True,
+                         special=(-1.0,))
+    box: list = param([0.0, 0.0, 5.0, 5.0], 'Box.', unit='m', low=-1e6, high=1e6, length=4)
+    frame: str = param('map', 'Frame.', read_only=True)
+
+
+@pytest.fixture
+def context(ros_env):
+    """Yield an rclpy context in the test's own domain."""
+    ctx = rclpy.Context()
+    rclpy.init(context=ctx, domain_id=ros_env.domain_id)
+    try:
+        yield ctx
+    finally:
+        rclpy.try_shutdown(context=ctx)
+
+
+def make_node(context, overrides=()):
+    return Node('demo', context=context, parameter_overrides=list(overrides))
+
+
+def test_descriptor_carries_range_unit_and_choices():
+    rate, count, mode, reach, box, frame = (descriptor(s) for s in param_specs(DemoConfig))
+    assert rate.floating_point_range[0].from_value == 0.0
+    assert rate.floating_point_range[0].to_value == 100.0
+    assert rate.floating_point_range[0].step == 0.0
+    assert 'Unit: Hz' in rate.description and '(0, 100]' in rate.description
+    assert rate.additional_constraints == '(0, 100]'
+    assert count.integer_range[0].from_value == 0 and count.integer_range[0].to_value == 10
+    assert mode.additional_constraints == 'one of [a, b]' and not mode.floating_point_range
+    assert reach.floating_point_range[0].from_value == -1.0     # closest closed range
+    assert 'or -1' in reach.additional_constraints
+    assert not box.floating_point_range and 'Length: 4' in box.description
+    assert frame.read_only
+
+
+def test_whole_numbers_accepted_for_floats_at_start_and_at_run_time(context):
+    node = make_node(context, [Parameter('rate', value=5),
+                               Parameter('box', value=[0, 0, 10, 10])])
+    changes = []
+    values = declare_parameters(node, DemoConfig, on_change=changes.append)
+    try:
+        assert values['rate'] == 5.0 and isinstance(values['rate'], float)
+        assert values['box'] == [0.0, 0.0, 10.0, 10.0]
+        assert node.describe_parameter('rate').type == ParameterType.PARAMETER_DOUBLE
+        result = node.set_parameters([Parameter('rate', value=7)])[0]
+        assert result.successful, result.reason
+        assert values['rate'] == 7.0 and isinstance(values['rate'], float)
+        assert node.get_parameter('rate').value == 7.0
+        assert changes == [{'rate': 7.0}]
+    finally:
+        node.destroy_node()
+
+
+@pytest.mark.parametrize('name, value, words', [
+    ('rate', -1, 'must be in (0, 100] Hz'), ('rate', 0, 'must be in (0, 100]'),
+    ('rate', 1e308, 'must be in'), ('reach', 0.0, 'or -1'), ('count', 11, 'must be in [0, 10]'),
+    ('mode', 'c', 'must be one of'), ('rate', 'fast', 'must be a number'),
+    ('box', [0.0, 1.0], 'list of 4')])
+def test_bad_run_time_value_refused_with_our_reason(context, name, value, words):
+    node = make_node(context)
+    values = declare_parameters(node, DemoConfig)
+    try:
+        result = node.set_parameters([Parameter(name, value=value)])[0]
+        assert not result.successful
+        assert f"parameter '{name}'" in result.reason and words in result.reason, result.reason
+        assert values[name] == node.get_parameter(name).value
+    finally:
+        node.destroy_node()
+
+
+def test_read_only_refused_by_rclpy(context):
+    node = make_node(context)
+    declare_parameters(node, DemoConfig)
+    try:
+        result = node.set_parameters([Parameter('frame', value='odom')])[0]
+        assert not result.successful and 'read-only' in result.reason
+    finally:
+        node.destroy_node()
+
+
+@pytest.mark.parametrize('value, words', [(-1.0, 'must be in'), ('x', 'must be a number'),
+                                          (True, 'must be a number'), (1e308, 'must be in')])
+def test_bad_start_up_value_raises_parameter_error(context, value, words):
+    node = make_node(context, [Parameter('rate', value=value)])
+    try:
+        with pytest.raises(ParameterError, match=r"parameter 'rate' " + words):
+            declare_parameters(node, DemoConfig)
+    finally:
+        node.destroy_node()
+
+
+def test_combination_check_sees_coerced_values(context):
+    node = make_node(context)
+    values = declare_parameters(node, DemoConfig)
+
+    def build(proposed):
+        if proposed['rate'] > proposed['count']:
+            raise ValueError(f"rate {proposed['rate']!r} above count")
+    add_combination_check(node, values, build)
+    try:
+        assert not node.set_parameters([Parameter('rate', value=4)])[0].successful
+        assert node.set_parameters([Parameter('rate', value=3)])[0].successful
+        assert values['rate'] == 3.0
+    finally:
+        node.destroy_node()
