@@ -1,0 +1,71 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+
+"""Tests of sim/batch_navigation.py: the VFH+ core drives batch robots around obstacles."""
+
+import numpy as np
+from region_tracking.core.geometry import Pose2D
+from region_tracking.core.motion import drive_towards_many
+from region_tracking.sim.batch_navigation import VfhFleet
+from region_tracking.sim.obstacles import ObstacleMap, rectangle
+from region_tracking.sim.world import World, WorldConfig
+
+
+def _drive(world: World, goals: np.ndarray, seconds: float, fleet=None) -> None:
+    for k in range(int(round(seconds / 0.1))):
+        if fleet is not None:
+            if k % 10 == 0:
+                fleet.set_goals(goals)
+            v, w = fleet.commands()
+        else:
+            v, w = drive_towards_many(world.robot_poses(), goals, 1.0, 1.0)
+        world.command_all(v, w)
+        world.step(0.1)
+
+
+def _world() -> World:
+    world = World(WorldConfig(), ObstacleMap(polygons=[rectangle(20.0, 12.0, 22.0, 28.0)]),
+                  seed=1)
+    world.add_robot('robot1', Pose2D(10.0, 20.0, 0.0))
+    world.add_robot('robot2', Pose2D(10.0, 35.0, 0.0))
+    return world
+
+
+def test_vfh_fleet_drives_around_a_wall_where_go_to_goal_is_stopped():
+    goals = np.array([[35.0, 20.0], [35.0, 35.0]])
+    world = _world()
+    fleet = VfhFleet(world)
+    _drive(world, goals, 150.0, fleet)
+    final = world.robot_poses()[:, :2]
+    assert np.all(np.hypot(*(final - goals).T) < 1.0)
+    assert fleet.navigators['robot1'].status == 'reached'
+
+    blind = _world()
+    _drive(blind, goals, 150.0)
+    assert blind.robot_poses()[0, 0] < 20.0          # held at the wall by the bumper
+
+
+def test_vfh_fleet_holds_its_command_within_a_control_period_and_stops_without_goal():
+    world = _world()
+    fleet = VfhFleet(world, control_period=0.5)
+    v, w = fleet.commands()
+    assert np.all(v == 0.0) and np.all(w == 0.0)     # no goal yet: no motion
+    fleet.set_goals(np.array([[35.0, 20.0], [35.0, 35.0]]))
+    world.step(0.6)
+    first = fleet.commands()
+    world.step(0.1)
+    again = fleet.commands()
+    assert np.array_equal(first[0], again[0]) and np.array_equal(first[1], again[1])
+    assert np.all(first[0] > 0.0)
