@@ -25,11 +25,12 @@ which runs the same nodes in one process.
 """
 
 from launch import LaunchDescription
-from launch.actions import DeclareLaunchArgument
+from launch.actions import DeclareLaunchArgument, OpaqueFunction
 from launch.conditions import IfCondition
 from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
 from launch_ros.actions import Node
 from launch_ros.substitutions import FindPackageShare
+from region_tracking.core.planner import STRATEGIES
 
 PACKAGE = 'region_tracking'
 
@@ -49,6 +50,14 @@ def _node(executable, condition=None, **overrides):
                             overrides])
 
 
+def _planner(context):
+    """Start the planner; the strategy argument overrides the params file only when given."""
+    strategy = LaunchConfiguration('strategy').perform(context)
+    if strategy and strategy not in STRATEGIES:
+        raise ValueError(f"strategy:={strategy} is not one of {', '.join(STRATEGIES)}")
+    return [_node('planner', **({'strategy': strategy} if strategy else {}))]
+
+
 def generate_launch_description():
     """Declare the arguments and the five nodes of one robot."""
     return LaunchDescription([
@@ -60,11 +69,12 @@ def generate_launch_description():
                               description='follow /clock (simulation or bag replay)'),
         DeclareLaunchArgument('with_driver', default_value='true',
                               description='start the Segway RMP driver (false in simulation)'),
-        DeclareLaunchArgument('strategy', default_value='global_max',
-                              description='global_max | local_gradient | cog_following'),
+        DeclareLaunchArgument('strategy', default_value='',
+                              description='planner strategy (' + ' | '.join(STRATEGIES)
+                              + "); '' keeps the params file's"),
+        OpaqueFunction(function=_planner),
         _node('rmp_driver', condition=IfCondition(LaunchConfiguration('with_driver'))),
         _node('localizer'),
         _node('tracker_adapter'),
-        _node('planner', strategy=LaunchConfiguration('strategy')),
         _node('navigator'),
     ])

@@ -18,47 +18,82 @@ The simulated team on a machine with a full ROS 2 install: sim world plus N robo
     ros2 launch region_tracking sim_team.launch.py robots:=3 targets:=12 strategy:=global_max
 
 Mirrors `ros2 run region_tracking sim_team` (which also records, stops after a duration and
-prints the Observation): the sim world publishes /clock and every robot (robot1..robotN,
-robot.launch.py without the driver) runs on sim time. Record with
+prints the Observation), with the same start poses: the sim world publishes /clock and every
+robot (robot1..robotN, robot.launch.py without the driver) runs on sim time. The arguments are
+checked before anything starts (a bad one starts nothing); when sim_world exits, the whole
+launch shuts down. Record with
 `ros2 run region_tracking record -o team_bag --ros-args -p use_sim_time:=true`.
 """
 
 import os
 
 from launch import LaunchDescription
-from launch.actions import DeclareLaunchArgument, IncludeLaunchDescription, OpaqueFunction
+from launch.actions import (DeclareLaunchArgument, IncludeLaunchDescription, OpaqueFunction,
+                            Shutdown)
 from launch.launch_description_sources import PythonLaunchDescriptionSource
 from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
 from launch_ros.actions import Node
 from launch_ros.substitutions import FindPackageShare
+from region_tracking.core.planner import STRATEGIES
+from region_tracking.tools.sim_team import robot_names, start_poses
 
 PACKAGE = 'region_tracking'
 
 
-def _robots(context):
-    """Include robot.launch.py once per robot, robot1..robotN, on sim time, no driver."""
-    count = int(LaunchConfiguration('robots').perform(context))
+def _whole(context, name, low, high):
+    """Return launch argument name as an int in [low, high]; raise with the reason if not."""
+    text = LaunchConfiguration(name).perform(context)
+    try:
+        value = int(text)
+    except ValueError:
+        value = None
+    if value is None or not low <= value <= high:
+        raise ValueError(f'{name}:={text} must be a whole number in [{low}, {high}]')
+    return value
+
+
+def _team(context):
+    """Check the arguments, then start the sim world and robot1..robotN on sim time."""
+    count = _whole(context, 'robots', 1, 100)
+    targets = _whole(context, 'targets', 0, 10000)
+    seed = _whole(context, 'seed', 0, 2 ** 31 - 1)
+    rate = LaunchConfiguration('real_time_factor').perform(context)
+    try:
+        rate_value = float(rate)
+    except ValueError:
+        rate_value = float('nan')
+    if not 0.1 <= rate_value <= 100.0:
+        raise ValueError(f'real_time_factor:={rate} must be a number in [0.1, 100]')
+    strategy = LaunchConfiguration('strategy').perform(context)
+    if strategy and strategy not in STRATEGIES:
+        raise ValueError(f"strategy:={strategy} is not one of {', '.join(STRATEGIES)}")
+    names = robot_names(count)
+    world = Node(package=PACKAGE, executable='sim_world', name='sim_world', output='screen',
+                 parameters=[PathJoinSubstitution([FindPackageShare(PACKAGE), 'config',
+                                                   'sim_world.yaml']),
+                             {'publish_clock': True, 'robot_names': names,
+                              'robot_poses': start_poses(count), 'num_targets': targets,
+                              'seed': seed, 'real_time_factor': rate_value}],
+                 on_exit=Shutdown(reason='sim_world exited'))
     robot_launch = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'robot.launch.py')
-    return [IncludeLaunchDescription(
+    robots = [IncludeLaunchDescription(
         PythonLaunchDescriptionSource(robot_launch),
-        launch_arguments={'namespace': f'robot{i}', 'use_sim_time': 'true',
-                          'with_driver': 'false',
-                          'strategy': LaunchConfiguration('strategy')}.items())
-            for i in range(1, count + 1)]
+        launch_arguments={'namespace': name, 'use_sim_time': 'true', 'with_driver': 'false',
+                          'strategy': strategy}.items())
+              for name in names]
+    return [world] + robots
 
 
 def generate_launch_description():
-    """Declare the arguments, the sim world and the robots."""
+    """Declare the arguments; the sim world and the robots start once they are checked."""
     return LaunchDescription([
-        DeclareLaunchArgument('robots', default_value='3', description='team size N'),
+        DeclareLaunchArgument('robots', default_value='3', description='team size N (1-100)'),
         DeclareLaunchArgument('targets', default_value='12', description='targets at start'),
         DeclareLaunchArgument('seed', default_value='1', description='sim random seed'),
-        DeclareLaunchArgument('strategy', default_value='global_max',
-                              description='global_max | local_gradient | cog_following'),
-        Node(package=PACKAGE, executable='sim_world', name='sim_world', output='screen',
-             parameters=[PathJoinSubstitution([FindPackageShare(PACKAGE), 'config',
-                                               'sim_world.yaml']),
-                         {'targets': LaunchConfiguration('targets'),
-                          'seed': LaunchConfiguration('seed')}]),
-        OpaqueFunction(function=_robots),
+        DeclareLaunchArgument('real_time_factor', default_value='1.0',
+                              description='simulated seconds per wall second'),
+        DeclareLaunchArgument('strategy', default_value='',
+                              description='planner strategy (' + ' | '.join(STRATEGIES)
+                              + "); '' keeps config/planner.yaml's"),
+        OpaqueFunction(function=_team),
     ])
