@@ -53,6 +53,7 @@ from region_tracking.core import acmommt, strategies, strategies_plus
 from region_tracking.core.density import density, POINT_MODELS, Region, REGION_MODELS
 from region_tracking.core.geometry import Pose2D
 from region_tracking.core.grid import Grid
+from region_tracking.core.params import param, validate as validate_params
 from region_tracking.core.team import TeamState, TeamView
 from region_tracking.core.urgency import urgency, utility
 
@@ -61,33 +62,51 @@ STRATEGIES = ('global_max', 'local_gradient', 'acmommt', 'region_plus', 'cog_fol
 MAX_CELLS = 25_000_000
 
 
-def _positive(name: str, value: float) -> None:
-    if not (isinstance(value, (int, float)) and math.isfinite(value) and value > 0.0):
-        raise ValueError(f'{name} must be a finite number > 0, got {value!r}')
-
-
 @dataclass
 class PlannerConfig:
     """Every planner parameter, with its default (the node's parameters of the same name)."""
 
-    strategy: str = 'global_max'          # global_max | local_gradient | cog_following
-    robot_model: str = 'gaussian'         # delta (Eq. 2) | gaussian (Eq. 3)
-    target_model: str = 'gaussian'        # delta (Eq. 4) | gaussian (Eq. 5)
-    region_model: str = 'gaussian'        # binary (Eq. 6) | gaussian (Eq. 7)
-    region_radius: float = 8.0            # m, binary region radius r
-    region_sigma: float = 4.0             # m, Gaussian region Sigma = sigma^2 I
-    target_sigma: float = 0.5             # m, per-target sigma of the Gaussian target model
-    robot_sigma: float = 0.5              # m, robot sigma when a pose comes without covariance
-    grid_resolution: float = 1.0          # m per cell
-    bounds: tuple = (0.0, 0.0, 50.0, 50.0)  # [xmin, ymin, xmax, ymax], map frame, m
-    comm_range: float = -1.0              # m, radio range; -1 = unlimited
-    peer_timeout: float = 3.0             # s, a report older than this is ignored
-    merge_radius: float = 1.0             # m, targets of different robots closer = one
-    cost_scale: float = 10.0              # m, c_r(d) = 1 + d / cost_scale
-    regularisation: float = 0.05          # u = Dt / (Dr + regularisation * R(0))
-    gradient_horizon: float = 5.0         # m, longest local_gradient climb / explore step
-    gaussian_cutoff: float = 5.0          # sigmas at which Gaussian stamps are truncated
-    explore_spacing: float = 10.0         # m, lattice of the patrol tour used to explore
+    strategy: str = param('global_max', 'Motion strategy (the registry in '
+                          'region_tracking/core/strategy/ lists and describes them). The '
+                          'sim-only oracle is refused.', choices=STRATEGIES)
+    robot_model: str = param('gaussian', 'Robot position model: delta (Eq. 2) or gaussian '
+                             '(Eq. 3, from the pose covariance).', choices=POINT_MODELS)
+    target_model: str = param('gaussian', 'Target position model: delta (Eq. 4) or gaussian '
+                              '(Eq. 5, sigma = target_sigma).', choices=POINT_MODELS)
+    region_model: str = param('gaussian', 'Region boundary: binary disk of region_radius '
+                              '(Eq. 6) or gaussian N(0, region_sigma^2 I) (Eq. 7).',
+                              choices=REGION_MODELS)
+    region_radius: float = param(8.0, 'Radius r of the binary region (>= grid_resolution).',
+                                 unit='m', low=0.0, high=1000.0, low_open=True)
+    region_sigma: float = param(4.0, 'Sigma of the Gaussian region.', unit='m', low=0.1,
+                                high=1000.0)
+    target_sigma: float = param(0.5, 'Position sigma of every target in the Gaussian target '
+                                'model.', unit='m', low=0.0, high=100.0)
+    robot_sigma: float = param(0.5, 'Robot position sigma used when a pose carries no usable '
+                               'covariance.', unit='m', low=0.0, high=100.0)
+    grid_resolution: float = param(1.0, 'Grid cell size.', unit='m', low=0.01, high=100.0)
+    bounds: tuple = param((0.0, 0.0, 50.0, 50.0), 'Environment bounds [xmin, ymin, xmax, ymax] '
+                          'in the map frame (floats; at most MAX_CELLS grid cells).', unit='m',
+                          low=-1e6, high=1e6, length=4)
+    comm_range: float = param(-1.0, 'Radio range: teammates farther than this from the robot '
+                              'are ignored; -1 = unlimited.', unit='m', low=1.0, high=1e5,
+                              special=(-1.0,))
+    peer_timeout: float = param(3.0, 'A teammate (or own pose) not heard from for this long is '
+                                'forgotten.', unit='s', low=0.1, high=600.0)
+    merge_radius: float = param(1.0, 'Targets reported by different robots closer than this '
+                                'count once.', unit='m', low=0.0, high=50.0)
+    cost_scale: float = param(10.0, 'Travel cost scale: c_r(d) = 1 + d / cost_scale.', unit='m',
+                              low=0.1, high=1e4)
+    regularisation: float = param(0.05, 'Urgency regularisation: u = Dt / (Dr + regularisation '
+                                  '* R(0)).', low=1e-4, high=100.0)
+    gradient_horizon: float = param(5.0, 'Longest local_gradient climb (and explore step) '
+                                    '(>= grid_resolution).', unit='m', low=0.0, high=1000.0,
+                                    low_open=True)
+    gaussian_cutoff: float = param(5.0, 'Gaussian stamps are truncated at this many sigmas.',
+                                   low=2.0, high=10.0)
+    explore_spacing: float = param(10.0, 'Lattice spacing of the patrol tour followed when '
+                                   'there is nothing to track.', unit='m', low=0.5,
+                                   high=1000.0)
     # acmommt (core/acmommt.py): Parker's ranges (m), weights and goal step.
     acmommt_do1: float = 1.0
     acmommt_do2: float = 4.0
@@ -111,31 +130,7 @@ class PlannerConfig:
 
     def validate(self) -> None:
         """Raise ValueError with a clear reason when a value is unusable."""
-        if self.strategy not in STRATEGIES:
-            raise ValueError(f'strategy must be one of {list(STRATEGIES)}, '
-                             f'got {self.strategy!r}')
-        for name in ('robot_model', 'target_model'):
-            if getattr(self, name) not in POINT_MODELS:
-                raise ValueError(f'{name} must be one of {list(POINT_MODELS)}, '
-                                 f'got {getattr(self, name)!r}')
-        if self.region_model not in REGION_MODELS:
-            raise ValueError(f'region_model must be one of {list(REGION_MODELS)}, '
-                             f'got {self.region_model!r}')
-        for name in ('region_radius', 'region_sigma', 'grid_resolution', 'peer_timeout',
-                     'cost_scale', 'regularisation', 'gradient_horizon'):
-            _positive(name, getattr(self, name))
-        for name in ('target_sigma', 'robot_sigma', 'merge_radius'):
-            value = getattr(self, name)
-            if not (isinstance(value, (int, float)) and math.isfinite(value) and value >= 0.0):
-                raise ValueError(f'{name} must be a finite number >= 0, got {value!r}')
-        if not (isinstance(self.comm_range, (int, float)) and math.isfinite(self.comm_range)
-                and (self.comm_range > 0.0 or self.comm_range == -1.0)):
-            raise ValueError(f'comm_range must be > 0 m or -1 (unlimited), '
-                             f'got {self.comm_range!r}')
-        if not (isinstance(self.gaussian_cutoff, (int, float))
-                and 2.0 <= self.gaussian_cutoff <= 10.0):
-            raise ValueError(f'gaussian_cutoff must be in [2, 10] sigmas, '
-                             f'got {self.gaussian_cutoff!r}')
+        validate_params(self)      # each field's own range or choices (its param(...))
         grid = Grid.from_bounds(self.bounds, self.grid_resolution)
         if grid.nx * grid.ny > MAX_CELLS:
             raise ValueError(f'bounds {list(self.bounds)} at {self.grid_resolution} m make '
@@ -143,7 +138,6 @@ class PlannerConfig:
         if self.region_radius < self.grid_resolution:
             raise ValueError(f'region_radius ({self.region_radius} m) must be at least '
                              f'grid_resolution ({self.grid_resolution} m)')
-        _positive('explore_spacing', self.explore_spacing)
         if self.gradient_horizon < self.grid_resolution:
             raise ValueError(f'gradient_horizon ({self.gradient_horizon} m) must be at least '
                              f'grid_resolution ({self.grid_resolution} m)')
