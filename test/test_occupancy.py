@@ -95,3 +95,18 @@ def test_map_from_occupancy_values_and_resampling_keeps_thin_walls():
         == [True, False, False]
     with pytest.raises(ValueError):
         OccupancyMap(fine, np.zeros((3, 3), dtype=bool))
+
+
+def test_line_of_sight_density_is_the_disc_density_in_open_space_and_cut_by_walls():
+    from region_tracking.core.density import density, Region
+    grid, occupied = _wall_world()
+    region = Region('binary', 8.0, 4.0)
+    points = np.array([[20.5, 10.5], [40.5, 45.5]])
+    open_space = FreeSpace(grid, np.zeros(grid.shape, dtype=bool))
+    expected = density(grid, points, region)
+    got = open_space.line_of_sight_density(points, region, 8.0)
+    assert np.abs(got - expected).sum() <= 0.05 * expected.sum()
+    walled = FreeSpace(grid, occupied).line_of_sight_density(points, region, 8.0)
+    assert walled[grid.cell_of(28.5, 10.5)] == 0.0 and walled[grid.cell_of(23.5, 10.5)] == 1.0
+    gaussian = FreeSpace(grid, occupied).line_of_sight_density(points, Region('gaussian'), 20.0)
+    assert gaussian[grid.cell_of(20.5, 10.5)] == pytest.approx(Region('gaussian').peak())

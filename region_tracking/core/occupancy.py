@@ -33,6 +33,7 @@ import math
 from typing import Optional
 
 import numpy as np
+from region_tracking.core.density import Region
 from region_tracking.core.grid import Grid
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
@@ -153,28 +154,53 @@ class FreeSpace:
         A cell is seen when the straight line from (x, y) to its centre crosses no occupied
         cell (sampled every half cell); occupied cells themselves are never seen.
         """
+        out = np.zeros(self.grid.shape, dtype=bool)
+        rows, cols, seen = self._visible_window(x, y, radius)
+        out[np.ix_(rows, cols)] = seen
+        return out
+
+    def line_of_sight_density(self, points: np.ndarray, region: Region,
+                              reach: float) -> np.ndarray:
+        """
+        Return sum over points p of R(c - p), counted only where p sees cell c within reach.
+
+        The line-of-sight version of the delta-model density (Eqs. 2/4 with 8/9): what a robot
+        at p covers, cut by the walls. Line of sight is symmetric, so the same field of the
+        targets is where a robot would see them from.
+        """
+        out = self.grid.zeros()
+        xs, ys = self.grid.xs(), self.grid.ys()
+        for x, y in np.asarray(points, dtype=float).reshape(-1, 2):
+            if not (math.isfinite(x) and math.isfinite(y)):
+                continue
+            rows, cols, seen = self._visible_window(x, y, reach)
+            if len(rows) == 0 or len(cols) == 0:
+                continue
+            values = region.evaluate((xs[cols] - x)[None, :], (ys[rows] - y)[:, None])
+            out[np.ix_(rows, cols)] += np.where(seen, values, 0.0)
+        return out
+
+    def _visible_window(self, x: float, y: float,
+                        radius: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Return (rows, cols, seen) of the window around (x, y): seen[i, j] for each cell."""
         g = self.grid
-        out = np.zeros(g.shape, dtype=bool)
         rr = int(math.ceil(radius / g.resolution)) + 1
         r0, c0 = g.cell_of(x, y)
         rows = np.arange(max(0, r0 - rr), min(g.ny, r0 + rr + 1))
         cols = np.arange(max(0, c0 - rr), min(g.nx, c0 + rr + 1))
         cx, cy = np.meshgrid(g.xs()[cols], g.ys()[rows])
-        in_range = (cx - x) ** 2 + (cy - y) ** 2 <= radius * radius
-        tx, ty = cx[in_range], cy[in_range]
+        seen = (cx - x) ** 2 + (cy - y) ** 2 <= radius * radius
+        tx, ty = cx[seen], cy[seen]
         if len(tx) == 0:
-            return out
+            return rows, cols, seen
         steps = max(2, int(math.ceil(2.0 * radius / g.resolution)) + 1)
         t = np.linspace(0.0, 1.0, steps)[:, None]
-        px = x + t * (tx - x)[None, :]
-        py = y + t * (ty - y)[None, :]
-        pc = np.clip(np.floor((px - g.xmin) / g.resolution).astype(int), 0, g.nx - 1)
-        pr = np.clip(np.floor((py - g.ymin) / g.resolution).astype(int), 0, g.ny - 1)
-        blocked = self.occupied[pr, pc].any(axis=0)
-        seen = np.zeros_like(in_range)
-        seen[in_range] = ~blocked
-        out[np.ix_(rows, cols)] = seen
-        return out
+        pc = np.clip(np.floor((x + t * (tx - x)[None, :] - g.xmin) / g.resolution).astype(int),
+                     0, g.nx - 1)
+        pr = np.clip(np.floor((y + t * (ty - y)[None, :] - g.ymin) / g.resolution).astype(int),
+                     0, g.ny - 1)
+        seen[seen] = ~self.occupied[pr, pc].any(axis=0)
+        return rows, cols, seen
 
 
 def _grid_graph(free: np.ndarray, resolution: float) -> coo_matrix:
