@@ -110,3 +110,19 @@ def test_line_of_sight_density_is_the_disc_density_in_open_space_and_cut_by_wall
     assert walled[grid.cell_of(28.5, 10.5)] == 0.0 and walled[grid.cell_of(23.5, 10.5)] == 1.0
     gaussian = FreeSpace(grid, occupied).line_of_sight_density(points, Region('gaussian'), 20.0)
     assert gaussian[grid.cell_of(20.5, 10.5)] == pytest.approx(Region('gaussian').peak())
+
+
+def test_sim_obstacles_rasterise_onto_the_planner_grid():
+    from region_tracking.sim.obstacles import ObstacleMap, rectangle, wall
+    grid = Grid(0.0, 0.0, 30.0, 20.0, 1.0)
+    obstacles = ObstacleMap(circles=[(5.0, 5.0, 1.0)],
+                            polygons=[rectangle(10.0, 10.0, 14.0, 12.0),
+                                      wall(20.0, 0.0, 20.0, 15.0, thickness=0.1)])
+    occupied = obstacles.occupancy(grid.bounds, grid.resolution)
+    assert occupied.shape == grid.shape
+    assert occupied[grid.cell_of(5.0, 5.0)] and occupied[grid.cell_of(12.0, 11.0)]
+    assert occupied[grid.cell_of(20.0, 7.0)]                    # the 0.1 m wall survives
+    assert not occupied[grid.cell_of(25.0, 5.0)] and not occupied[grid.cell_of(2.0, 18.0)]
+    around = FreeSpace(grid, occupied).geodesic_distance(15.5, 5.5)
+    assert around[grid.cell_of(25.5, 5.5)] > 2 * 9.0             # around the wall's end
+    assert not ObstacleMap().occupancy(grid.bounds, 1.0).any()

@@ -167,6 +167,25 @@ class ObstacleMap:
             return 0.0, 0.0, 0.0, 0.0
         return float(min(xs)), float(min(ys)), float(max(xs)), float(max(ys))
 
+    def occupancy(self, bounds: Sequence[float], resolution: float) -> np.ndarray:
+        """
+        Return the occupied cells over bounds at resolution (bool, (ny, nx), row = y).
+
+        A cell is occupied when an obstacle comes within half a cell of its centre, so every
+        obstacle (a thin wall too) occupies the cells it touches. This is what the sim
+        publishes on ``map`` as a nav_msgs/OccupancyGrid (100 occupied, 0 free).
+        """
+        xmin, ymin, xmax, ymax = (float(v) for v in bounds)
+        nx = max(1, int(math.ceil((xmax - xmin) / resolution - 1e-9)))
+        ny = max(1, int(math.ceil((ymax - ymin) / resolution - 1e-9)))
+        xs = xmin + (np.arange(nx) + 0.5) * resolution
+        ys = ymin + (np.arange(ny) + 0.5) * resolution
+        px, py = np.meshgrid(xs, ys)
+        pts = np.stack([px.ravel(), py.ravel()], axis=1)
+        if not (len(self.circles) or len(self.segments)):
+            return np.zeros((ny, nx), dtype=bool)
+        return (self.distance(pts) < 0.5 * resolution).reshape(ny, nx)
+
     # -- queries --------------------------------------------------------------------------
 
     def distance(self, xy: ArrayLike, extra_circles: Optional[ArrayLike] = None) -> np.ndarray:
