@@ -58,6 +58,8 @@ from typing import Optional, Sequence
 
 import numpy as np
 
+from region_tracking.core.params import param
+
 WEIGHTINGS = ('inverse', 'fixed', 'none')
 #: Below this resultant magnitude the robot is at a balance of forces and stays.
 BALANCE = 1e-3
@@ -67,16 +69,26 @@ BALANCE = 1e-3
 class AcmommtConfig:
     """Ranges (m), weights and the goal step of A-CMOMMT (defaults for an 8 m sensor)."""
 
-    do1: float = 1.0
-    do2: float = 4.0
-    do3: float = 8.0
-    do4: float = 16.0
-    dr1: float = 4.0
-    dr2: float = 12.0
-    robot_weight: float = 1.0
-    weighting: str = 'inverse'
-    observed_weight: float = 0.5
-    step: float = 5.0
+    do1: float = param(1.0, 'acmommt: targets nearer than this repel the robot.', unit='m',
+                       low=0.0)
+    do2: float = param(4.0, 'acmommt: target attraction rises linearly from do1 to 1 at do2.',
+                       unit='m', low=0.0, low_open=True)
+    do3: float = param(8.0, 'acmommt: full attraction up to do3 (the sensing range).',
+                       unit='m', low=0.0, low_open=True)
+    do4: float = param(16.0, 'acmommt: attraction falls to 0 at do4 (the predictive range).',
+                       unit='m', low=0.0, low_open=True)
+    dr1: float = param(4.0, 'acmommt: teammates nearer than this repel with full force.',
+                       unit='m', low=0.0)
+    dr2: float = param(12.0, 'acmommt: teammate repulsion falls to 0 at dr2.', unit='m',
+                       low=0.0, low_open=True)
+    robot_weight: float = param(1.0, 'acmommt: weight of the teammate repulsion.', low=0.0)
+    weighting: str = param('inverse', 'acmommt: weight of a target teammates observe: inverse '
+                           '(1 / (1 + observers)), fixed (acmommt_observed_weight) or none.',
+                           choices=WEIGHTINGS)
+    observed_weight: float = param(0.5, 'acmommt: weight of an observed target with weighting '
+                                   'fixed.', low=0.0, high=1.0)
+    step: float = param(5.0, 'acmommt: goal distance along the resultant force (scaled by '
+                        'min(1, |F|)).', unit='m', low=0.0, low_open=True)
 
     def validate(self) -> None:
         """Raise ValueError unless 0 <= do1 < do2 <= do3 < do4, 0 <= dr1 < dr2, weights ok."""

@@ -19,7 +19,8 @@ The Region-based planner (paper Section 3): team picture in, one goal out.
 :class:`~region_tracking.core.team.TeamState` holding the robot itself under its own name),
 keeps the robots in radio range with a fresh pose and their merged targets, builds the robot
 and target densities (Eqs. 2-9), the urgency (Eq. 10, regularised) and this robot's utility
-(Eq. 11), and applies the configured strategy:
+(Eq. 11), and applies the configured strategy, looked up in the strategy registry
+(region_tracking/core/strategy/: one module per strategy, with its own parameters):
 
 =================  ====================================================================
 strategy           goal
@@ -43,28 +44,37 @@ The goal is always finite and inside the bounds; the same inputs give the same g
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields, replace
+from dataclasses import dataclass, fields, replace
 import math
 from typing import Optional
 
 import numpy as np
 
-from region_tracking.core import acmommt, strategies, strategies_plus
+from region_tracking.core import strategies, strategy as registry
 from region_tracking.core.density import density, POINT_MODELS, Region, REGION_MODELS
 from region_tracking.core.geometry import Pose2D
 from region_tracking.core.grid import Grid
 from region_tracking.core.params import param, validate as validate_params
+from region_tracking.core.strategy import Context, Plan
 from region_tracking.core.team import TeamState, TeamView
-from region_tracking.core.urgency import urgency, utility
+from region_tracking.core.urgency import urgency
 
-STRATEGIES = ('global_max', 'local_gradient', 'acmommt', 'region_plus', 'cog_following')
+#: The planner's strategies, from the registry (region_tracking/core/strategy/__init__.py).
+STRATEGIES = registry.NAMES
+__all__ = ['MAX_CELLS', 'Plan', 'PlannerConfig', 'RegionPlanner', 'STRATEGIES']
 #: Largest grid the planner accepts (cells), so a typo in bounds cannot exhaust memory.
 MAX_CELLS = 25_000_000
 
 
 @dataclass
+@registry.with_parameters
 class PlannerConfig:
-    """Every planner parameter, with its default (the node's parameters of the same name)."""
+    """
+    Every planner parameter, with its default (the node's parameters of the same name).
+
+    The strategies' own parameters (acmommt_*, plus_*, ...) are added after these fields by
+    @registry.with_parameters, from each strategy's Config (region_tracking/core/strategy/).
+    """
 
     strategy: str = param('global_max', 'Motion strategy (the registry in '
                           'region_tracking/core/strategy/ lists and describes them). The '
@@ -107,26 +117,6 @@ class PlannerConfig:
     explore_spacing: float = param(10.0, 'Lattice spacing of the patrol tour followed when '
                                    'there is nothing to track.', unit='m', low=0.5,
                                    high=1000.0)
-    # acmommt (core/acmommt.py): Parker's ranges (m), weights and goal step.
-    acmommt_do1: float = 1.0
-    acmommt_do2: float = 4.0
-    acmommt_do3: float = 8.0
-    acmommt_do4: float = 16.0
-    acmommt_dr1: float = 4.0
-    acmommt_dr2: float = 12.0
-    acmommt_robot_weight: float = 1.0
-    acmommt_weighting: str = 'inverse'    # inverse | fixed | none
-    acmommt_observed_weight: float = 0.5
-    acmommt_step: float = 5.0
-    # region_plus (core/strategies_plus.py): ablation switches and their parameters.
-    plus_goals: bool = True
-    plus_memory: bool = True
-    plus_prior: bool = True
-    sensing_range: float = 8.0            # m
-    target_speed: float = 0.5             # m/s
-    memory_horizon: float = 30.0          # s
-    prior_weight: float = 0.02            # fraction of R(0)
-    prior_tau: float = 30.0               # s
 
     def validate(self) -> None:
         """Raise ValueError with a clear reason when a value is unusable."""
@@ -141,21 +131,12 @@ class PlannerConfig:
         if self.gradient_horizon < self.grid_resolution:
             raise ValueError(f'gradient_horizon ({self.gradient_horizon} m) must be at least '
                              f'grid_resolution ({self.grid_resolution} m)')
-        self.acmommt_config().validate()
-        self.plus_config().validate()
+        for strategy_class in registry.REGISTRY.values():
+            strategy_class.validate_settings(self)
 
-    def acmommt_config(self) -> acmommt.AcmommtConfig:
-        """Return the acmommt_* fields as an AcmommtConfig."""
-        return acmommt.AcmommtConfig(
-            self.acmommt_do1, self.acmommt_do2, self.acmommt_do3, self.acmommt_do4,
-            self.acmommt_dr1, self.acmommt_dr2, self.acmommt_robot_weight,
-            self.acmommt_weighting, self.acmommt_observed_weight, self.acmommt_step)
-
-    def plus_config(self) -> strategies_plus.PlusConfig:
-        """Return the region_plus fields as a PlusConfig."""
-        return strategies_plus.PlusConfig(
-            self.plus_goals, self.plus_memory, self.plus_prior, self.sensing_range,
-            self.target_speed, self.memory_horizon, self.prior_weight, self.prior_tau)
+    def settings(self, strategy: Optional[str] = None):
+        """Return the Config of strategy (default: the configured one) from the flat fields."""
+        return registry.get(strategy or self.strategy).settings_from(self)
 
     def with_changes(self, **changes) -> 'PlannerConfig':
         """Return a validated copy with some fields changed."""
@@ -166,22 +147,6 @@ class PlannerConfig:
         config = replace(self, **changes)
         config.validate()
         return config
-
-
-@dataclass
-class Plan:
-    """One planning result: the goal and why, plus the fields it came from."""
-
-    goal: Pose2D                          # always finite, inside bounds
-    strategy: str
-    reason: str                           # why this goal
-    urgency: Optional[np.ndarray] = None  # (ny, nx), None for cog_following
-    utility: Optional[np.ndarray] = None  # (ny, nx), None for cog_following
-    exploring: bool = False               # True when there was nothing to track
-    robots: int = 0                       # robots taken into account (self included)
-    targets: int = 0                      # targets taken into account (after merging)
-    robot_density: Optional[np.ndarray] = field(default=None, repr=False)
-    target_density: Optional[np.ndarray] = field(default=None, repr=False)
 
 
 class RegionPlanner:
@@ -195,8 +160,9 @@ class RegionPlanner:
         self.region = Region(config.region_model, float(config.region_radius),
                              float(config.region_sigma))
         self.tour = strategies.patrol_tour(self.grid, float(config.explore_spacing))
-        #: region_plus memory, one per robot planned for (a planner may serve several).
-        self.plus_memory: dict[str, strategies_plus.PlusMemory] = {}
+        strategy_class = registry.get(config.strategy)
+        #: The configured strategy (it may keep memory between plans, per robot name).
+        self.strategy = strategy_class(strategy_class.settings_from(config))
 
     # Fields --------------------------------------------------------------------------------
     def robot_density(self, view: TeamView) -> np.ndarray:
@@ -237,124 +203,16 @@ class RegionPlanner:
         scoped.entries = team.entries
         view = scoped.view(self_name, now)
         me = team.entries[self_name].pose
-        strategy = self.config.strategy
-        if strategy == 'cog_following':
-            return self._cog(view, me)
-        if strategy == 'acmommt':
-            return self._acmommt(scoped, view, me, now)
-        if strategy == 'region_plus':
-            return self._region_plus(view, me, now)
-        u, d_r, d_t = self.urgency(view)
-        big_u = utility(u, self.grid, me.x, me.y, self.config.cost_scale)
-        plan = Plan(goal=me, strategy=strategy, reason='', urgency=u, utility=big_u,
-                    robots=len(view.names), targets=len(view.targets_xy),
-                    robot_density=d_r, target_density=d_t)
-        peak = strategies.global_max(big_u)
-        if len(view.targets_xy) == 0 or not big_u[peak] > 0.0:
-            goal, plan.reason = self._explore(me, 'no targets known')
-            plan.exploring = True
-            if strategy == 'local_gradient':
-                goal = strategies.limit_step((me.x, me.y), goal, self.config.gradient_horizon)
-        elif strategy == 'global_max':
-            goal = self.grid.centre(*peak)
-            plan.reason = 'peak of utility'
-        else:
-            goal, plan.reason = self._local_gradient(big_u, me, peak)
-        plan.goal = self._pose(me, goal)
-        return plan
+        return self.strategy.plan(Context(self, scoped, view, me, now))
 
-    def _local_gradient(self, big_u: np.ndarray, me: Pose2D, peak: tuple) -> tuple:
-        start = self.grid.cell_of(me.x, me.y)
-        steps = max(1, int(round(self.config.gradient_horizon / self.grid.resolution)))
-        end = strategies.hill_climb(big_u, start, steps)
-        if end != start:
-            return self.grid.centre(*end), 'hill climb on utility'
-        if big_u[start] > 0.0:
-            return self.grid.clamp(me.x, me.y), 'at a local maximum of utility: staying'
-        goal = strategies.limit_step((me.x, me.y), self.grid.centre(*peak),
-                                     self.config.gradient_horizon)
-        return self.grid.clamp(*goal), 'no utility here: stepping towards the utility peak'
-
-    def _cog(self, view: TeamView, me: Pose2D) -> Plan:
-        own = view.own_targets_xy
-        if len(own):
-            goal = self.grid.clamp(*strategies.centre_of_targets(own))
-            return Plan(self._pose(me, goal), 'cog_following',
-                        f'centre of {len(own)} own target(s)', robots=1, targets=len(own))
-        goal, reason = self._explore(me, 'no target in view')
-        return Plan(self._pose(me, goal), 'cog_following', reason, exploring=True,
-                    robots=1, targets=0)
-
-    def _explore(self, me: Pose2D, why: str) -> tuple:
+    # Shared by the strategies --------------------------------------------------------------
+    def explore_goal(self, me: Pose2D, why: str) -> tuple:
+        """Return (goal, reason) of the explore fall-back: the next patrol tour waypoint."""
         index, goal = strategies.patrol_goal(self.tour, me.x, me.y)
         return goal, f'{why}: exploring, patrol waypoint {index + 1} of {len(self.tour)}'
 
-    def _acmommt(self, scoped: TeamState, view: TeamView, me: Pose2D, now: float) -> Plan:
-        cfg = self.config.acmommt_config()
-        others = [n for n in view.names if n != view.self_name]
-        counts = acmommt.observer_counts(view.targets_xy,
-                                         [scoped.targets_of(n, now) for n in others],
-                                         max(self.config.merge_radius, 1e-3))
-        weights = acmommt.target_weights(counts, cfg)
-        others_xy = np.delete(view.positions, view.self_index, axis=0)
-        force, contributors = acmommt.resultant((me.x, me.y), view.targets_xy, weights,
-                                                others_xy, cfg)
-        plan = Plan(goal=me, strategy='acmommt', reason='', robots=len(view.names),
-                    targets=len(view.targets_xy))
-        if contributors == 0:
-            goal, plan.reason = self._explore(me, 'no target within do4, no teammate within dr2')
-            plan.exploring = True
-        else:
-            goal = acmommt.goal_from_force((me.x, me.y), force, cfg, self.grid.bounds)
-            plan.reason = (f'resultant |F| = {float(np.hypot(*force)):.2f} of '
-                           f'{contributors} bodies')
-        plan.goal = self._pose(me, goal)
-        return plan
-
-    def _region_plus(self, view: TeamView, me: Pose2D, now: float) -> Plan:
-        cfg, plus = self.config, self.config.plus_config()
-        memory = self.plus_memory.setdefault(view.self_name, strategies_plus.PlusMemory())
-        d_t = self.target_density(view.targets_xy)
-        lost = 0
-        if plus.memory:
-            lost_xy, lost_age = strategies_plus.update_memory(
-                memory, view.targets_xy, view.positions, view.names, now, plus,
-                max(cfg.merge_radius, self.grid.resolution))
-            lost = len(lost_xy)
-            d_t = d_t + strategies_plus.lost_density(self.grid, self.region, lost_xy, lost_age,
-                                                     plus, cfg.target_sigma,
-                                                     cfg.gaussian_cutoff)
-        if plus.prior:
-            d_t = d_t + strategies_plus.prior_density(memory, self.grid, self.region,
-                                                      view.positions, now, plus)
-        d_r = self.robot_density(view)
-        u = urgency(d_t, d_r, self.region.peak(), cfg.regularisation)
-        big_u = utility(u, self.grid, me.x, me.y, cfg.cost_scale)
-        plan = Plan(goal=me, strategy='region_plus', reason='', robots=len(view.names),
-                    targets=len(view.targets_xy), robot_density=d_r, target_density=d_t)
-        if not float(d_t.max()) > 0.0:
-            goal, plan.reason = self._explore(me, 'no targets known')
-            plan.exploring = True
-        else:
-            if plus.goals:
-                fields_, at = strategies_plus.robot_fields(self.grid, self.region, view,
-                                                           cfg.robot_model, cfg.robot_sigma,
-                                                           cfg.gaussian_cutoff)
-                goal, u, big_u = strategies_plus.place_team(
-                    self.grid, d_t, fields_, at, view.positions, view.self_index,
-                    self.region.peak(), cfg.regularisation, cfg.cost_scale)
-                plan.reason = f'own place in the team placement ({lost} lost target(s) kept)'
-            else:
-                goal = self.grid.centre(*strategies.global_max(big_u))
-                plan.reason = f'peak of utility ({lost} lost target(s) kept)'
-            if len(view.targets_xy) == 0 and lost == 0:
-                plan.exploring = True
-                plan.reason = 'no target known: exploring unseen space; ' + plan.reason
-        plan.urgency, plan.utility = u, big_u
-        plan.goal = self._pose(me, goal)
-        return plan
-
-    def _pose(self, me: Pose2D, goal: tuple) -> Pose2D:
+    def goal_pose(self, me: Pose2D, goal: tuple) -> Pose2D:
+        """Return goal clamped into the bounds, facing away from me (me's yaw when there)."""
         x, y = self.grid.clamp(*goal)
         dx, dy = x - me.x, y - me.y
         yaw = math.atan2(dy, dx) if math.hypot(dx, dy) > 1e-6 else me.yaw

@@ -61,6 +61,7 @@ import numpy as np
 from region_tracking.core import strategies
 from region_tracking.core.density import density, Region
 from region_tracking.core.grid import Grid
+from region_tracking.core.params import param
 from region_tracking.core.team import TeamView
 from region_tracking.core.urgency import urgency, utility
 
@@ -69,14 +70,22 @@ from region_tracking.core.urgency import urgency, utility
 class PlusConfig:
     """Switches and parameters of Region Plus (see the module docstring)."""
 
-    goals: bool = True
-    memory: bool = True
-    prior: bool = True
-    sensing_range: float = 8.0        # m
-    target_speed: float = 0.5         # m/s, growth of a lost target's sigma
-    memory_horizon: float = 30.0      # s
-    prior_weight: float = 0.02        # fraction of R(0)
-    prior_tau: float = 30.0           # s until unseen space reaches the full prior
+    goals: bool = param(True, 'region_plus: count the (re-enacted) goals of teammates in the '
+                        'robot density.')
+    memory: bool = param(True, 'region_plus: keep recently lost targets, with growing '
+                         'uncertainty.')
+    prior: bool = param(True, 'region_plus: weak target prior over space not seen lately '
+                        '(exploration).')
+    sensing_range: float = param(8.0, 'Target sensor range of every robot (region_plus, '
+                                 'region_sweep).', unit='m', low=0.0, low_open=True)
+    target_speed: float = param(0.5, 'region_plus: growth rate of the sigma of a lost target.',
+                                unit='m/s', low=0.0)
+    memory_horizon: float = param(30.0, 'region_plus: a lost target is forgotten after this '
+                                  'long.', unit='s', low=0.0, low_open=True)
+    prior_weight: float = param(0.02, 'region_plus: prior density of long-unseen space, '
+                                'fraction of R(0).', low=0.0)
+    prior_tau: float = param(30.0, 'region_plus: time for seen space to regain the full '
+                             'prior.', unit='s', low=0.0, low_open=True)
 
     def validate(self) -> None:
         """Raise ValueError for unusable values."""
