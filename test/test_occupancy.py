@@ -126,3 +126,29 @@ def test_sim_obstacles_rasterise_onto_the_planner_grid():
     around = FreeSpace(grid, occupied).geodesic_distance(15.5, 5.5)
     assert around[grid.cell_of(25.5, 5.5)] > 2 * 9.0             # around the wall's end
     assert not ObstacleMap().occupancy(grid.bounds, 1.0).any()
+
+
+def test_planner_with_a_map_plans_around_walls_and_never_into_them():
+    from region_tracking.core.geometry import Pose2D
+    from region_tracking.core.planner import PlannerConfig, RegionPlanner
+    from region_tracking.core.team import TeamState
+    grid, occupied = _wall_world()
+    config = PlannerConfig(bounds=(0.0, 0.0, 50.0, 50.0), line_of_sight=True)
+    planner = RegionPlanner(config)
+    team = TeamState(config.peer_timeout, config.merge_radius, config.comm_range,
+                     bounds=config.bounds)
+    team.update_pose('robot1', Pose2D(20.5, 10.5, 0.0), None, 0.0)
+    # two targets at the same straight-line distance: one behind the wall, one in the open
+    team.update_targets('robot1', np.array([[30.5, 10.5], [10.5, 10.5]]), 0.0)
+    open_goal = planner.plan('robot1', team, 0.0).goal
+    planner.set_map(OccupancyMap(grid, occupied))
+    plan = planner.plan('robot1', team, 0.0)
+    assert math.hypot(plan.goal.x - 10.5, plan.goal.y - 10.5) < 3.0   # the reachable one
+    assert not occupied[grid.cell_of(plan.goal.x, plan.goal.y)]
+    assert plan.utility[occupied].max() == 0.0
+    assert math.isfinite(open_goal.x)
+    # a goal that would fall in a wall moves to free space
+    inside = planner.goal_pose(Pose2D(20.5, 10.5, 0.0), (25.5, 5.5))
+    assert not occupied[grid.cell_of(inside.x, inside.y)]
+    planner.set_map(None)
+    assert planner.free_space is None

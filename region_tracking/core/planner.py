@@ -54,10 +54,11 @@ from region_tracking.core import strategies, strategy as registry
 from region_tracking.core.density import density, POINT_MODELS, Region, REGION_MODELS
 from region_tracking.core.geometry import Pose2D
 from region_tracking.core.grid import Grid
+from region_tracking.core.occupancy import FreeSpace, OccupancyMap
 from region_tracking.core.params import param, validate as validate_params
 from region_tracking.core.strategy import Context, Plan
 from region_tracking.core.team import TeamState, TeamView
-from region_tracking.core.urgency import urgency
+from region_tracking.core.urgency import travel_cost, urgency, utility
 
 #: The planner's strategies, from the registry (region_tracking/core/strategy/__init__.py).
 STRATEGIES = registry.NAMES
@@ -117,6 +118,10 @@ class PlannerConfig:
     explore_spacing: float = param(10.0, 'Lattice spacing of the patrol tour followed when '
                                    'there is nothing to track.', unit='m', low=0.5,
                                    high=1000.0)
+    line_of_sight: bool = param(False, 'With a map (set_map; the node subscribes to map): the '
+                                'robot and target regions count only the cells in line of '
+                                'sight (the walls cut the disc or Gaussian of Eqs. 6-7). Off: '
+                                "the paper's regions. Without a map it has no effect.")
 
     def validate(self) -> None:
         """Raise ValueError with a clear reason when a value is unusable."""
@@ -160,13 +165,55 @@ class RegionPlanner:
         self.region = Region(config.region_model, float(config.region_radius),
                              float(config.region_sigma))
         self.tour = strategies.patrol_tour(self.grid, float(config.explore_spacing))
+        #: The known map on this grid (set_map), or None: plan in open space.
+        self.free_space: Optional[FreeSpace] = None
         strategy_class = registry.get(config.strategy)
         #: The configured strategy (it may keep memory between plans, per robot name).
         self.strategy = strategy_class(strategy_class.settings_from(config))
 
+    # The map -------------------------------------------------------------------------------
+    def set_map(self, occupancy: Optional[OccupancyMap]) -> None:
+        """
+        Plan on a known map from now on (None: open space, as the paper).
+
+        With a map, goals lie only in free cells a path reaches, the travel cost of Eq. 11
+        uses the path length around occupied cells, and with line_of_sight the regions are
+        cut by the walls.
+        """
+        if occupancy is None:
+            self.free_space = None
+            return
+        self.free_space = FreeSpace(self.grid, occupancy.on_grid(self.grid))
+
+    def _region_reach(self) -> float:
+        """Return how far a region reaches (m): the disk radius or the Gaussian cutoff."""
+        if self.region.model == 'binary':
+            return self.region.radius
+        return self.config.gaussian_cutoff * self.region.sigma
+
+    def _line_of_sight(self) -> bool:
+        return self.free_space is not None and bool(self.config.line_of_sight)
+
+    def utility(self, urgency_field: np.ndarray, me: Pose2D) -> np.ndarray:
+        """
+        Return this robot's utility U = u / c_r (Eq. 11).
+
+        With a map, c_r uses the free-space path length, and cells no path reaches (occupied
+        ones included) have utility 0, so no goal falls there.
+        """
+        if self.free_space is None:
+            return utility(urgency_field, self.grid, me.x, me.y, self.config.cost_scale)
+        distance = self.free_space.geodesic_distance(me.x, me.y)
+        out = np.divide(urgency_field, travel_cost(distance, self.config.cost_scale))
+        out[~np.isfinite(distance)] = 0.0
+        return out
+
     # Fields --------------------------------------------------------------------------------
     def robot_density(self, view: TeamView) -> np.ndarray:
         """Return Dr for the robots of view (Eq. 2 or 3, convolved with R by Eq. 8)."""
+        if self._line_of_sight():
+            return self.free_space.line_of_sight_density(view.positions, self.region,
+                                                         self._region_reach())
         covs = None
         if self.config.robot_model == 'gaussian':
             default = np.eye(2) * self.config.robot_sigma ** 2
@@ -176,6 +223,9 @@ class RegionPlanner:
 
     def target_density(self, targets_xy: np.ndarray) -> np.ndarray:
         """Return Dt for targets (Eq. 4 or 5, convolved with R by Eq. 9)."""
+        if self._line_of_sight():
+            return self.free_space.line_of_sight_density(targets_xy, self.region,
+                                                         self._region_reach())
         covs = None
         if self.config.target_model == 'gaussian':
             covs = np.eye(2) * self.config.target_sigma ** 2
@@ -212,8 +262,18 @@ class RegionPlanner:
         return goal, f'{why}: exploring, patrol waypoint {index + 1} of {len(self.tour)}'
 
     def goal_pose(self, me: Pose2D, goal: tuple) -> Pose2D:
-        """Return goal clamped into the bounds, facing away from me (me's yaw when there)."""
+        """
+        Return goal clamped into the bounds, facing away from me (me's yaw when there).
+
+        With a map, a goal in an occupied cell moves to the nearest free cell.
+        """
         x, y = self.grid.clamp(*goal)
+        if self.free_space is not None:
+            row, col = self.grid.cell_of(x, y)
+            if self.free_space.occupied[row, col]:
+                cell = self.free_space.nearest_free(x, y)
+                if cell is not None:
+                    x, y = self.grid.centre(*cell)
         dx, dy = x - me.x, y - me.y
         yaw = math.atan2(dy, dx) if math.hypot(dx, dy) > 1e-6 else me.yaw
         return Pose2D(x, y, yaw)

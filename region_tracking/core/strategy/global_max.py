@@ -19,7 +19,6 @@ from __future__ import annotations
 
 from region_tracking.core import strategies
 from region_tracking.core.strategy.base import Context, Plan, Strategy
-from region_tracking.core.urgency import utility
 
 
 def utility_plan(ctx: Context, name: str) -> tuple[Plan, object, tuple]:
@@ -32,7 +31,7 @@ def utility_plan(ctx: Context, name: str) -> tuple[Plan, object, tuple]:
     """
     planner, view, me = ctx.planner, ctx.view, ctx.me
     u, d_r, d_t = planner.urgency(view)
-    big_u = utility(u, planner.grid, me.x, me.y, planner.config.cost_scale)
+    big_u = planner.utility(u, me)
     plan = Plan(goal=me, strategy=name, reason='', urgency=u, utility=big_u,
                 robots=len(view.names), targets=len(view.targets_xy),
                 robot_density=d_r, target_density=d_t)

@@ -19,7 +19,7 @@ from __future__ import annotations
 
 from region_tracking.core import strategies, strategies_plus as plus
 from region_tracking.core.strategy.base import Context, Plan, Strategy
-from region_tracking.core.urgency import urgency, utility
+from region_tracking.core.urgency import urgency
 
 
 class RegionPlus(Strategy):
@@ -55,7 +55,7 @@ class RegionPlus(Strategy):
             d_t = d_t + plus.prior_density(memory, grid, region, view.positions, now, settings)
         d_r = planner.robot_density(view)
         u = urgency(d_t, d_r, region.peak(), cfg.regularisation)
-        big_u = utility(u, grid, me.x, me.y, cfg.cost_scale)
+        big_u = planner.utility(u, me)
         plan = Plan(goal=me, strategy=self.name, reason='', robots=len(view.names),
                     targets=len(view.targets_xy), robot_density=d_r, target_density=d_t)
         if not float(d_t.max()) > 0.0:
