@@ -19,6 +19,7 @@ Run the simulated team: the sim world plus N robot processes on sim time, then t
         [--strategy global_max|local_gradient|cog_following] [--seed 0]
         [--real-time-factor 1.0] [--output DIR] [--no-record] [--no-report]
         [--sim-param NAME:=VALUE]... [--robot-param NAME:=VALUE]...
+        [--live [--host 127.0.0.1] [--port 8765]]
 
 Every robot (robot1..robotN) is its own `robot` process (nodes/robot.py) under its namespace
 with use_sim_time; the sim world publishes /clock. The run lasts --duration simulated seconds
@@ -26,7 +27,8 @@ counted from the moment every robot broadcasts team/pose. At the end the Observa
 core/metrics.py) over that window is printed, with the sim's own running value since its
 start; the team's topics are recorded (tools/record.py) into DIR/bag and drawn
 (tools/report.py) into DIR/bag_report/index.html unless told not to. Child logs go to
-DIR/logs/. The same ROS_DOMAIN_ID as the caller is used.
+DIR/logs/. The same ROS_DOMAIN_ID as the caller is used. With --live, a live view
+(tools/live_view.py) serves the team to Foxglove while it runs; its address is printed.
 """
 
 from __future__ import annotations
@@ -56,6 +58,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 SIM_MODULE = 'region_tracking.nodes.sim_world_node'
 ROBOT_MODULE = 'region_tracking.nodes.robot'
 RECORD_MODULE = 'region_tracking.tools.record'
+LIVE_MODULE = 'region_tracking.tools.live_view'
 WORLD = (0.0, 0.0, 50.0, 50.0)
 
 
@@ -113,6 +116,39 @@ def robot_command(name: str, strategy: str, extra: Sequence[str] = (),
     for item in extra:
         args += ['-p', item]
     return args
+
+
+def live_command(names: Sequence[str], host: str, port: int,
+                 sim_params: Sequence[str] = ()) -> list:
+    """
+    Return the argument list (after the interpreter) that starts the live view on sim time.
+
+    The world bounds and sensing range it draws follow --sim-param world_bounds:=[...] and
+    sensing_range:=R when given (else the sim's defaults).
+    """
+    import yaml
+    values = dict(item.split(':=', 1) for item in sim_params)
+    bounds = yaml.safe_load(values.get('world_bounds', '')) or WORLD
+    args = ['-m', LIVE_MODULE, '--namespaces', *names, '--host', host, '--port', str(int(port)),
+            '--bounds', *(repr(float(v)) for v in bounds)]
+    if 'sensing_range' in values:
+        args += ['--sensing-range', repr(float(values['sensing_range']))]
+    return args + ['--ros-args', '-p', 'use_sim_time:=true']
+
+
+def wait_for_line(child: 'Child', prefix: str, timeout: float) -> Optional[str]:
+    """Return the first line of child's log that starts with prefix (None: exited/timeout)."""
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if child.log_path and os.path.exists(child.log_path):
+            with open(child.log_path, encoding='utf-8', errors='replace') as handle:
+                for line in handle:
+                    if line.startswith(prefix):
+                        return line.strip()
+        if not child.alive():
+            return None
+        time.sleep(0.1)
+    return None
 
 
 def record_command(output: str) -> list:
@@ -213,6 +249,11 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
                         help='extra parameter for every robot node (repeatable)')
     parser.add_argument('--startup-timeout', type=float, default=120.0,
                         help='wall seconds to wait for every robot to broadcast team/pose')
+    parser.add_argument('--live', action='store_true',
+                        help='serve the team live to Foxglove while it runs (live_view)')
+    parser.add_argument('--host', default='127.0.0.1',
+                        help='--live: address to bind (0.0.0.0 opens it to the network)')
+    parser.add_argument('--port', type=int, default=8765, help='--live: TCP port')
     args = parser.parse_args(argv)
     if args.robots < 1 or args.targets < 0 or not args.duration > 0 or \
             not 0.1 <= args.real_time_factor <= 100.0:
@@ -254,6 +295,11 @@ def run(args: argparse.Namespace) -> dict:
                 raise SystemExit(f'{bag} exists; choose another --output')
             recorder = Child('record', record_command(bag), logs)
             children.append(recorder)
+        live = None
+        if args.live:
+            live = Child('live_view',
+                         live_command(names, args.host, args.port, args.sim_param), logs)
+            children.append(live)
         robots = {n: Child(n, robot_command(n, args.strategy, args.robot_param), logs)
                   for n in names}
         children.extend(robots.values())
@@ -263,6 +309,13 @@ def run(args: argparse.Namespace) -> dict:
         print(f'sim_team: {args.robots} robots, {args.targets} targets, {args.strategy}, '
               f'seed {args.seed}, {args.duration:g} s sim time at {args.real_time_factor:g}x; '
               f'logs in {logs}', flush=True)
+        if live is not None:
+            line = wait_for_line(live, 'live_view: serving on ', 60.0)
+            if line is None:
+                raise RuntimeError('live_view did not start\n' + live.tail())
+            result['live'] = line.split()[3]
+            print(f"sim_team: live view on {result['live']} "
+                  '(Foxglove app or web: Open connection -> Foxglove WebSocket)', flush=True)
         deadline = time.monotonic() + args.startup_timeout
         while rclpy.ok() and (monitor.clock is None or len(monitor.seen) < len(names)):
             spin(0.2)
