@@ -74,7 +74,7 @@ class LiveClient:
 
     def __init__(self, url: str, timeout: float = 10.0) -> None:
         self.ws = connect(url, subprotocols=[SUBPROTOCOL], open_timeout=timeout,
-                          max_size=None)
+                          max_size=None).__enter__()
         self.server_info: Optional[dict] = None
         self.channels: dict[int, dict] = {}      # channel id -> advertised channel
         self.subscriptions: dict[int, int] = {}  # subscription id -> channel id
