@@ -69,3 +69,22 @@ def test_vfh_fleet_holds_its_command_within_a_control_period_and_stops_without_g
     again = fleet.commands()
     assert np.array_equal(first[0], again[0]) and np.array_equal(first[1], again[1])
     assert np.all(first[0] > 0.0)
+
+
+def test_a_cluttered_scenario_runs_with_vfh_the_map_and_an_occluding_sensor():
+    from region_tracking.experiments.runner import run_once
+    from region_tracking.experiments.scenario import load
+    scenario = load('buildings', {'duration': 20.0, 'navigation': 'vfh', 'planner_map': True,
+                                  'robots': 2, 'targets': 6})
+    result = run_once(scenario, 'global_max', 16.0, scenario.seed)
+    assert 0.0 <= result.observation <= 100.0 and result.plans == 2 * 20
+    direct = load('buildings', {'duration': 20.0, 'robots': 2, 'targets': 6})
+    assert direct.navigation == 'direct' and not direct.planner_map
+
+
+def test_observation_of_an_occluding_sensor_is_cut_by_walls():
+    from region_tracking.sim.sensors import observed_in_sight
+    obstacles = ObstacleMap(polygons=[rectangle(20.0, 12.0, 22.0, 28.0)])
+    robots = np.array([[18.0, 20.0]])
+    targets = np.array([[24.0, 20.0], [18.0, 25.0], [40.0, 20.0]])
+    assert observed_in_sight(robots, targets, 8.0, obstacles).tolist() == [False, True, False]

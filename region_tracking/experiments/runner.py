@@ -35,10 +35,13 @@ import numpy as np
 from region_tracking.core.geometry import Pose2D, to_global
 from region_tracking.core.metrics import observed_mask
 from region_tracking.core.motion import drive_towards_many
+from region_tracking.core.occupancy import OccupancyMap
 from region_tracking.core.planner import RegionPlanner
 from region_tracking.core.team import TeamState
 from region_tracking.experiments.scenario import planner_range, range_label, Scenario
-from region_tracking.sim.oracle import greedy_cover
+from region_tracking.sim.batch_navigation import VfhFleet
+from region_tracking.sim.central import CENTRAL
+from region_tracking.sim.sensors import observed_in_sight
 from region_tracking.sim.world import World
 
 
@@ -78,8 +81,9 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
     """
     Simulate one run of scenario with one strategy and one comm range (m, inf = unlimited).
 
-    strategy 'oracle' places the robots centrally by greedy maximum coverage of the true
-    targets (region_tracking.sim.oracle; the comm range does not apply to it).
+    A strategy of region_tracking.sim.central.CENTRAL ('oracle', 'upper_bound') places the
+    robots centrally from the true state (positions, and velocities from the last world step);
+    the comm range does not apply to it.
 
     trace, when given, receives one dict per plan period (time, robot poses, goals, targets,
     n(t)) for plots and replays.
@@ -88,8 +92,17 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
     world = build_world(scenario, seed)
     config = scenario.planner_config(strategy, comm_range)
     planner = RegionPlanner(config)
-    oracle = scenario.oracle_config() if strategy == 'oracle' else None
+    obstacles = world.obstacles
+    cluttered = bool(len(obstacles.circles) or len(obstacles.segments))
+    if scenario.planner_map and cluttered:
+        planner.set_map(OccupancyMap(planner.grid, obstacles.occupancy(
+            planner.grid.bounds, planner.grid.resolution)))
+    fleet = VfhFleet(world) if scenario.navigation == 'vfh' else None
     sensor = scenario.sensor_model()
+    central = None
+    if strategy in CENTRAL:
+        central = CENTRAL[strategy](sensor.max_range, world.bounds,
+                                    world.config.robot_max_speed)
     sense_rng = np.random.default_rng(np.random.SeedSequence(seed).spawn(4)[3])
     names = world.robot_names
     teams = {n: TeamState(config.peer_timeout, config.merge_radius,
@@ -104,8 +117,10 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
     isolated = overlap = 0.0
     periods = 0
     sensing = sensor.max_range
+    occluded = bool(sensor.occlusion and cluttered)
     memory = float(scenario.track_memory)
     last_seen = {n: {} for n in names}   # track_memory: target id -> (time, xy)
+    before = world.targets_xy()          # targets one world step ago (central velocities)
     for k in range(steps):
         if k % plan_every == 0:
             now = world.time
@@ -129,10 +144,12 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
             periods += 1
             isolated += _isolated(poses[:, :2], comm_range)
             overlap += _overlap(poses[:, :2], targets, sensing)
-            if strategy == 'oracle':
-                goals = greedy_cover(poses[:, :2], targets, world.bounds, oracle).goals
+            if central is not None:
+                velocity = (targets - before) / dt if before.shape == targets.shape else \
+                    np.zeros_like(targets)
+                goals = central.plan(poses[:, :2], targets, velocity, now)
                 plans += len(names)
-            for i, name in enumerate(names if strategy != 'oracle' else ()):
+            for i, name in enumerate(names if central is None else ()):
                 plan = planner.plan(name, teams[name], now)
                 goals[i] = (plan.goal.x, plan.goal.y)
                 plans += 1
@@ -142,13 +159,23 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
                               'targets': targets.copy(),
                               'observed': int(observed_mask(poses[:, :2], targets,
                                                             sensing).sum())})
-        v, w = drive_towards_many(world.robot_poses(), goals, wcfg.robot_max_speed,
-                                  wcfg.robot_max_turn_rate)
+        if fleet is not None:
+            if k % plan_every == 0:
+                fleet.set_goals(goals)
+            v, w = fleet.commands()
+        else:
+            v, w = drive_towards_many(world.robot_poses(), goals, wcfg.robot_max_speed,
+                                      wcfg.robot_max_turn_rate)
         world.command_all(v, w)
+        before = world.targets_xy()
         world.step(dt)
         targets = world.targets_xy()
         if len(targets):
-            seen = observed_mask(world.robot_poses()[:, :2], targets, sensing)
+            if occluded:
+                seen = observed_in_sight(world.robot_poses()[:, :2], targets, sensing,
+                                         obstacles)
+            else:
+                seen = observed_mask(world.robot_poses()[:, :2], targets, sensing)
             weighted += float(np.count_nonzero(seen)) / len(targets)
     return RunResult(scenario.name, strategy, range_label(comm_range), run, seed,
                      100.0 * weighted / steps if steps else 0.0, steps * dt,

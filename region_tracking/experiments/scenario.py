@@ -36,6 +36,8 @@ A scenario file (config/experiments/<name>.yaml) looks like::
     workers: 2
     track_memory: 0.0   # s a robot keeps reporting a target it lost (0 = only what it sees)
     reuse_range_free: true  # COG Following / oracle: run once per seed, reuse for every range
+    navigation: direct  # or vfh: drive with the VFH+ navigator core on simulated scans
+    planner_map: false  # true: planners know the obstacles (map-aware utility)
 
 Every key is optional (defaults: the paper's Section 4.1 study). Unknown keys are refused,
 so a typo does not silently run the default. Besides the planner's STRATEGIES, ``strategies``
@@ -51,6 +53,7 @@ import os
 from typing import Optional
 
 from region_tracking.core.planner import PlannerConfig, STRATEGIES
+from region_tracking.sim.central import CENTRAL
 from region_tracking.sim.obstacles import ObstacleMap
 from region_tracking.sim.oracle import OracleConfig
 from region_tracking.sim.sensors import TargetSensor
@@ -60,7 +63,10 @@ import yaml
 #: The three methods the paper compares (Section 4.1), the default of a scenario.
 PAPER_STRATEGIES = ('global_max', 'local_gradient', 'cog_following')
 #: Strategies only the simulation can run (not planner strategies).
-SIM_STRATEGIES = ('oracle',)
+SIM_STRATEGIES = tuple(CENTRAL)
+
+#: How batch robots drive: go-to-goal, or the VFH+ navigator core on simulated scans.
+NAVIGATION = ('direct', 'vfh')
 
 #: Where the scenario files live in the source tree (config/experiments/).
 SOURCE_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
@@ -102,6 +108,12 @@ class Scenario:
     reuse_range_free: bool = True
     #: label -> {'strategy': a planner strategy, 'planner': {PlannerConfig fields}}.
     variants: dict = field(default_factory=dict)
+    #: How robots drive to their goals: 'direct' (go-to-goal, fast; fine in open worlds) or
+    #: 'vfh' (the navigator's VFH+ core on simulated scans, as over DDS; ~10x slower).
+    navigation: str = 'direct'
+    #: True: every planner knows the obstacles (RegionPlanner.set_map), as the node does with
+    #: a map topic. False: the planner plans in open space (the paper).
+    planner_map: bool = False
 
     def __post_init__(self) -> None:
         """Normalise the ranges (inf / -1 / 'inf' = unlimited) and validate everything."""
@@ -110,6 +122,11 @@ class Scenario:
 
     def validate(self) -> None:
         """Raise ValueError with a clear reason when the scenario cannot run."""
+        if self.navigation not in NAVIGATION:
+            raise ValueError(f'navigation must be one of {list(NAVIGATION)}, '
+                             f'got {self.navigation!r}')
+        if not isinstance(self.planner_map, bool):
+            raise ValueError(f'planner_map must be true or false, got {self.planner_map!r}')
         if not isinstance(self.reuse_range_free, bool):
             raise ValueError(f'reuse_range_free must be true or false, '
                              f'got {self.reuse_range_free!r}')

@@ -97,11 +97,38 @@ class TargetSensor:
 
     @staticmethod
     def _line_of_sight(pose: Pose2D, targets: np.ndarray, obstacles: ObstacleMap) -> np.ndarray:
-        delta = targets - np.array([pose.x, pose.y])
-        dist = np.hypot(delta[:, 0], delta[:, 1])
-        bearings = np.arctan2(delta[:, 1], delta[:, 0])
-        ranges = obstacles.raycast((pose.x, pose.y), 0.0, bearings, float(dist.max()) + 1.0)
-        return ranges >= dist
+        return line_of_sight((pose.x, pose.y), targets, obstacles)
+
+
+def line_of_sight(origin_xy, targets_xy: np.ndarray, obstacles: ObstacleMap) -> np.ndarray:
+    """Return a bool (N,) array: True where no obstacle lies between origin and the target."""
+    targets = np.asarray(targets_xy, dtype=float).reshape(-1, 2)
+    if len(targets) == 0:
+        return np.zeros(0, dtype=bool)
+    delta = targets - np.asarray(origin_xy, dtype=float).reshape(2)
+    dist = np.hypot(delta[:, 0], delta[:, 1])
+    bearings = np.arctan2(delta[:, 1], delta[:, 0])
+    ranges = obstacles.raycast(origin_xy, 0.0, bearings, float(dist.max()) + 1.0)
+    return ranges >= dist
+
+
+def observed_in_sight(robots_xy: np.ndarray, targets_xy: np.ndarray, sensing_range: float,
+                      obstacles: ObstacleMap) -> np.ndarray:
+    """
+    Return a bool (N,) array: True for each target within range AND line of sight of a robot.
+
+    The Observation (Eq. 1) of an occluding sensor: core.metrics.observed_mask cut by walls.
+    """
+    robots = np.asarray(robots_xy, dtype=float).reshape(-1, 2)
+    targets = np.asarray(targets_xy, dtype=float).reshape(-1, 2)
+    seen = np.zeros(len(targets), dtype=bool)
+    for xy in robots:
+        near = ~seen & (np.hypot(targets[:, 0] - xy[0], targets[:, 1] - xy[1])
+                        <= sensing_range)
+        if np.any(near):
+            idx = np.nonzero(near)[0]
+            seen[idx[line_of_sight(xy, targets[idx], obstacles)]] = True
+    return seen
 
 
 @dataclass(frozen=True)
