@@ -57,6 +57,8 @@ setup(
         ('share/ament_index/resource_index/packages', ['resource/' + package_name]),
         ('share/' + package_name, ['package.xml']),
         ('share/' + package_name + '/launch', sorted(glob('launch/*.launch.py'))),
+        ('share/' + package_name + '/rviz', sorted(glob('rviz/*.rviz'))),
+        ('share/' + package_name + '/foxglove', sorted(glob('foxglove/*.json'))),
     ] + data_tree('config', '*.yaml'),
     install_requires=['setuptools'],
     zip_safe=True,
