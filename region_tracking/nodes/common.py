@@ -39,6 +39,7 @@ from rclpy.parameter import Parameter
 from rclpy.qos import (qos_profile_sensor_data, QoSDurabilityPolicy, QoSHistoryPolicy,
                        QoSProfile, QoSReliabilityPolicy)
 from region_tracking.core.params import check, coerce, ParamSpec, specs
+from region_tracking.nodes.guard import GuardedExecutor
 
 #: Sensor streams (gps/fix, imu/data, odom, scan, detections): best effort, keep last 5.
 SENSOR_QOS = qos_profile_sensor_data
@@ -336,7 +337,7 @@ def add_combination_check(node: Node, values: dict, build: Callable[[dict], Any]
 
 def spin_nodes(nodes: Sequence[Node]) -> None:
     """Spin nodes on one executor until shutdown (SIGINT or SIGTERM), then destroy them."""
-    executor = rclpy.executors.SingleThreadedExecutor()
+    executor = GuardedExecutor()  # a failing callback is logged and skipped (nodes/guard.py)
     for node in nodes:
         executor.add_node(node)
     try:

@@ -1,0 +1,117 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+Exception-safe spinning: a failing callback is logged (throttled) and skipped, never fatal.
+
+rclpy's executors re-raise an exception from any subscription, timer, service, client or
+guard-condition callback out of spin(), which ends the process, and with it every node that
+shares the executor (the `robot` executable runs four). :class:`GuardedExecutor` runs the
+same callbacks but catches an ``Exception`` from one of them, logs it on the owning node's
+logger as an error (with the traceback the first time, then at most once per ``period``
+seconds per callback, with the running count) and goes on with the next callback. The
+failing step is skipped: the message is dropped, the timer tick is lost, the service request
+gets no response.
+
+Not caught: BaseException (KeyboardInterrupt, SystemExit) and any error raised after the
+context was shut down (SIGINT/SIGTERM while a callback was publishing), so a normal stop
+stays a normal stop. Everything every node does runs through here, because
+:func:`region_tracking.nodes.common.spin_nodes` (and so ``run_node`` and ``robot``) spins on
+this executor; subscriptions created later (the planner's per-teammate ones) are covered too.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+import traceback
+from typing import Callable, Optional
+
+from rclpy.executors import (ConditionReachedException, ShutdownException,
+                             SingleThreadedExecutor, TimeoutException)
+
+
+def describe_entity(entity) -> str:
+    """Name a callback's entity for a log line: 'subscription gps/fix', 'timer 0.1 s', ..."""
+    kind = type(entity).__name__.lower()
+    for attribute in ('topic_name', 'srv_name'):
+        name = getattr(entity, attribute, None)
+        if name:
+            return f'{kind} {name}'
+    period = getattr(entity, 'timer_period_ns', None)
+    if period is not None:
+        return f'{kind} {period / 1e9:g} s'
+    return kind
+
+
+class CallbackFailures:
+    """
+    Count failing callbacks and log them throttled per callback.
+
+    The first failure of a callback is logged with its traceback; later ones at most once
+    per period (steady clock) with the count so far. ``counts`` maps
+    (node name, entity description) to the number of failures.
+    """
+
+    def __init__(self, period: float = 5.0, clock: Callable[[], float] = time.monotonic):
+        self.period = period
+        self.clock = clock
+        self.counts: dict[tuple[str, str], int] = {}
+        self._last: dict[tuple[str, str], float] = {}
+
+    def report(self, error: BaseException, what: str, node=None) -> bool:
+        """Count error for callback what (of node); log it unless throttled; True if logged."""
+        name = node.get_fully_qualified_name() if node is not None else '?'
+        key = (name, what)
+        count = self.counts.get(key, 0) + 1
+        self.counts[key] = count
+        now = self.clock()
+        if now - self._last.get(key, -math.inf) < self.period:
+            return False
+        self._last[key] = now
+        text = (f'{what} callback failed, step skipped ({count} failure'
+                f'{"s" if count != 1 else ""} so far): {type(error).__name__}: {error}')
+        if count == 1:
+            text += '\n' + ''.join(traceback.format_exception(
+                type(error), error, error.__traceback__)).rstrip()
+        if node is not None:
+            node.get_logger().error(text)
+        else:
+            print(f'[ERROR] {text}', flush=True)
+        return True
+
+
+class GuardedExecutor(SingleThreadedExecutor):
+    """A SingleThreadedExecutor on which a callback's exception is logged and skipped."""
+
+    def __init__(self, *, context=None, period: float = 5.0) -> None:
+        super().__init__(context=context)
+        self.failures = CallbackFailures(period)
+
+    def _spin_once_impl(self, timeout_sec: Optional[float] = None,
+                        wait_condition: Callable[[], bool] = lambda: False) -> None:
+        # Same as SingleThreadedExecutor._spin_once_impl (rclpy Jazzy), except that the
+        # handler's exception is reported instead of raised (see the module docstring).
+        try:
+            handler, entity, node = self.wait_for_ready_callbacks(
+                timeout_sec, None, wait_condition)
+        except (ShutdownException, TimeoutException, ConditionReachedException):
+            return
+        handler()
+        error = handler.exception()
+        if error is None:
+            return
+        if not isinstance(error, Exception) or not self._context.ok():
+            raise error
+        self.failures.report(error, describe_entity(entity), node)
