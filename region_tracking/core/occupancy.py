@@ -152,7 +152,7 @@ class FreeSpace:
         Return the cells within radius of (x, y) that a sensor there sees (boolean, grid.shape).
 
         A cell is seen when the straight line from (x, y) to its centre crosses no occupied
-        cell (sampled every half cell); occupied cells themselves are never seen.
+        cell (sampled every 2/3 cell); occupied cells themselves are never seen.
         """
         out = np.zeros(self.grid.shape, dtype=bool)
         rows, cols, seen = self._visible_window(x, y, radius)
@@ -193,7 +193,7 @@ class FreeSpace:
         tx, ty = cx[seen], cy[seen]
         if len(tx) == 0:
             return rows, cols, seen
-        steps = max(2, int(math.ceil(2.0 * radius / g.resolution)) + 1)
+        steps = max(2, int(math.ceil(1.5 * radius / g.resolution)) + 1)
         t = np.linspace(0.0, 1.0, steps)[:, None]
         pc = np.clip(np.floor((x + t * (tx - x)[None, :] - g.xmin) / g.resolution).astype(int),
                      0, g.nx - 1)

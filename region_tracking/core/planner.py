@@ -53,7 +53,7 @@ import numpy as np
 from region_tracking.core import strategies, strategy as registry
 from region_tracking.core.density import density, POINT_MODELS, Region, REGION_MODELS
 from region_tracking.core.geometry import Pose2D
-from region_tracking.core.grid import Grid
+from region_tracking.core.grid import FieldBuffers, Grid
 from region_tracking.core.occupancy import FreeSpace, OccupancyMap
 from region_tracking.core.params import param, validate as validate_params
 from region_tracking.core.strategy import Context, Plan
@@ -162,6 +162,8 @@ class RegionPlanner:
         config.validate()
         self.config = config
         self.grid = Grid.from_bounds(config.bounds, config.grid_resolution)
+        #: Reused field arrays (no page faults per plan on large grids).
+        self.fields = FieldBuffers(self.grid.shape)
         self.region = Region(config.region_model, float(config.region_radius),
                              float(config.region_sigma))
         self.tour = strategies.patrol_tour(self.grid, float(config.explore_spacing))
@@ -186,10 +188,10 @@ class RegionPlanner:
         self.free_space = FreeSpace(self.grid, occupancy.on_grid(self.grid))
 
     def _region_reach(self) -> float:
-        """Return how far a region reaches (m): the disk radius or the Gaussian cutoff."""
+        """Return how far a line-of-sight region reaches (m): the disk, or 3 Gaussian sigmas."""
         if self.region.model == 'binary':
             return self.region.radius
-        return self.config.gaussian_cutoff * self.region.sigma
+        return min(self.config.gaussian_cutoff, 3.0) * self.region.sigma
 
     def _line_of_sight(self) -> bool:
         return self.free_space is not None and bool(self.config.line_of_sight)
@@ -202,7 +204,8 @@ class RegionPlanner:
         ones included) have utility 0, so no goal falls there.
         """
         if self.free_space is None:
-            return utility(urgency_field, self.grid, me.x, me.y, self.config.cost_scale)
+            return utility(urgency_field, self.grid, me.x, me.y, self.config.cost_scale,
+                           self.fields.take())
         distance = self.free_space.geodesic_distance(me.x, me.y)
         out = np.divide(urgency_field, travel_cost(distance, self.config.cost_scale))
         out[~np.isfinite(distance)] = 0.0
@@ -219,7 +222,7 @@ class RegionPlanner:
             default = np.eye(2) * self.config.robot_sigma ** 2
             covs = np.array([default if c is None else c for c in view.covariances])
         return density(self.grid, view.positions, self.region, covs,
-                       self.config.gaussian_cutoff)
+                       self.config.gaussian_cutoff, self.fields.take())
 
     def target_density(self, targets_xy: np.ndarray) -> np.ndarray:
         """Return Dt for targets (Eq. 4 or 5, convolved with R by Eq. 9)."""
@@ -229,13 +232,16 @@ class RegionPlanner:
         covs = None
         if self.config.target_model == 'gaussian':
             covs = np.eye(2) * self.config.target_sigma ** 2
-        return density(self.grid, targets_xy, self.region, covs, self.config.gaussian_cutoff)
+        return density(self.grid, targets_xy, self.region, covs, self.config.gaussian_cutoff,
+                       self.fields.take())
 
     def urgency(self, view: TeamView) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Return (u, Dr, Dt) for view."""
         d_r = self.robot_density(view)
         d_t = self.target_density(view.targets_xy)
-        return urgency(d_t, d_r, self.region.peak(), self.config.regularisation), d_r, d_t
+        u = urgency(d_t, d_r, self.region.peak(), self.config.regularisation,
+                    self.fields.take())
+        return u, d_r, d_t
 
     # Planning ------------------------------------------------------------------------------
     def plan(self, self_name: str, team: TeamState, now: float) -> Plan:
