@@ -33,8 +33,9 @@ import time
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from bench_planner import make_team, timed  # noqa: E402
+from bench_planner import make_team, timed  # noqa: E402, I100
 from region_tracking.core.occupancy import OccupancyMap  # noqa: E402
 from region_tracking.core.planner import PlannerConfig, RegionPlanner  # noqa: E402
 from region_tracking.experiments.runner import run_once  # noqa: E402
