@@ -28,8 +28,8 @@ its skipped steps.
 
 import argparse
 import functools
+import importlib
 import os
-import runpy
 import sys
 
 from rclpy.node import Node
@@ -95,8 +95,7 @@ def main() -> int:
     sys.argv = [options.module] + options.args
     print(f'probe_faults: every callback fails on call 1, 1+{options.fail_every}, ...',
           flush=True)
-    namespace = runpy.run_module(options.module, run_name='probe_faults_target')
-    return int(namespace['main']() or 0)
+    return int(importlib.import_module(options.module).main() or 0)
 
 
 if __name__ == '__main__':
