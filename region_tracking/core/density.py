@@ -114,22 +114,32 @@ def _window(centres: np.ndarray, origin: float, res: float, low: float, high: fl
 
 
 def density(grid: Grid, points: np.ndarray, region: Region,
-            covariances: Optional[np.ndarray] = None, cutoff: float = 5.0) -> np.ndarray:
+            covariances: Optional[np.ndarray] = None, cutoff: float = 5.0,
+            out: Optional[np.ndarray] = None) -> np.ndarray:
     """
     Return D = (sum of point models) (x) R at the cell centres, shape grid.shape.
 
     points is (N, 2) in the grid's frame; covariances None selects the delta model, else an
     (N, 2, 2) array (or one (2, 2) for all) selects the Gaussian model. Points outside the
-    grid still contribute where their region overlaps it.
+    grid still contribute where their region overlaps it. out (float64, grid.shape) is
+    overwritten with the result and returned, instead of a new array.
     """
     pts = _as_points(points)
     covs = _as_covariances(covariances, len(pts))
-    field = grid.zeros()
+    if region.model == 'binary' and covs is not None and len(pts):
+        field = _gaussian_disk(grid, pts, covs, region, cutoff)
+        if out is None:
+            return field
+        out[...] = field
+        return out
+    if out is None:
+        field = grid.zeros()
+    else:
+        field = out
+        field.fill(0.0)
     if len(pts) == 0:
         return field
-    if region.model == 'binary' and covs is not None:
-        return _gaussian_disk(grid, pts, covs, region, cutoff)
-    xs, ys = grid.xs(), grid.ys()
+    xs, ys = grid.centres_x, grid.centres_y
     res = grid.resolution
     s2r = region.sigma * region.sigma
     count = len(pts)
@@ -145,6 +155,18 @@ def density(grid: Grid, points: np.ndarray, region: Region,
         sxx, syy = covs[:, 0, 0] + s2r, covs[:, 1, 1] + s2r
         sxy = 0.5 * (covs[:, 0, 1] + covs[:, 1, 0])
         reach_x, reach_y = cutoff * np.sqrt(sxx), cutoff * np.sqrt(syy)
+    if region.model == 'gaussian':
+        # Axis-aligned Gaussians are separable: all of them at once as one matrix product.
+        separable = sxy == 0.0
+        count = int(np.count_nonzero(separable))
+        if count and _use_product(grid, count, reach_x, reach_y):
+            if count == len(pts):
+                return _separable_sum(grid, pts, sxx, syy, reach_x, reach_y, field)
+            field += _separable_sum(grid, pts[separable], sxx[separable], syy[separable],
+                                    reach_x[separable], reach_y[separable])
+            keep = ~separable
+            pts, sxx, syy, sxy = pts[keep], sxx[keep], syy[keep], sxy[keep]
+            reach_x, reach_y = reach_x[keep], reach_y[keep]
     c0 = np.clip(np.ceil((pts[:, 0] - reach_x - grid.xmin) / res - 0.5), 0, grid.nx)
     c1 = np.clip(np.floor((pts[:, 0] + reach_x - grid.xmin) / res - 0.5) + 1, 0, grid.nx)
     r0 = np.clip(np.ceil((pts[:, 1] - reach_y - grid.ymin) / res - 0.5), 0, grid.ny)
@@ -173,6 +195,42 @@ def density(grid: Grid, points: np.ndarray, region: Region,
                     + (vxx / dt) * dy[:, None] ** 2)
             window += k * np.exp(-0.5 * quad)
     return field
+
+
+#: Cost of one grid cell in the matrix product, relative to one cell of a stamped window.
+_PRODUCT_CELL_COST = 0.1
+#: Fixed cost of stamping one point (the Python loop, slicing), in stamped-window cells.
+_STAMP_OVERHEAD_CELLS = 2000.0
+
+
+def _use_product(grid: Grid, count: int, reach_x: np.ndarray, reach_y: np.ndarray) -> bool:
+    """Return True when the matrix product is expected to beat stamping the points one by one."""
+    res = grid.resolution
+    stamped = float(np.sum((2.0 * reach_x / res + 1.0) * (2.0 * reach_y / res + 1.0)))
+    product = _PRODUCT_CELL_COST * grid.nx * grid.ny * count
+    return product < stamped + _STAMP_OVERHEAD_CELLS * count
+
+
+def _separable_sum(grid: Grid, pts: np.ndarray, vxx: np.ndarray, vyy: np.ndarray,
+                   reach_x: np.ndarray, reach_y: np.ndarray,
+                   out: Optional[np.ndarray] = None) -> np.ndarray:
+    """
+    Return sum_i N(x; p_i, diag(vxx_i, vyy_i)) at the cell centres, each truncated at reach.
+
+    The same truncated stamps as the loop in density() (cells within reach_x along x and
+    reach_y along y of the point), as one product GY^T GX of the (points x rows) and
+    (points x columns) factor matrices.
+    """
+    dx = grid.centres_x[None, :] - pts[:, 0:1]
+    dx *= dx
+    dy = grid.centres_y[None, :] - pts[:, 1:2]
+    dy *= dy
+    gx = np.exp(dx * (-0.5 / vxx)[:, None])
+    gx[dx > (reach_x * reach_x)[:, None]] = 0.0
+    gy = np.exp(dy * (-0.5 / vyy)[:, None])
+    gy[dy > (reach_y * reach_y)[:, None]] = 0.0
+    gy *= (1.0 / (2.0 * math.pi * np.sqrt(vxx * vyy)))[:, None]
+    return np.matmul(gy.T, gx, out=out)
 
 
 def rasterise(grid: Grid, points: np.ndarray, covariances: Optional[np.ndarray] = None,

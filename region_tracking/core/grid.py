@@ -23,7 +23,9 @@ origin is (xmin, ymin). Field values are sampled at cell centres.
 from __future__ import annotations
 
 from dataclasses import dataclass
+import functools
 import math
+import sys
 from typing import Sequence
 
 import numpy as np
@@ -63,12 +65,12 @@ class Grid:
         """Return (xmin, ymin, xmax, ymax)."""
         return (self.xmin, self.ymin, self.xmax, self.ymax)
 
-    @property
+    @functools.cached_property
     def nx(self) -> int:
         """Return the number of columns (cells along x); a partial last cell counts."""
         return max(1, int(math.ceil((self.xmax - self.xmin) / self.resolution - 1e-9)))
 
-    @property
+    @functools.cached_property
     def ny(self) -> int:
         """Return the number of rows (cells along y); a partial last cell counts."""
         return max(1, int(math.ceil((self.ymax - self.ymin) / self.resolution - 1e-9)))
@@ -90,6 +92,20 @@ class Grid:
     def ys(self) -> np.ndarray:
         """Return the y coordinates of the cell centres, shape (ny,)."""
         return self.ymin + (np.arange(self.ny) + 0.5) * self.resolution
+
+    @functools.cached_property
+    def centres_x(self) -> np.ndarray:
+        """Return the x coordinates of the cell centres, shape (nx,), computed once, read only."""
+        xs = self.xs()
+        xs.flags.writeable = False
+        return xs
+
+    @functools.cached_property
+    def centres_y(self) -> np.ndarray:
+        """Return the y coordinates of the cell centres, shape (ny,), computed once, read only."""
+        ys = self.ys()
+        ys.flags.writeable = False
+        return ys
 
     def zeros(self) -> np.ndarray:
         """Return a zero field of shape (ny, nx)."""
@@ -124,3 +140,32 @@ class Grid:
         """Clamp a finite point into the bounds."""
         return (min(max(float(x), self.xmin), self.xmax),
                 min(max(float(y), self.ymin), self.ymax))
+
+
+class FieldBuffers:
+    """
+    Reusable field arrays of one shape, so repeated plans on a large grid do not page-fault.
+
+    A fresh 1 km x 1 km field is 8 MB; the C library maps every such allocation anew and the
+    first touch of each page costs a fault, about as much as computing the field. take()
+    hands out an array of the pool that nothing else references any more (a plan that
+    someone still holds keeps its arrays), else a new one (pooled while there is room).
+    Its content is undefined: the caller overwrites it.
+    """
+
+    def __init__(self, shape: tuple[int, int], size: int = 12) -> None:
+        """Pool at most size arrays of shape (float64)."""
+        self.shape = tuple(shape)
+        self.size = size
+        self._arrays: list[np.ndarray] = []
+
+    def take(self) -> np.ndarray:
+        """Return an array of the pool's shape that no one else holds (content undefined)."""
+        for array in self._arrays:
+            # References: the pool's list, this loop's name and getrefcount's argument.
+            if sys.getrefcount(array) <= 3:
+                return array
+        array = np.empty(self.shape)
+        if len(self._arrays) < self.size:
+            self._arrays.append(array)
+        return array

@@ -33,6 +33,7 @@ scale of cost_scale metres (at d = cost_scale the utility is halved).
 from __future__ import annotations
 
 import math
+from typing import Optional
 
 import numpy as np
 
@@ -40,21 +41,26 @@ from region_tracking.core.grid import Grid
 
 
 def urgency(target_density: np.ndarray, robot_density: np.ndarray, region_peak: float,
-            regularisation: float) -> np.ndarray:
-    """Return u = Dt / (Dr + regularisation * region_peak) (regularised Eq. 10)."""
+            regularisation: float, out: Optional[np.ndarray] = None) -> np.ndarray:
+    """
+    Return u = Dt / (Dr + regularisation * region_peak) (regularised Eq. 10).
+
+    out (float64, the fields' shape, none of the inputs) receives the result if given.
+    """
     if not (math.isfinite(regularisation) and regularisation > 0.0):
         raise ValueError(f'regularisation must be finite and > 0, got {regularisation}')
     if not (math.isfinite(region_peak) and region_peak > 0.0):
         raise ValueError(f'region peak must be finite and > 0, got {region_peak}')
-    out = np.add(robot_density, regularisation * region_peak)
+    out = np.add(robot_density, regularisation * region_peak, out=out)
     return np.divide(target_density, out, out=out)
 
 
-def distance_field(grid: Grid, x: float, y: float) -> np.ndarray:
+def distance_field(grid: Grid, x: float, y: float,
+                   out: Optional[np.ndarray] = None) -> np.ndarray:
     """Return the straight-line distance from (x, y) to every cell centre, shape grid.shape."""
-    dx = grid.xs() - x
-    dy = grid.ys() - y
-    out = np.add((dy * dy)[:, None], (dx * dx)[None, :])
+    dx = grid.centres_x - x
+    dy = grid.centres_y - y
+    out = np.add((dy * dy)[:, None], (dx * dx)[None, :], out=out)
     return np.sqrt(out, out=out)
 
 
@@ -66,11 +72,15 @@ def travel_cost(distance: np.ndarray, cost_scale: float) -> np.ndarray:
 
 
 def utility(urgency_field: np.ndarray, grid: Grid, x: float, y: float,
-            cost_scale: float) -> np.ndarray:
-    """Return U = u / c_r for the robot at (x, y) (Eq. 11)."""
+            cost_scale: float, out: Optional[np.ndarray] = None) -> np.ndarray:
+    """
+    Return U = u / c_r for the robot at (x, y) (Eq. 11).
+
+    out (float64, grid.shape, not urgency_field) receives the result if given.
+    """
     if not (math.isfinite(cost_scale) and cost_scale > 0.0):
         raise ValueError(f'cost_scale must be finite and > 0, got {cost_scale}')
-    cost = distance_field(grid, x, y)
+    cost = distance_field(grid, x, y, out)
     cost *= 1.0 / cost_scale
     cost += 1.0
     return np.divide(urgency_field, cost, out=cost)
