@@ -70,25 +70,26 @@ class AcmommtConfig:
     """Ranges (m), weights and the goal step of A-CMOMMT (defaults for an 8 m sensor)."""
 
     do1: float = param(1.0, 'acmommt: targets nearer than this repel the robot.', unit='m',
-                       low=0.0)
+                       low=0.0, high=1000.0)
     do2: float = param(4.0, 'acmommt: target attraction rises linearly from do1 to 1 at do2.',
-                       unit='m', low=0.0, low_open=True)
+                       unit='m', low=0.0, high=1000.0, low_open=True)
     do3: float = param(8.0, 'acmommt: full attraction up to do3 (the sensing range).',
-                       unit='m', low=0.0, low_open=True)
+                       unit='m', low=0.0, high=1000.0, low_open=True)
     do4: float = param(16.0, 'acmommt: attraction falls to 0 at do4 (the predictive range).',
-                       unit='m', low=0.0, low_open=True)
+                       unit='m', low=0.0, high=1000.0, low_open=True)
     dr1: float = param(4.0, 'acmommt: teammates nearer than this repel with full force.',
-                       unit='m', low=0.0)
+                       unit='m', low=0.0, high=1000.0)
     dr2: float = param(12.0, 'acmommt: teammate repulsion falls to 0 at dr2.', unit='m',
-                       low=0.0, low_open=True)
-    robot_weight: float = param(1.0, 'acmommt: weight of the teammate repulsion.', low=0.0)
+                       low=0.0, high=1000.0, low_open=True)
+    robot_weight: float = param(1.0, 'acmommt: weight of the teammate repulsion.', low=0.0,
+                                high=1000.0)
     weighting: str = param('inverse', 'acmommt: weight of a target teammates observe: inverse '
                            '(1 / (1 + observers)), fixed (acmommt_observed_weight) or none.',
                            choices=WEIGHTINGS)
     observed_weight: float = param(0.5, 'acmommt: weight of an observed target with weighting '
                                    'fixed.', low=0.0, high=1.0)
     step: float = param(5.0, 'acmommt: goal distance along the resultant force (scaled by '
-                        'min(1, |F|)).', unit='m', low=0.0, low_open=True)
+                        'min(1, |F|)).', unit='m', low=0.0, high=1000.0, low_open=True)
 
     def validate(self) -> None:
         """Raise ValueError unless 0 <= do1 < do2 <= do3 < do4, 0 <= dr1 < dr2, weights ok."""

@@ -77,15 +77,16 @@ class PlusConfig:
     prior: bool = param(True, 'region_plus: weak target prior over space not seen lately '
                         '(exploration).')
     sensing_range: float = param(8.0, 'Target sensor range of every robot (region_plus, '
-                                 'region_sweep).', unit='m', low=0.0, low_open=True)
+                                 'horizon_cover).', unit='m', low=0.0, high=1000.0,
+                                 low_open=True)
     target_speed: float = param(0.5, 'region_plus: growth rate of the sigma of a lost target.',
-                                unit='m/s', low=0.0)
+                                unit='m/s', low=0.0, high=50.0)
     memory_horizon: float = param(30.0, 'region_plus: a lost target is forgotten after this '
-                                  'long.', unit='s', low=0.0, low_open=True)
+                                  'long.', unit='s', low=0.0, high=3600.0, low_open=True)
     prior_weight: float = param(0.02, 'region_plus: prior density of long-unseen space, '
-                                'fraction of R(0).', low=0.0)
+                                'fraction of R(0).', low=0.0, high=10.0)
     prior_tau: float = param(30.0, 'region_plus: time for seen space to regain the full '
-                             'prior.', unit='s', low=0.0, low_open=True)
+                             'prior.', unit='s', low=0.0, high=3600.0, low_open=True)
 
     def validate(self) -> None:
         """Raise ValueError for unusable values."""

@@ -1,0 +1,196 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+
+"""
+Receding-horizon team coverage: where should each robot go so the team sees most targets soon.
+
+One algorithm, two users: the simulation-only upper bound (region_tracking/sim/central.py)
+feeds it the true state (every target's position and velocity, every robot), and the
+distributed ``horizon_cover`` strategy feeds it what one robot knows (its teammates' last
+reports, targets tracked from consecutive reports) and takes only its own goal.
+
+:func:`plan_team` predicts every target at constant velocity for ``horizon`` seconds (steps
+of ``step``), drives every robot in a straight line at its top speed towards a candidate goal
+(and stops there), and scores a joint choice of goals by the weighted count of (target, time
+step) pairs within ``cover_radius`` of some robot, later steps discounted by ``discount``
+per second. Candidates: the targets predicted at each of ``lead_times``, midpoints of close
+pairs, a lattice of ``grid_step`` m, the robots' own positions and their previous goals moved
+with the targets they covered. The choice: greedy (largest gain first, over every robot and
+candidate), then ``rounds`` of coordinate ascent (each robot in turn takes its best candidate
+given the others). Commitment: a robot keeps its previous goal unless another candidate is
+better by ``switch_margin`` (fraction of the best score). An optional ``bonus`` per candidate
+(e.g. the value of space nobody has seen lately) breaks ties for robots that cover nothing.
+Pure numpy, deterministic.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+import math
+from typing import Optional, Sequence
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class HorizonConfig:
+    """Prediction, candidates and commitment of :func:`plan_team` (m, s, m/s)."""
+
+    cover_radius: float = 7.5
+    horizon: float = 10.0
+    step: float = 1.0
+    discount: float = 0.9
+    lead_times: tuple = (0.0, 3.0, 6.0)
+    grid_step: float = 5.0
+    rounds: int = 2
+    switch_margin: float = 0.05
+
+    def times(self) -> np.ndarray:
+        """Return the prediction instants (s from now), step .. horizon."""
+        count = max(1, int(round(self.horizon / self.step)))
+        return self.step * np.arange(1, count + 1)
+
+
+def predict(targets_xy: np.ndarray, targets_v: np.ndarray, times: np.ndarray,
+            bounds: Sequence[float]) -> np.ndarray:
+    """Return (H, N, 2) constant-velocity predictions, clamped into the bounds."""
+    xy = np.asarray(targets_xy, dtype=float).reshape(-1, 2)
+    v = np.asarray(targets_v, dtype=float).reshape(-1, 2)
+    pred = xy[None, :, :] + times[:, None, None] * v[None, :, :]
+    xmin, ymin, xmax, ymax = (float(b) for b in bounds)
+    pred[..., 0] = np.clip(pred[..., 0], xmin, xmax)
+    pred[..., 1] = np.clip(pred[..., 1], ymin, ymax)
+    return pred
+
+
+def candidates(robots_xy: np.ndarray, targets_xy: np.ndarray, targets_v: np.ndarray,
+               bounds: Sequence[float], config: HorizonConfig,
+               extra: Optional[np.ndarray] = None) -> np.ndarray:
+    """Return the candidate goals (K, 2) (see the module), inside the bounds."""
+    parts = [np.asarray(robots_xy, dtype=float).reshape(-1, 2)]
+    if extra is not None:
+        parts.append(np.asarray(extra, dtype=float).reshape(-1, 2))
+    xy = np.asarray(targets_xy, dtype=float).reshape(-1, 2)
+    lead = np.asarray(config.lead_times, dtype=float)
+    if len(xy):
+        pred = predict(xy, targets_v, lead, bounds)
+        parts.append(pred.reshape(-1, 2))
+        if len(xy) > 1:
+            now = pred[len(lead) // 2]
+            i, j = np.triu_indices(len(xy), k=1)
+            close = np.hypot(*(now[i] - now[j]).T) <= 2.0 * config.cover_radius
+            parts.append(0.5 * (now[i[close]] + now[j[close]]))
+    xmin, ymin, xmax, ymax = (float(b) for b in bounds)
+    if config.grid_step > 0.0:
+        xs = np.arange(xmin + 0.5 * config.grid_step, xmax, config.grid_step)
+        ys = np.arange(ymin + 0.5 * config.grid_step, ymax, config.grid_step)
+        gx, gy = np.meshgrid(xs, ys)
+        parts.append(np.column_stack([gx.ravel(), gy.ravel()]))
+    cand = np.concatenate(parts)
+    cand[:, 0] = np.clip(cand[:, 0], xmin, xmax)
+    cand[:, 1] = np.clip(cand[:, 1], ymin, ymax)
+    return cand
+
+
+def coverage(robots_xy: np.ndarray, speeds: np.ndarray, cand: np.ndarray, pred: np.ndarray,
+             times: np.ndarray, radius: float) -> np.ndarray:
+    """Return cov (M, K, H, N): robot m driving to candidate k sees target n at step h."""
+    robots = np.asarray(robots_xy, dtype=float).reshape(-1, 1, 1, 2)
+    delta = cand[None, :, None, :] - robots                       # (M, K, 1, 2)
+    dist = np.hypot(delta[..., 0], delta[..., 1])[..., None]      # (M, K, 1, 1)
+    reach = np.asarray(speeds, dtype=float).reshape(-1, 1, 1, 1) * times[None, None, :, None]
+    frac = np.minimum(1.0, reach / np.maximum(dist, 1e-9))        # (M, K, H, 1)
+    pos = robots + frac * delta                                   # (M, K, H, 2)
+    d2 = ((pos[:, :, :, None, :] - pred[None, None, :, :, :]) ** 2).sum(axis=-1)
+    return d2 <= radius * radius
+
+
+def plan_team(robots_xy: np.ndarray, speeds: np.ndarray, targets_xy: np.ndarray,
+              targets_v: np.ndarray, bounds: Sequence[float], config: HorizonConfig,
+              previous: Optional[np.ndarray] = None, weights: Optional[np.ndarray] = None,
+              bonus=None, active: Optional[np.ndarray] = None) -> tuple[np.ndarray, np.ndarray]:
+    """
+    Return (goals (M, 2), score (M,)) of the team (see the module).
+
+    previous (M, 2) are last goals (NaN rows: none); weights (N,) the worth of each target
+    (e.g. lower for a stale one); bonus(cand) -> (K,) an extra worth per candidate; active
+    (M,) False for robots whose goal is fixed to their previous goal (they are only
+    predicted, e.g. teammates heard of long ago). Robots with nothing to gain stay on their
+    previous goal (or where they are) unless the bonus moves them.
+    """
+    robots = np.asarray(robots_xy, dtype=float).reshape(-1, 2)
+    m_count = len(robots)
+    xy = np.asarray(targets_xy, dtype=float).reshape(-1, 2)
+    vel = np.asarray(targets_v, dtype=float).reshape(-1, 2)
+    times = config.times()
+    prev = None if previous is None else np.asarray(previous, dtype=float).reshape(-1, 2)
+    extra = None
+    if prev is not None:
+        extra = prev[np.isfinite(prev).all(axis=1)]
+    cand = candidates(robots, xy, vel, bounds, config, extra)
+    k_count = len(cand)
+    goals = robots.copy() if prev is None else np.where(np.isfinite(prev), prev, robots)
+    if m_count == 0:
+        return goals, np.zeros(0)
+    pred = predict(xy, vel, times, bounds)
+    w_t = np.ones(len(xy)) if weights is None else np.asarray(weights, dtype=float)
+    worth = (config.discount ** times)[:, None] * w_t[None, :]    # (H, N)
+    cov = coverage(robots, speeds, cand, pred, times, config.cover_radius)
+    extra_worth = np.zeros(k_count) if bonus is None else np.asarray(bonus(cand), dtype=float)
+    # index of each robot's previous goal (and own position) among the candidates
+    keep = np.arange(m_count)                                     # own position: stay
+    if prev is not None:
+        finite = np.flatnonzero(np.isfinite(prev).all(axis=1))
+        keep[finite] = m_count + np.arange(len(finite))
+    movable = np.ones(m_count, dtype=bool) if active is None else np.asarray(active, bool)
+    choice = keep.copy()
+    total = float(worth.sum()) or 1.0
+
+    def score_with(m: int, others: np.ndarray) -> np.ndarray:
+        union = cov[m] | others[None]                             # (K, H, N)
+        return (union * worth[None]).sum(axis=(1, 2)) + extra_worth
+
+    def others_of(m: int, picks: np.ndarray, placed: np.ndarray) -> np.ndarray:
+        seen = np.zeros((len(times), len(xy)), dtype=bool)
+        for j in np.flatnonzero(placed):
+            if j != m:
+                seen |= cov[j, picks[j]]
+        return seen
+
+    # greedy start: fixed robots first, then the biggest gain
+    placed = ~movable.copy()
+    while not placed.all():
+        best = None
+        for m in np.flatnonzero(~placed):
+            values = score_with(m, others_of(m, choice, placed))
+            k = int(np.argmax(values))
+            if best is None or values[k] > best[2] + 1e-12:
+                best = (m, k, float(values[k]))
+        m, k, _ = best
+        choice[m] = k
+        placed[m] = True
+    everyone = np.ones(m_count, dtype=bool)
+    scores = np.zeros(m_count)
+    for _ in range(max(1, int(config.rounds))):
+        for m in np.flatnonzero(movable):
+            values = score_with(m, others_of(m, choice, everyone))
+            k = int(np.argmax(values))
+            committed = values[k] <= values[keep[m]] + config.switch_margin * total
+            choice[m] = keep[m] if committed else k
+            scores[m] = values[choice[m]]
+    goals = cand[choice]
+    if not math.isfinite(float(goals.sum())):
+        goals = np.where(np.isfinite(goals), goals, robots)
+    return goals, scores
