@@ -38,6 +38,7 @@ ENTRIES = (
     'acmommt',
     'region_plus',
     'cog_following',
+    'horizon_cover',
 )
 
 REGISTRY: dict[str, type[Strategy]] = {}

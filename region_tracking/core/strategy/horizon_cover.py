@@ -1,0 +1,276 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+
+"""
+Horizon Cover: each robot plans the whole team's coverage over the next seconds, alone.
+
+Distributed and negotiation-free: a robot uses only the poses and targets its teammates
+broadcast (the same messages as Global Max) plus its own memory of them, runs the team
+planner of core/coverage.py on that picture (every robot it knows, every target it knows,
+predicted over ``cover_horizon`` s with travel time) and drives to its own goal. Robots with
+the same picture compute the same plan, so they split the targets without a message more.
+
+Each idea is switchable (ablation):
+
+- ``cover_velocity``: target velocities estimated from consecutive reports (tracks matched
+  by nearest prediction); off: targets are predicted to stand still.
+- ``cover_commitment`` (> 0): a robot keeps its previous goal (moved with its targets) unless
+  another is better by this fraction of the horizon's worth (hysteresis against thrashing).
+- ``cover_memory`` (s, 0 = off): a target that leaves the team's view stays, predicted along
+  its velocity, with a worth fading to 0 over this time; dropped when a robot in view should
+  see it and does not.
+- ``cover_teammates``: a teammate that left radio range stays in the plan for
+  ``cover_teammate_memory`` s at its last reported position, with the targets it reported
+  last counted as covered by it, so the robot does not rush to targets a teammate out of
+  range is probably still watching.
+- ``cover_explore``: space nobody has seen for a while (up to ``cover_explore_tau`` s) adds
+  a worth of ``cover_explore_weight`` (in target-seconds) to the candidates in it, so
+  robots with nothing to track go and look.
+
+The paper's urgency (Dt / Dr of two convolutions with the same region) peaks past a watched
+target, away from the robots; this strategy does not use it: its candidates are predicted
+target positions, midpoints of close targets and a lattice, scored by the targets actually
+seen on the way, so goals stay on the targets (docs/beyond_the_paper.md shows the field).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, fields
+import math
+from typing import Optional
+
+import numpy as np
+
+from region_tracking.core.coverage import HorizonConfig, plan_team
+from region_tracking.core.params import param
+from region_tracking.core.strategies_plus import PlusConfig
+from region_tracking.core.strategy.base import Context, Plan, Strategy
+
+
+_SENSING = {f.name: f for f in fields(PlusConfig)}['sensing_range']
+
+
+@dataclass(frozen=True)
+class HorizonCoverConfig:
+    """The parameters of horizon_cover (flat names: cover_* and sensing_range)."""
+
+    #: the same parameter as region_plus's sensing_range (one declaration, shared)
+    sensing_range: float = field(default=_SENSING.default, metadata=_SENSING.metadata)
+    horizon: float = param(10.0, 'horizon_cover: prediction horizon of the team plan.',
+                           unit='s', low=1.0, high=120.0)
+    discount: float = param(0.9, 'horizon_cover: worth of a target seen t s ahead is '
+                            'discount^t.', low=0.0, high=1.0, low_open=True)
+    margin: float = param(0.5, 'horizon_cover: cover radius = sensing_range - margin.',
+                          unit='m', low=0.0, high=10.0)
+    grid_step: float = param(5.0, 'horizon_cover: lattice of candidate goals (0 = none).',
+                             unit='m', low=0.0, high=100.0)
+    robot_speed: float = param(1.0, 'horizon_cover: top speed of every robot, for travel '
+                               'times.', unit='m/s', low=0.0, low_open=True, high=20.0)
+    commitment: float = param(0.05, 'horizon_cover: keep the previous goal unless another is '
+                              'better by this fraction of the horizon worth (0 = off).',
+                              low=0.0, high=1.0)
+    velocity: bool = param(True, 'horizon_cover: predict targets along velocities estimated '
+                           'from consecutive reports.')
+    memory: float = param(20.0, 'horizon_cover: a lost target is kept (predicted, fading) '
+                          'this long (0 = off).', unit='s', low=0.0, high=600.0)
+    teammates: bool = param(True, 'horizon_cover: keep teammates that left radio range at '
+                            'their last report, with their targets.')
+    teammate_memory: float = param(60.0, 'horizon_cover: how long an out-of-range teammate '
+                                   'is kept.', unit='s', low=0.0, high=3600.0)
+    explore: bool = param(True, 'horizon_cover: worth of space not seen lately.')
+    explore_weight: float = param(0.5, 'horizon_cover: worth of a long-unseen candidate, '
+                                  'target-seconds.', low=0.0, high=100.0)
+    explore_tau: float = param(60.0, 'horizon_cover: unseen space reaches the full worth '
+                               'after this long.', unit='s', low=0.0, low_open=True,
+                               high=3600.0)
+
+    def horizon_config(self) -> HorizonConfig:
+        """Return the team planner's settings."""
+        return HorizonConfig(cover_radius=max(0.1, self.sensing_range - self.margin),
+                             horizon=self.horizon, step=1.0, discount=self.discount,
+                             lead_times=(0.0, 0.5 * self.horizon, self.horizon),
+                             grid_step=self.grid_step, rounds=2,
+                             switch_margin=self.commitment)
+
+
+#: Largest speed a track may have (m/s); faster = a wrong association.
+MAX_TARGET_SPEED = 3.0
+#: Gate (m) for matching a report to a predicted track, plus MAX_TARGET_SPEED * dt.
+GATE = 1.0
+
+
+@dataclass
+class Memory:
+    """What one robot remembers between plans."""
+
+    xy: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+    v: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
+    stamp: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    last_now: float = -math.inf
+    mates: dict = field(default_factory=dict)      # name -> (time, xy, targets (K, 2))
+    goals: dict = field(default_factory=dict)      # name -> last planned goal
+    seen: Optional[np.ndarray] = None              # last time each lattice cell was seen
+    seen_origin: tuple = (0.0, 0.0, 1.0)
+
+
+class HorizonCover(Strategy):
+    """Plan the team's coverage over a horizon from this robot's picture; follow own part."""
+
+    name = 'horizon_cover'
+    summary = 'own team plan of predicted coverage over a horizon (ours)'
+    Config = HorizonCoverConfig
+    prefix = 'cover_'
+    unprefixed = ('sensing_range',)
+
+    def __init__(self, settings: HorizonCoverConfig) -> None:
+        """Start with an empty memory per robot planned for."""
+        super().__init__(settings)
+        self.memory: dict[str, Memory] = {}
+
+    # tracks -------------------------------------------------------------------------------
+    def _tracks(self, mem: Memory, current: np.ndarray, robots_xy: np.ndarray,
+                now: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Update the tracks with the targets in view; return (xy, v, weight) to plan with."""
+        s = self.settings
+        if now < mem.last_now:
+            mem.xy, mem.v, mem.stamp = np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0)
+        dt_all = now - mem.stamp
+        predicted = mem.xy + (mem.v * dt_all[:, None] if s.velocity else 0.0)
+        used = np.zeros(len(predicted), dtype=bool)
+        new_v = np.zeros_like(current)
+        for i, xy in enumerate(current):
+            if len(predicted) == 0:
+                break
+            d = np.hypot(*(predicted - xy).T)
+            d[used] = np.inf
+            j = int(np.argmin(d))
+            dt = max(dt_all[j], 1e-3)
+            if d[j] <= GATE + MAX_TARGET_SPEED * min(dt, 2.0):
+                used[j] = True
+                raw = (xy - mem.xy[j]) / dt
+                speed = float(np.hypot(*raw))
+                if speed > MAX_TARGET_SPEED:
+                    raw = raw * (MAX_TARGET_SPEED / speed)
+                new_v[i] = 0.5 * raw + 0.5 * mem.v[j] if dt < 5.0 else raw
+        keep = ~used
+        age = dt_all
+        if s.memory > 0.0:
+            keep &= age <= s.memory
+            if len(robots_xy):
+                near = np.hypot(*(predicted[:, None, :] - robots_xy[None]).transpose(2, 0, 1))
+                keep &= ~(near.min(axis=1) < s.sensing_range - GATE)
+        else:
+            keep &= False
+        lost_xy, lost_v, lost_stamp = predicted[keep], mem.v[keep], mem.stamp[keep]
+        # the tracks: current targets (stamp now) + the lost ones (their own stamps)
+        mem.xy = np.vstack([current, mem.xy[keep]])
+        mem.v = np.vstack([new_v, lost_v])
+        mem.stamp = np.concatenate([np.full(len(current), now), lost_stamp])
+        mem.last_now = now
+        weights = np.concatenate([np.ones(len(current)),
+                                  1.0 - (now - lost_stamp) / max(s.memory, 1e-9)])
+        xy = np.vstack([current, lost_xy])
+        v = np.vstack([new_v, lost_v]) if s.velocity else np.zeros_like(xy)
+        return xy, v, weights
+
+    # exploration ----------------------------------------------------------------------------
+    def _bonus(self, mem: Memory, grid, robots_xy: np.ndarray, now: float):
+        s = self.settings
+        cell = max(2.0, s.sensing_range / 2.0)
+        xmin, ymin, xmax, ymax = grid.bounds
+        nx = max(1, int(math.ceil((xmax - xmin) / cell)))
+        ny = max(1, int(math.ceil((ymax - ymin) / cell)))
+        if mem.seen is None or mem.seen.shape != (ny, nx):
+            mem.seen = np.full((ny, nx), -math.inf)
+        xs = xmin + (np.arange(nx) + 0.5) * cell
+        ys = ymin + (np.arange(ny) + 0.5) * cell
+        for x, y in robots_xy:
+            mem.seen[(ys[:, None] - y) ** 2 + (xs[None, :] - x) ** 2 <= s.sensing_range ** 2] = now
+        worth = s.explore_weight * np.clip((now - mem.seen) / s.explore_tau, 0.0, 1.0)
+
+        def bonus(cand: np.ndarray) -> np.ndarray:
+            col = np.clip(((cand[:, 0] - xmin) / cell).astype(int), 0, nx - 1)
+            row = np.clip(((cand[:, 1] - ymin) / cell).astype(int), 0, ny - 1)
+            return worth[row, col]
+
+        return bonus
+
+    # plan ---------------------------------------------------------------------------------
+    def plan(self, ctx: Context) -> Plan:
+        """Return this robot's goal in its own plan of the team (see the module)."""
+        planner, view, me, now = ctx.planner, ctx.view, ctx.me, ctx.now
+        s = self.settings
+        mem = self.memory.setdefault(view.self_name, Memory())
+        names = list(view.names)
+        positions = np.asarray(view.positions, dtype=float).reshape(-1, 2)
+        current = np.asarray(view.targets_xy, dtype=float).reshape(-1, 2)
+        # teammates in view: remember their last report (pose and own targets)
+        for k, name in enumerate(names):
+            if name != view.self_name:
+                mem.mates[name] = (now, positions[k].copy(), ctx.team.targets_of(name, now))
+        xy, v, weights = self._tracks(mem, current, positions, now)
+        robots, active, plan_names = [positions], [np.ones(len(names), dtype=bool)], names[:]
+        if s.teammates:
+            for name, (stamp, pos, their) in sorted(mem.mates.items()):
+                if name in names or now - stamp > s.teammate_memory:
+                    continue
+                robots.append(pos[None])
+                active.append(np.zeros(1, dtype=bool))
+                plan_names.append(name)
+                # what it reported last: counted as covered by it (its goal = where it was)
+                if len(their) and len(xy):
+                    d = np.hypot(*(xy[:, None, :] - np.asarray(their)[None]).transpose(2, 0, 1))
+                    watched = d.min(axis=1) <= 1.0
+                    weights = np.where(watched, weights * 0.0, weights)
+        for name in [n for n, (t, _, _) in mem.mates.items() if now - t > s.teammate_memory]:
+            del mem.mates[name]
+        robots_xy = np.vstack(robots)
+        active_m = np.concatenate(active)
+        previous = np.array([mem.goals.get(n, (math.nan, math.nan)) for n in plan_names],
+                            dtype=float).reshape(-1, 2)
+        if s.commitment <= 0.0:
+            previous = np.where(active_m[:, None], math.nan, previous)
+        previous = np.where(active_m[:, None], previous, robots_xy)
+        if len(xy) and s.velocity:
+            d = np.hypot(*(previous[:, None, :] - xy[None]).transpose(2, 0, 1))
+            near = d <= s.sensing_range
+            for m in range(len(previous)):
+                if np.isfinite(previous[m]).all() and near[m].any():
+                    previous[m] = previous[m] + v[near[m]].mean(axis=0)
+        bonus = self._bonus(mem, planner.grid, positions, now) if s.explore else None
+        live = weights > 0.0
+        plan = Plan(goal=me, strategy=self.name, reason='', robots=len(names),
+                    targets=int(live.sum()))
+        if not live.any() and bonus is None:
+            goal, plan.reason = planner.explore_goal(me, 'no targets known')
+            plan.exploring = True
+            plan.goal = planner.goal_pose(me, goal)
+            return plan
+        speeds = np.full(len(robots_xy), s.robot_speed)
+        goals, scores = plan_team(robots_xy, speeds, xy[live], v[live], planner.grid.bounds,
+                                  s.horizon_config(), previous, weights[live], bonus,
+                                  active_m)
+        for name, goal in zip(plan_names, goals):
+            if name in names:
+                mem.goals[name] = tuple(goal)
+        own = goals[view.self_index]
+        plan.exploring = not live.any()
+        plan.reason = (f'own goal in the team plan ({int(live.sum())} target(s), '
+                       f'{len(plan_names) - len(names)} teammate(s) out of range kept)')
+        plan.goal = planner.goal_pose(me, (float(own[0]), float(own[1])))
+        return plan
+
+
+STRATEGY = HorizonCover
