@@ -71,7 +71,7 @@ def _team(context):
     world = Node(package=PACKAGE, executable='sim_world', name='sim_world', output='screen',
                  parameters=[PathJoinSubstitution([FindPackageShare(PACKAGE), 'config',
                                                    'sim_world.yaml']),
-                             {'publish_clock': True, 'robot_names': names,
+                             {'publish_clock': True, 'frame_prefix': True, 'robot_names': names,
                               'robot_poses': start_poses(count), 'num_targets': targets,
                               'seed': seed, 'real_time_factor': rate_value}],
                  on_exit=Shutdown(reason='sim_world exited'))

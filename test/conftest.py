@@ -32,3 +32,32 @@ def ros_env():
         yield env
     finally:
         env.close()
+
+
+@pytest.fixture(scope='session')
+def colcon_install(tmp_path_factory):
+    """Build the package once per session with colcon in a temporary workspace."""
+    from ros2_cli import colcon_build
+    import pathlib
+    install = colcon_build(str(tmp_path_factory.mktemp('colcon_ws')))
+    return pathlib.Path(install) / 'region_tracking'
+
+
+@pytest.fixture(scope='session')
+def ros2(colcon_install):
+    """
+    Yield a :class:`ros2_cli.Ros2`: the colcon-built package on a real `ros2` CLI.
+
+    A full ROS install is used when there is one, else the ros2-cli kit beside the project;
+    the test is skipped (with the reason) only when neither exists.
+    """
+    from ros2_cli import Ros2, ros2_base_env, Unavailable
+    try:
+        base, origin = ros2_base_env()
+    except Unavailable as reason:
+        pytest.skip(str(reason))
+    session = Ros2(base, str(colcon_install.parent), origin)
+    try:
+        yield session
+    finally:
+        session.close()

@@ -24,7 +24,6 @@ cleanly (code 0) on SIGINT.
 import ast
 import glob
 import os
-import shutil
 import signal
 import subprocess
 import sys
@@ -48,29 +47,6 @@ def console_scripts():
             return [(e.split('=')[0].strip(), e.split('=')[1].split(':')[0].strip())
                     for e in entries]
     raise AssertionError('setup.py has no console_scripts list')
-
-
-@pytest.fixture(scope='module')
-def colcon_install(tmp_path_factory):
-    """Build the package with colcon in a temporary workspace; return the install prefix."""
-    colcon = os.path.join(VENV, 'bin', 'colcon')
-    if not os.path.exists(colcon):
-        pytest.fail('colcon is not in the venv: run scripts/setup_venv.sh')
-    workspace = tmp_path_factory.mktemp('colcon_ws')
-    src = workspace / 'src' / 'region_tracking'
-    src.mkdir(parents=True)
-    for name in SOURCES:
-        path = os.path.join(ROOT, name)
-        if os.path.isdir(path):
-            shutil.copytree(path, src / name, ignore=shutil.ignore_patterns('__pycache__'))
-        elif os.path.exists(path):
-            shutil.copy(path, src / name)
-    env = dict(os.environ, AMENT_PREFIX_PATH=VENV, COLCON_HOME=str(workspace / '.colcon'))
-    result = subprocess.run([colcon, 'build', '--base-paths', 'src', '--event-handlers',
-                             'console_direct-'], cwd=workspace, env=env, capture_output=True,
-                            text=True, timeout=600)
-    assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
-    return workspace / 'install' / 'region_tracking'
 
 
 def test_share_files_installed(colcon_install):

@@ -94,3 +94,19 @@ def compose(parent: Pose2D, child: Pose2D) -> Pose2D:
     """Return child (given in parent's frame) expressed in parent's own parent frame."""
     (x, y), = to_global(parent, [[child.x, child.y]])
     return Pose2D(float(x), float(y), wrap_angle(parent.yaw + child.yaw))
+
+
+def inverse(pose: Pose2D) -> Pose2D:
+    """Return the inverse transform: the parent frame's pose expressed in the frame of pose."""
+    (x, y), = to_local(pose, [[0.0, 0.0]])
+    return Pose2D(float(x), float(y), wrap_angle(-pose.yaw))
+
+
+def parent_of_odometry(map_base: Pose2D, odom_base: Pose2D) -> Pose2D:
+    """
+    Return the odom frame's pose in map (REP 105 map -> odom) from two poses of one base.
+
+    map_base is the base in map (the localizer's estimate), odom_base the base in odom
+    (wheel odometry) at the same time: map -> odom = map -> base composed with base -> odom.
+    """
+    return compose(map_base, inverse(odom_base))

@@ -25,6 +25,7 @@ from __future__ import annotations
 from dataclasses import dataclass, is_dataclass
 import math
 import re
+import signal
 import sys
 import time
 from typing import Any, Callable, Optional, Sequence, Union
@@ -41,8 +42,16 @@ from rclpy.qos import (qos_profile_sensor_data, QoSDurabilityPolicy, QoSHistoryP
 from region_tracking.core.params import check, coerce, ParamSpec, specs
 from region_tracking.nodes.guard import GuardedExecutor
 
-#: Sensor streams (gps/fix, imu/data, odom, scan, detections): best effort, keep last 5.
+# QoS per REP 2003: sensor drivers (the RMP driver, the sim's sensors) publish with the
+# default profile (reliable, volatile), so a default-QoS subscriber (many tools, Nav2) gets
+# the data; consumers subscribe with the sensor-data profile (best effort matches a reliable
+# publisher too); maps are reliable and transient local.
+#: Subscribing to sensor streams (gps/fix, imu/data, odom, scan, detections): best effort.
 SENSOR_QOS = qos_profile_sensor_data
+#: Publishing sensor streams (drivers, sim sensors): the default profile, reliable, depth 10.
+DRIVER_QOS = QoSProfile(
+    history=QoSHistoryPolicy.KEEP_LAST, depth=10,
+    reliability=QoSReliabilityPolicy.RELIABLE, durability=QoSDurabilityPolicy.VOLATILE)
 #: Commands, goals and team topics: reliable, small depth, volatile.
 RELIABLE_QOS = QoSProfile(
     history=QoSHistoryPolicy.KEEP_LAST, depth=10,
@@ -51,6 +60,8 @@ RELIABLE_QOS = QoSProfile(
 LATCHED_QOS = QoSProfile(
     history=QoSHistoryPolicy.KEEP_LAST, depth=1,
     reliability=QoSReliabilityPolicy.RELIABLE, durability=QoSDurabilityPolicy.TRANSIENT_LOCAL)
+#: Maps (planner/urgency, planner/utility): REP 2003's map profile, the latched one.
+MAP_QOS = LATCHED_QOS
 
 Validator = Callable[[Any], Optional[str]]
 
@@ -351,10 +362,23 @@ def spin_nodes(nodes: Sequence[Node]) -> None:
         if rclpy.ok():
             raise
     finally:
+        # Ctrl-C reaches every process of the terminal's group and `ros2 launch` forwards
+        # another SIGINT while the nodes clean up: a second one must not interrupt clean-up.
+        _ignore_stop_signals()
         for node in nodes:
             node.destroy_node()
         executor.shutdown()
         rclpy.try_shutdown()
+        _ignore_stop_signals()  # try_shutdown puts back Python's handlers
+
+
+def _ignore_stop_signals() -> None:
+    """Ignore SIGINT and SIGTERM from now on (the process is stopping anyway)."""
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        try:
+            signal.signal(sig, signal.SIG_IGN)
+        except ValueError:  # not the main thread: nothing to do there
+            pass
 
 
 def run_node(factory: Callable[[], Node], args: Optional[list] = None) -> int:

@@ -100,7 +100,9 @@ def sim_command(names: Sequence[str], targets: int, seed: int, real_time_factor:
     if path:
         args += ['--params-file', path]
     poses = start_poses(len(names)) if poses is None else poses
-    args += ['-p', 'publish_clock:=true', '-p', f'robot_names:={_fmt_list(names)}',
+    # frame_prefix: robot1/odom, robot1/base_link, as the robots' own nodes name them (TF)
+    args += ['-p', 'publish_clock:=true', '-p', 'frame_prefix:=true',
+             '-p', f'robot_names:={_fmt_list(names)}',
              '-p', f'robot_poses:={_fmt_list(poses)}', '-p', f'num_targets:={int(targets)}',
              '-p', f'seed:={int(seed)}', '-p', f'real_time_factor:={float(real_time_factor)}']
     for item in extra:

@@ -1,0 +1,426 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+The package through the real ROS 2 tools, as a user drives it (colcon build, then `ros2 ...`).
+
+`ros2 run` of every executable with its params file and `-p` overrides (whole numbers for
+float parameters included), `ros2 param get/set/describe`, a bad start-up value (exit 2 with
+the reason), `ros2 launch` of both launch files with and without arguments and with wrong
+ones (nothing starts, nothing is left running), `ros2 topic echo` with the default (reliable,
+volatile) QoS on every published topic of a launched team, its TF tree on /tf and
+/tf_static, a teammate joining it, and Ctrl-C to the process group (every node exits 0, no
+traceback). The team is launched once and several checks run against it. The `ros2` CLI is a
+full ROS install's when there is one, else the ros2-cli kit beside the project
+(test/ros2_cli.py); without either these tests are skipped with the reason.
+"""
+
+from __future__ import annotations
+
+import ast
+import os
+import re
+import shlex
+import shutil
+import subprocess
+import time
+
+import pytest
+
+pytestmark = pytest.mark.ros
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+#: Subscribe as a tool with the default profile does (reliable, volatile, keep last 10).
+DEFAULT_QOS = ['--qos-profile', 'system_default', '--qos-reliability', 'reliable',
+               '--qos-durability', 'volatile', '--qos-depth', '10']
+
+# The ros2 lines of README.md, run as written by the tests below (test_readme_lines checks
+# that README.md shows exactly these).
+README_ROBOT_LAUNCH = (
+    'ros2 launch region_tracking robot.launch.py namespace:=robot1 '
+    'params_file:=$(ros2 pkg prefix region_tracking)/share/region_tracking/config/examples/'
+    'two_robot_team/robot1.yaml')
+README_ROBOT_RUN = ('ros2 run region_tracking robot --with-driver --ros-args -r __ns:=/robot1 '
+                    '--params-file robot1.yaml')
+README_PLANNER_RUN = ('ros2 run region_tracking planner --ros-args -r __ns:=/robot1 '
+                      '-p strategy:=local_gradient')
+README_TEAM_LAUNCH = 'ros2 launch region_tracking sim_team.launch.py robots:=2 targets:=3'
+README_GOAL_ECHO = 'ros2 topic echo /robot1/goal_pose'
+README_RECORD = ('ros2 run region_tracking record -o team_bag --ros-args '
+                 '-p use_sim_time:=true')
+README_LINES = [README_ROBOT_LAUNCH, README_ROBOT_RUN, README_PLANNER_RUN, README_TEAM_LAUNCH,
+                README_GOAL_ECHO, README_RECORD]
+
+
+def console_scripts() -> dict:
+    """Return {exe: module} from setup.py."""
+    tree = ast.parse(open(os.path.join(ROOT, 'setup.py'), encoding='utf-8').read())
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Assign) and getattr(node.targets[0], 'id', '') == \
+                'console_scripts':
+            return {e.split('=')[0].strip(): e.split('=')[1].split(':')[0].strip()
+                    for e in ast.literal_eval(node.value)}
+    raise AssertionError('setup.py has no console_scripts list')
+
+
+def bash(line: str) -> list:
+    """Return the argv that runs a README line as a shell would."""
+    return ['bash', '-c', 'exec ' + line]
+
+
+def assert_clean_exit(proc, code: int, what: str) -> None:
+    """Check a stopped ros2 process: exit code 0, no traceback, no node dying of a signal."""
+    out = proc.output
+    assert 'Traceback' not in out, f'{what}: traceback on Ctrl-C:\n{out[-6000:]}'
+    assert not re.search(r'process has died|exit code -?[1-9]', out), \
+        f'{what}: a node did not exit cleanly:\n{out[-6000:]}'
+    assert code == 0, f'{what}: exit code {code}:\n{out[-4000:]}'
+
+
+def run_parallel(ros2, commands: list, timeout: float = 90.0) -> list:
+    """Run commands at the same time; return their CompletedProcess-like (code, output)."""
+    procs = [subprocess.Popen(c, env=ros2.env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                              stdin=subprocess.DEVNULL, text=True, cwd=ros2.home)
+             for c in commands]
+    results = []
+    for proc in procs:
+        try:
+            out, _ = proc.communicate(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            out, _ = proc.communicate()
+        results.append((proc.returncode, out))
+    return results
+
+
+def param_get(ros2, node: str, name: str) -> str:
+    """Return `ros2 param get` output (no daemon)."""
+    return ros2.run('ros2', 'param', 'get', '--no-daemon', node, name).stdout.strip()
+
+
+def param_set(ros2, node: str, name: str, value: str) -> str:
+    """Return `ros2 param set` output (no daemon)."""
+    return ros2.run('ros2', 'param', 'set', '--no-daemon', node, name, value).stdout.strip()
+
+
+# -- ros2 run: every executable, its params file, -p overrides ------------------------------
+
+NODE_RUNS = {
+    # exe: (namespace, node name, [-p overrides], {parameter: expected `ros2 param get` text})
+    'localizer': ('/cli_loc', 'localizer', ['publish_rate:=10'],
+                  {'publish_rate': r'value is: 10(\.0)?$'}),
+    'tracker_adapter': ('/cli_ta', 'tracker_adapter', ['broadcast_rate:=4'],
+                        {'broadcast_rate': r'value is: 4(\.0)?$'}),
+    'planner': ('/cli_pl', 'planner', ['update_rate:=2', 'strategy:=local_gradient'],
+                {'update_rate': r'value is: 2(\.0)?$', 'strategy': r'value is: local_gradient'}),
+    'navigator': ('/cli_nav', 'navigator', ['max_speed:=1'], {'max_speed': r'value is: 1(\.0)?$'}),
+    'sim_world': ('/cli_sim', 'sim_world', ['num_targets:=3', 'robot_names:=[cli1]',
+                                            'robot_poses:=[5.0, 5.0, 0.0]'],
+                  {'num_targets': r'value is: 3$'}),
+    'robot': ('/cli_robot', 'robot', ['strategy:=cog_following'],
+              {'strategy': r'value is: cog_following'}),
+}
+
+
+@pytest.fixture(scope='module')
+def emulator(ros2):
+    """`ros2 run region_tracking rmp_emulator`: a Segway RMP on a pty; yield its tty path."""
+    proc = ros2.start('ros2', 'run', 'region_tracking', 'rmp_emulator', name='rmp_emulator')
+    tty = proc.wait_for(r'RMP emulator ready on serial (\S+)', timeout=60).group(1)
+    yield tty
+    ros2.interrupt(proc)
+
+
+def test_ros2_run_every_node_with_params_file_and_overrides(ros2, emulator):
+    scripts = console_scripts()
+    nodes = [exe for exe, module in scripts.items() if module.startswith('region_tracking.nodes')]
+    assert set(nodes) == set(NODE_RUNS) | {'rmp_driver'}, nodes
+    runs = dict(NODE_RUNS)
+    runs['rmp_driver'] = ('/cli_rmp', 'rmp_driver', [f'port:={emulator}', 'keepalive_rate:=25'],
+                          {'port': 'value is: ' + emulator, 'keepalive_rate':
+                           r'value is: 25(\.0)?$'})
+    procs = {}
+    for exe, (ns, _, overrides, _) in runs.items():
+        args = ['ros2', 'run', 'region_tracking', exe, '--ros-args', '-r', f'__ns:={ns}']
+        config = ros2.share('config', ('robot' if exe == 'robot' else exe) + '.yaml')
+        if os.path.exists(config):
+            args += ['--params-file', config]
+        for item in overrides:
+            args += ['-p', item]
+        procs[exe] = ros2.start(*args, name=exe)
+    try:
+        ros2.wait_nodes([f'{ns}/{name}' for ns, name, _, _ in runs.values()], timeout=120)
+        gets = [(exe, ns, name, param, pattern) for exe, (ns, name, _, expect) in runs.items()
+                for param, pattern in expect.items()]
+        results = run_parallel(ros2, [['ros2', 'param', 'get', '--no-daemon', f'{ns}/{name}',
+                                       param] for _, ns, name, param, _ in gets])
+        for (exe, ns, name, param, pattern), (_, out) in zip(gets, results):
+            assert re.search(pattern, out.strip(), re.M), f'{exe} {param}: {out}'
+        for exe, proc in procs.items():
+            assert proc.alive(), f'{exe} exited:\n{proc.output[-4000:]}'
+        planner = f'{runs["planner"][0]}/planner'
+        # ranges visible, refused for the range (not the type), whole numbers for floats
+        described = ros2.run('ros2', 'param', 'describe', '--no-daemon', planner,
+                             'grid_resolution').stdout
+        assert re.search(r'Min value', described) and re.search(r'Max value', described), \
+            described
+        refused = param_set(ros2, planner, 'grid_resolution', '-1')
+        assert 'Setting parameter failed' in refused and 'must be' in refused, refused
+        assert 'type' not in refused.lower(), refused
+        assert 'successful' in param_set(ros2, planner, 'update_rate', '3')
+        assert re.search(r'value is: 3(\.0)?$', param_get(ros2, planner, 'update_rate'))
+        assert 'successful' in param_set(ros2, planner, 'strategy', 'region_plus')
+        assert 'value is: region_plus' in param_get(ros2, planner, 'strategy')
+    finally:
+        codes = {exe: ros2.interrupt(proc) for exe, proc in procs.items()}
+    for exe, proc in procs.items():
+        assert_clean_exit(proc, codes[exe], f'ros2 run region_tracking {exe}')
+
+
+def test_ros2_run_bad_value_exits_2_with_the_reason(ros2):
+    result = ros2.run('ros2', 'run', 'region_tracking', 'planner', '--ros-args', '-p',
+                      'grid_resolution:=-1', timeout=90)
+    assert result.returncode == 2, result.stdout
+    assert 'grid_resolution' in result.stdout and 'Traceback' not in result.stdout, \
+        result.stdout
+
+
+def test_ros2_run_tools(ros2):
+    for exe in ('report', 'experiment', 'sim_team', 'rmp_emulator', 'record'):
+        result = ros2.run('ros2', 'run', 'region_tracking', exe, '--help', timeout=90)
+        assert result.returncode == 0 and 'usage' in result.stdout.lower(), (exe, result.stdout)
+
+
+# -- ros2 launch: arguments checked before anything starts ----------------------------------
+
+@pytest.mark.parametrize('launch, argument', [
+    ('sim_team.launch.py', 'robots:=abc'),
+    ('sim_team.launch.py', 'targets:=-3'),
+    ('robot.launch.py', 'strategy:=teleport'),
+])
+def test_ros2_launch_wrong_argument_starts_nothing(ros2, launch, argument):
+    result = ros2.run('ros2', 'launch', 'region_tracking', launch, argument, timeout=90)
+    assert result.returncode != 0, result.stdout
+    assert argument.split(':=')[0] in result.stdout, result.stdout
+    assert 'process started' not in result.stdout, result.stdout
+    assert 'Traceback' not in result.stdout, result.stdout
+
+
+def test_ros2_launch_sim_team_without_arguments(ros2):
+    """The defaults: 3 robots, 12 targets, /clock ticking (every robot plans on sim time)."""
+    proc = ros2.start('ros2', 'launch', 'region_tracking', 'sim_team.launch.py',
+                      name='sim_team default')
+    try:
+        proc.wait_for(r"sim_world: 3 robots \['robot1', 'robot2', 'robot3'\], 12 targets.*"
+                      r'clock on', timeout=120)
+        proc.wait_for(r'\[robot3\.planner\]: goal \(', timeout=120)
+    finally:
+        code = ros2.interrupt(proc)
+    assert_clean_exit(proc, code, 'ros2 launch sim_team.launch.py')
+    assert proc.output.count('process has finished cleanly') == 13, proc.output[-6000:]
+
+
+def test_ros2_launch_robot_from_readme(ros2):
+    """Run the README's robot.launch.py line (driver on CAN without a bus: it keeps retrying)."""
+    proc = ros2.start(*bash(README_ROBOT_LAUNCH), name='robot.launch.py')
+    try:
+        nodes = [f'/robot1/{n}' for n in ('rmp_driver', 'localizer', 'tracker_adapter',
+                                          'planner', 'navigator')]
+        ros2.wait_nodes(nodes, timeout=120)
+        assert 'value is: global_max' in param_get(ros2, '/robot1/planner', 'strategy')
+        assert 'value is: can' in param_get(ros2, '/robot1/rmp_driver', 'interface')
+    finally:
+        code = ros2.interrupt(proc)
+    assert_clean_exit(proc, code, 'ros2 launch robot.launch.py')
+    assert proc.output.count('process has finished cleanly') == 5, proc.output[-6000:]
+
+
+def test_ros2_run_from_readme(ros2):
+    """Run the README's `ros2 run ... robot --with-driver` and `ros2 run ... planner` lines."""
+    shutil.copy(ros2.share('config', 'examples', 'two_robot_team', 'robot1.yaml'),
+                os.path.join(ros2.home, 'robot1.yaml'))
+    robot = ros2.start(*bash(README_ROBOT_RUN), name='robot --with-driver')
+    try:
+        ros2.wait_nodes(['/robot1/rmp_driver', '/robot1/planner'], timeout=120)
+    finally:
+        code = ros2.interrupt(robot)
+    assert_clean_exit(robot, code, README_ROBOT_RUN)
+    planner = ros2.start(*bash(README_PLANNER_RUN), name='planner')
+    try:
+        ros2.wait_nodes(['/robot1/planner'], timeout=120)
+        assert 'value is: local_gradient' in param_get(ros2, '/robot1/planner', 'strategy')
+    finally:
+        code = ros2.interrupt(planner)
+    assert_clean_exit(planner, code, README_PLANNER_RUN)
+
+
+# -- one launched team, several checks ------------------------------------------------------
+
+class Team:
+    """The README's sim_team launch line, running for the checks below."""
+
+    def __init__(self, ros2):
+        self.ros2 = ros2
+        self.proc = ros2.start(*bash(README_TEAM_LAUNCH), name='sim_team')
+        self.joined = None
+        self.code = None
+        self.joined_code = None
+
+    def stop(self) -> None:
+        if self.joined is not None and self.joined_code is None:
+            self.joined_code = self.ros2.interrupt(self.joined)
+        if self.code is None:
+            self.code = self.ros2.interrupt(self.proc)
+
+
+@pytest.fixture(scope='module')
+def team(ros2):
+    """Launch two robots, three targets; yield once they plan; stop at the end."""
+    team = Team(ros2)
+    try:
+        team.proc.wait_for(r'\[robot2\.planner\]: goal \(', timeout=150)
+        team.proc.wait_for(r'\[robot1\.planner\]: goal \(', timeout=60)
+        yield team
+    finally:
+        team.stop()
+
+
+def test_team_follows_the_launch_arguments(team):
+    out = team.proc.output
+    assert re.search(r"sim_world: 2 robots \['robot1', 'robot2'\], 3 targets .*clock on", out), \
+        out[-4000:]
+    assert 'robot3' not in out
+    assert out.count('process started') == 9
+
+
+def test_team_topics_reach_a_default_qos_subscriber(team):
+    """`ros2 topic echo` with the default QoS gets a message on every published topic."""
+    ros2 = team.ros2
+    listing = ros2.run('ros2', 'topic', 'list', '-v', '--no-daemon', '--spin-time', '3').stdout
+    published = listing.split('Subscribed topics:')[0]
+    topics = dict(re.findall(r'\* (\S+) \[(\S+)\] \d+ publisher', published))
+    expected = {'/clock', '/tf', '/tf_static', '/sim/targets', '/sim/robots', '/sim/markers',
+                '/sim/observation', '/sim/observed_count'}
+    for robot in ('robot1', 'robot2'):
+        expected |= {f'/{robot}/{t}' for t in (
+            'gps/fix', 'imu/data', 'odom', 'scan', 'detections', 'sim/ground_truth',
+            'odometry/filtered', 'team/pose', 'team/targets', 'goal_pose', 'planner/urgency',
+            'planner/utility', 'cmd_vel', 'navigator/status')}
+    assert expected <= set(topics), sorted(expected - set(topics))
+    # latched topics (transient local) publish on change: a late volatile subscriber gets
+    # their history only by asking for it; /parameter_events only on a change
+    latched = re.compile(r'/tf_static$|navigator/status$|planner/(urgency|utility)$')
+    skip = {'/parameter_events'}
+    commands, names = [], []
+    for topic, kind in sorted(topics.items()):
+        if topic in skip:
+            continue
+        qos = (['--qos-reliability', 'reliable', '--qos-durability', 'transient_local']
+               if latched.search(topic) else DEFAULT_QOS)
+        commands.append(['ros2', 'topic', 'echo', '--once', '--timeout', '30', '--no-arr',
+                         '--no-str', *qos, topic, kind])
+        names.append(topic)
+    silent = []
+    for start in range(0, len(commands), 8):
+        batch = run_parallel(ros2, commands[start:start + 8], timeout=90)
+        silent += [(names[start + i], out[-300:]) for i, (_, out) in enumerate(batch)
+                   if '---' not in out]
+    assert not silent, silent
+
+
+def _echo_transforms(ros2, topic: str, seconds: float, qos: list) -> set:
+    proc = ros2.start('ros2', 'topic', 'echo', *qos, topic, 'tf2_msgs/msg/TFMessage',
+                      name=f'echo {topic}')
+    time.sleep(seconds)
+    ros2.interrupt(proc)
+    pairs = re.findall(r'frame_id: (\S+)\n\s+child_frame_id: (\S+)', proc.output)
+    return {(parent.strip("'"), child.strip("'")) for parent, child in pairs}
+
+
+def test_team_tf_tree(team):
+    """REP 105 per robot: map -> robotN/odom -> robotN/base_link, laser mount static."""
+    ros2 = team.ros2
+    dynamic = _echo_transforms(ros2, '/tf', 6.0, [])
+    static = _echo_transforms(ros2, '/tf_static', 6.0, [])
+    for robot in ('robot1', 'robot2'):
+        assert ('map', f'{robot}/odom') in dynamic, dynamic
+        assert (f'{robot}/odom', f'{robot}/base_link') in dynamic, dynamic
+        assert (f'{robot}/base_link', f'{robot}/laser') in static, static
+    scan = ros2.run('ros2', 'topic', 'echo', '--once', '--no-arr', '/robot1/scan',
+                    'sensor_msgs/msg/LaserScan', timeout=60).stdout
+    assert 'frame_id: robot1/laser' in scan, scan
+
+
+def test_team_record_line_from_readme(team):
+    """Run the README's record line on the running team: a bag with the offered QoS in it."""
+    ros2 = team.ros2
+    proc = ros2.start(*bash(README_RECORD), name='record')
+    try:
+        proc.wait_for(r'recording .*goal_pose', timeout=60)
+        time.sleep(3.0)
+    finally:
+        code = ros2.interrupt(proc)
+    assert_clean_exit(proc, code, README_RECORD)
+    metadata = open(os.path.join(ros2.home, 'team_bag', 'metadata.yaml'), encoding='utf-8').read()
+    assert re.search(r'offered_qos_profiles: .*reliability', metadata), metadata[:3000]
+    shutil.rmtree(os.path.join(ros2.home, 'team_bag'))
+    echo = ros2.run(*bash(README_GOAL_ECHO.replace('echo', 'echo --once')), timeout=60)
+    assert 'frame_id: map' in echo.stdout, echo.stdout
+
+
+def test_teammate_joins_the_launched_team(team):
+    """robot.launch.py for robot3 plus a /sim/spawn: both sides see each other, it plans."""
+    ros2 = team.ros2
+    team.joined = ros2.start('ros2', 'launch', 'region_tracking', 'robot.launch.py',
+                             'namespace:=robot3', 'with_driver:=false', 'use_sim_time:=true',
+                             'strategy:=cog_following', name='robot3')
+    ros2.run('ros2', 'topic', 'pub', '--once', '-w', '1', '/sim/spawn', 'std_msgs/msg/String',
+             '{data: robot3}', timeout=60)
+    team.joined.wait_for(r'\[robot3\.planner\]: goal \(', timeout=150)
+    team.proc.wait_for(r'\[robot1\.planner\]: discovered teammate /robot3', timeout=60)
+    team.joined.wait_for(r'\[robot3\.planner\]: discovered teammate /robot1', timeout=60)
+    assert 'value is: cog_following' in param_get(ros2, '/robot3/planner', 'strategy')
+    assert 'value is: global_max' in param_get(ros2, '/robot1/planner', 'strategy')
+    for out in (team.proc.output, team.joined.output):
+        itself = re.search(r'\[(robot\d)\.planner\]: discovered teammate /\1\b', out)
+        assert not itself, itself.group(0)
+
+
+def test_ctrl_c_stops_every_node_cleanly(team):
+    team.stop()
+    if team.joined is not None:
+        assert_clean_exit(team.joined, team.joined_code, 'ros2 launch robot.launch.py robot3')
+        assert team.joined.output.count('process has finished cleanly') == 4
+    assert_clean_exit(team.proc, team.code, README_TEAM_LAUNCH)
+    assert team.proc.output.count('process has finished cleanly') == 9, team.proc.output[-6000:]
+
+
+# -- README ---------------------------------------------------------------------------------
+
+def readme_ros2_lines() -> list:
+    """Return the `ros2 ...` command lines of README.md's code blocks (continuations joined)."""
+    text = open(os.path.join(ROOT, 'README.md'), encoding='utf-8').read()
+    text = re.sub(r'\\\n\s*', '', text)
+    lines = []
+    for line in text.splitlines():
+        line = line.strip()
+        if line.startswith('ros2 '):
+            lines.append(re.sub(r'\s+#.*$', '', line).strip())
+    return lines
+
+
+def test_readme_shows_the_lines_these_tests_run():
+    assert sorted(readme_ros2_lines()) == sorted(README_LINES)
+    for line in README_LINES:
+        shlex.split(line)
