@@ -101,6 +101,36 @@ def test_robot_frame_prefix_once():
     assert ls.robot_frame('robot1') == 'robot1/base_link'
     assert ls.robot_frame('/robot1', 'laser') == 'robot1/laser'
     assert ls.robot_frame('robot1', 'robot1/laser') == 'robot1/laser'
+    assert ls.robot_frame('robot1', 'other/laser') == 'other/laser'
+
+
+def _tree(team):
+    msg = decode_sdk_message(ls.frame_transforms(team, 7))
+    return {t['child_frame_id']: t for t in msg['transforms']}
+
+
+def test_sensor_frames_hang_under_base_link_without_tf():
+    team = _team()
+    team.robot('robot1').sensor_frames.add('robot1/laser')
+    tree = _tree(team)
+    assert tree['robot1/laser']['parent_frame_id'] == 'robot1/base_link'
+    assert tree['robot1/laser']['rotation']['w'] == 1.0
+    assert tree['robot1/base_link']['parent_frame_id'] == 'map'
+
+
+def test_team_tf_replaces_the_pose_estimate():
+    team = _team()
+    team.robot('robot1').sensor_frames.add('robot1/laser')
+    team.set_transform('map', 'robot1/odom', (1.0, 2.0, 0.0), (0.0, 0.0, 0.0, 1.0), 3)
+    team.set_transform('robot1/odom', 'robot1/base_link', (9.0, 4.0, 0.0), (0, 0, 0, 1), 4)
+    team.set_transform('robot1/base_link', 'robot1/laser', (0.2, 0.0, 0.3), (0, 0, 0, 1), 0)
+    team.set_transform('map', 'bad', (math.nan, 0.0, 0.0), (0, 0, 0, 1), 0)
+    tree = _tree(team)
+    assert tree['robot1/base_link']['parent_frame_id'] == 'robot1/odom'
+    assert tree['robot1/base_link']['translation']['x'] == 9.0
+    assert tree['robot1/laser']['translation']['z'] == pytest.approx(0.3)
+    assert tree['robot2/base_link']['parent_frame_id'] == 'map'    # robot2 has no TF
+    assert 'bad' not in tree
 
 
 def test_grid_keeps_size_order_and_clips_unknown():

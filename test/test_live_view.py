@@ -29,6 +29,7 @@ import socket
 from foxglove_ws import LiveClient
 import pytest
 from region_tracking.tools.live_view import channel_topics
+from view_configs import layout_names, rviz_names
 
 pytestmark = pytest.mark.ros
 
@@ -47,6 +48,15 @@ def inside(x, y, margin=0.5):
     """Return True if (x, y) lies in the world (with a margin)."""
     return WORLD[0] - margin <= x <= WORLD[2] + margin and \
         WORLD[1] - margin <= y <= WORLD[3] + margin
+
+
+def under_map(frame, parents):
+    """Return True if frame's chain of parents (child -> parent) ends in map."""
+    for _ in range(10):
+        if frame == 'map':
+            return True
+        frame = parents.get(frame)
+    return False
 
 
 def robot_entities(client):
@@ -83,9 +93,12 @@ def test_sim_team_live(ros_env, tmp_path):
             records = c.messages.get('/live/observation', [])
             tfs = c.messages.get('/live/tf', [])
             return (set(robot_entities(c)) == set(NAMES) and grids and tfs
-                    and len(tfs[-1]['transforms']) == 2 and records
+                    and all(under_map(f'{n}/base_link',
+                                      {t['child_frame_id']: t['parent_frame_id']
+                                       for t in tfs[-1]['transforms']}) for n in NAMES)
+                    and records
                     and records[-1]['robots'] == 2 and records[-1]['observation'] is not None
-                    and c.messages.get('/robot2/scan'))
+                    and c.messages.get('/robot2/scan') and c.messages.get('/robot1/goal_pose'))
 
         assert client.wait_for(ready, timeout=120, subscribe=lambda c: list(expected)), \
             {t: len(m) for t, m in client.messages.items()}
@@ -94,9 +107,13 @@ def test_sim_team_live(ros_env, tmp_path):
             assert inside(position['x'], position['y']), (name, position)
             assert entity['texts'][0]['text'] == name
         frames = {t['child_frame_id']: t for t in client.messages['/live/tf'][-1]['transforms']}
-        assert set(frames) == {'robot1/base_link', 'robot2/base_link'}
-        for transform in frames.values():
-            assert inside(transform['translation']['x'], transform['translation']['y'])
+        parents = {child: t['parent_frame_id'] for child, t in frames.items()}
+        for name in NAMES:
+            assert under_map(f'{name}/base_link', parents), parents
+        if 'robot1/odom' not in frames:      # no tf2_msgs: placed from the pose estimates
+            for name in NAMES:
+                position = frames[f'{name}/base_link']['translation']
+                assert inside(position['x'], position['y'])
         grid = client.messages['/robot1/planner/urgency'][-1]
         assert grid['frame_id'] == 'map' and grid['cell_size'] == {'x': 1.0, 'y': 1.0}
         assert grid['column_count'] == 50
@@ -105,7 +122,23 @@ def test_sim_team_live(ros_env, tmp_path):
         record = client.messages['/live/observation'][-1]
         assert record['targets'] == 6 and 0.0 <= record['observation'] <= 100.0
         scan = client.messages['/robot2/scan'][-1]
-        assert scan['frame_id'] == 'robot2/base_link' and len(scan['ranges']) > 0
+        assert scan['frame_id'].startswith('robot2/') and len(scan['ranges']) > 0
+        assert under_map(scan['frame_id'], parents), (scan['frame_id'], parents)
+
+        # The RViz config's topics of these robots (and the sim's) are in the team's graph;
+        # the layout's are channels this live view serves, its frames map or a served TF.
+        graph = ros_env.start_module('region_tracking.tools.topic', 'list', '--wait', '3',
+                                     name='topic_list')
+        assert graph.wait_exit(timeout=60) == 0, graph.output
+        in_graph = {line.split()[0] for line in graph.lines if line.startswith('/')}
+        rviz_topics, _ = rviz_names()
+        mine = {t for t in rviz_topics if t.split('/')[1] in NAMES + ['sim']}
+        assert mine and mine <= in_graph, sorted(mine - in_graph)
+        layout_topics, layout_frames = layout_names()
+        mine = {t for t in layout_topics if t.split('/')[1] in NAMES + ['live', 'sim']}
+        assert mine <= set(client.topics()), sorted(mine - set(client.topics()))
+        assert layout_frames <= {'map'} | set(frames)
+        assert client.messages['/robot1/goal_pose'][-1]['frame_id'] == 'map'
 
         # A stand-alone live view beside the running team finds its robots in the graph.
         other_port = free_port()

@@ -52,10 +52,15 @@ BOUNDS_RGBA = (0.6, 0.6, 0.6, 1.0)
 
 
 def robot_frame(robot: str, frame: str = 'base_link') -> str:
-    """Return the TF frame `frame` of robot `robot` ('robot1/base_link'); prefixed only once."""
+    """
+    Return robot's frame with its namespace as prefix ('robot1/base_link').
+
+    A name that already holds a '/' is taken as it is (REP 105 names as core/frames.py
+    resolves them).
+    """
     robot = robot.strip('/')
     frame = frame.strip('/') or 'base_link'
-    return frame if frame.startswith(robot + '/') else f'{robot}/{frame}'
+    return frame if '/' in frame or not robot else f'{robot}/{frame}'
 
 
 def timestamp(nanoseconds: int) -> Timestamp:
@@ -89,6 +94,7 @@ class RobotView:
     goal: Optional[tuple[float, float]] = None
     targets: list[tuple[float, float]] = field(default_factory=list)
     path: deque = field(default_factory=deque)
+    sensor_frames: set = field(default_factory=set)
 
     def set_pose(self, pose: Pose2D, path_spacing: float, path_length: int) -> None:
         """Take a new pose; extend the path when it moved path_spacing from its last point."""
@@ -123,7 +129,17 @@ class TeamView:
     robots: dict[str, RobotView] = field(default_factory=dict)
     true_targets: list[tuple[float, float]] = field(default_factory=list)
     true_robots: list[tuple[float, float, float]] = field(default_factory=list)
+    #: TF from /tf and /tf_static where it is available: child -> (parent, xyz, xyzw, stamp).
+    tf: dict = field(default_factory=dict)
     _next_color: int = 0
+
+    def set_transform(self, parent: str, child: str, translation: Sequence[float],
+                      rotation: Sequence[float], stamp_ns: int) -> None:
+        """Take one transform of the team's TF tree (the latest per child frame is kept)."""
+        values = tuple(float(v) for v in translation) + tuple(float(v) for v in rotation)
+        if parent and child and parent != child and _finite(*values):
+            self.tf[child.strip('/')] = (parent.strip('/'), values[:3], values[3:],
+                                         int(stamp_ns))
 
     def robot(self, name: str) -> RobotView:
         """Return the view of robot `name`, created (with the next colour) if new."""
@@ -248,19 +264,35 @@ def scene_update(team: TeamView, stamp_ns: int) -> SceneUpdate:
                        entities=scene_entities(team, stamp_ns))
 
 
+def _transform(parent: str, child: str, translation: Sequence[float],
+               rotation: Sequence[float], stamp_ns: int) -> FrameTransform:
+    return FrameTransform(timestamp=timestamp(stamp_ns), parent_frame_id=parent,
+                          child_frame_id=child,
+                          translation=Vector3(x=translation[0], y=translation[1],
+                                              z=translation[2]),
+                          rotation=Quaternion(x=rotation[0], y=rotation[1], z=rotation[2],
+                                              w=rotation[3]))
+
+
 def frame_transforms(team: TeamView, stamp_ns: int) -> FrameTransforms:
-    """Return map -> <robot>/base_link for every robot with a pose."""
-    stamp = timestamp(stamp_ns)
-    transforms = []
+    """
+    Return the frame tree that places everything under map.
+
+    The team's own TF (team.tf, the latest transform per frame) where there is one; for a
+    robot whose base_link is not in it, map -> <robot>/base_link from its pose estimate, and
+    an identity <robot>/base_link -> <frame> for each sensor frame its scans name that TF
+    does not give (a venv without tf2_msgs; the simulated scanner sits at the centre).
+    """
+    transforms = [_transform(parent, child, xyz, xyzw, stamp)
+                  for child, (parent, xyz, xyzw, stamp) in team.tf.items()]
     for view in team.robots.values():
-        if view.pose is None:
-            continue
-        qx, qy, qz, qw = quaternion_from_yaw(view.pose.yaw)
-        transforms.append(FrameTransform(
-            timestamp=stamp, parent_frame_id=MAP_FRAME,
-            child_frame_id=robot_frame(view.name),
-            translation=Vector3(x=view.pose.x, y=view.pose.y, z=0.0),
-            rotation=Quaternion(x=qx, y=qy, z=qz, w=qw)))
+        base = robot_frame(view.name)
+        if view.pose is not None and base not in team.tf:
+            transforms.append(_transform(MAP_FRAME, base, (view.pose.x, view.pose.y, 0.0),
+                                         quaternion_from_yaw(view.pose.yaw), stamp_ns))
+        for frame in sorted(view.sensor_frames - {base} - set(team.tf)):
+            transforms.append(_transform(base, frame, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0, 1.0),
+                                         stamp_ns))
     return FrameTransforms(transforms=transforms)
 
 

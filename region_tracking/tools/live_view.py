@@ -27,7 +27,9 @@ robots that join later appear). Channels served:
     /live/scene          foxglove.SceneUpdate  world bounds, robots (pose, heading, sensing
                          disc, name), true targets (sim), reported targets coloured by robot,
                          goals, paths so far; all in frame map
-    /live/tf             foxglove.FrameTransforms  map -> <ns>/base_link per robot
+    /live/tf             foxglove.FrameTransforms  the team's TF (/tf, /tf_static) where
+                         tf2_msgs is installed, else map -> <ns>/base_link from each
+                         robot's pose estimate (+ its scan frame on base_link)
     /live/observation    JSON  time, robots, reported targets, the sim's Observation
     /<ns>/planner/urgency, /<ns>/planner/utility   foxglove.Grid (0..100)
     /<ns>/scan           foxglove.LaserScan (frame <ns>/base_link, or <ns>/<its frame>)
@@ -53,12 +55,19 @@ from nav_msgs.msg import OccupancyGrid, Odometry
 import rclpy
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
+from rclpy.qos import QoSDurabilityPolicy, QoSHistoryPolicy, QoSProfile, QoSReliabilityPolicy
 from region_tracking.core.geometry import Pose2D, yaw_from_quaternion
 from region_tracking.nodes.common import RELIABLE_QOS, SENSOR_QOS, spin_nodes
 from region_tracking.tools import live_scene as ls
 from sensor_msgs.msg import LaserScan, NavSatFix
 from std_msgs.msg import Float64, Int32
 
+TF_QOS = QoSProfile(history=QoSHistoryPolicy.KEEP_LAST, depth=100,
+                    reliability=QoSReliabilityPolicy.RELIABLE,
+                    durability=QoSDurabilityPolicy.VOLATILE)
+TF_STATIC_QOS = QoSProfile(history=QoSHistoryPolicy.KEEP_LAST, depth=100,
+                           reliability=QoSReliabilityPolicy.RELIABLE,
+                           durability=QoSDurabilityPolicy.TRANSIENT_LOCAL)
 DEFAULT_HOST = '127.0.0.1'
 DEFAULT_PORT = 8765
 SCENE_TOPIC = '/live/scene'
@@ -121,6 +130,14 @@ class LiveView(Node):
         self.create_subscription(Float64, '/sim/observation', self._on_observation,
                                  RELIABLE_QOS)
         self.create_subscription(Int32, '/sim/observed_count', self._on_observed, RELIABLE_QOS)
+        try:                          # the team's TF, where tf2_msgs is there (not on PyPI)
+            from tf2_msgs.msg import TFMessage
+        except ImportError:
+            self.get_logger().info('no tf2_msgs: frames from the pose estimates '
+                                   '(map -> <ns>/base_link)')
+        else:
+            self.create_subscription(TFMessage, '/tf', self._on_tf, TF_QOS)
+            self.create_subscription(TFMessage, '/tf_static', self._on_tf, TF_STATIC_QOS)
         for ns in self.fixed:
             self._add_robot(ns)
         steady = Clock(clock_type=ClockType.STEADY_TIME)
@@ -220,11 +237,18 @@ class LiveView(Node):
                                     field_name=name.split('/')[-1]))
 
     def _on_scan(self, msg: LaserScan, ns: str) -> None:
+        frame = ls.robot_frame(ns, msg.header.frame_id)
+        self.team.robot(ns).sensor_frames.add(frame)
         channel = self.robots[ns]['scan']
         if channel.has_sinks():
-            channel.log(ls.laser_scan(msg.ranges, msg.angle_min, msg.angle_max,
-                                      ls.robot_frame(ns, msg.header.frame_id),
+            channel.log(ls.laser_scan(msg.ranges, msg.angle_min, msg.angle_max, frame,
                                       _nanoseconds(msg.header.stamp), msg.intensities))
+
+    def _on_tf(self, msg) -> None:
+        for t in msg.transforms:
+            v, r = t.transform.translation, t.transform.rotation
+            self.team.set_transform(t.header.frame_id, t.child_frame_id, (v.x, v.y, v.z),
+                                    (r.x, r.y, r.z, r.w), _nanoseconds(t.header.stamp))
 
     def _on_fix(self, msg: NavSatFix, ns: str) -> None:
         channel = self.robots[ns]['gps/fix']
