@@ -25,6 +25,7 @@ import importlib
 import os
 
 import pytest
+from region_tracking.core.params import check
 from region_tracking.nodes import robot
 from region_tracking.tools.sim_team import (parse_args, robot_command, robot_names, sim_command,
                                             start_poses)
@@ -38,7 +39,7 @@ MODULES['robot'] = 'region_tracking.nodes.robot'
 
 
 def params_of(exe):
-    """Return {name: Param} of a node executable."""
+    """Return {name: ParamSpec} of a node executable."""
     return {p.name: p for p in importlib.import_module(MODULES[exe]).PARAMS}
 
 
@@ -49,10 +50,7 @@ def check_section(exe, values, where):
         if name == 'use_sim_time':
             continue
         assert name in table, f'{where}: {exe} has no parameter {name!r}'
-        param = table[name]
-        if isinstance(param.default, float) and isinstance(value, int):
-            value = float(value)
-        reason = param.validator(value) if param.validator else None
+        reason = check(table[name], value)
         assert reason is None, f'{where}: {exe}.{name} {reason}'
 
 
@@ -109,6 +107,7 @@ def test_sim_team_command_lines():
     assert joined.index('publish_clock:=true') < joined.index('scan_rate:=0.0')
     robot_args = robot_command('robot2', 'cog_following', ['peer_timeout:=2.0'])
     assert '__ns:=/robot2' in robot_args and 'use_sim_time:=true' in robot_args
+    assert 'map:=/map' in robot_args      # the sim's one map for the whole team
     assert 'strategy:=cog_following' in robot_args and 'peer_timeout:=2.0' in robot_args
     assert 'use_sim_time:=false' in robot_command('robot1', 'global_max', sim_time=False)
 

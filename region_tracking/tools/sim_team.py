@@ -113,7 +113,7 @@ def sim_command(names: Sequence[str], targets: int, seed: int, real_time_factor:
 def robot_command(name: str, strategy: str, extra: Sequence[str] = (),
                   sim_time: bool = True) -> list:
     """Return the argument list (after the interpreter) that starts robot `name`."""
-    args = ['-m', ROBOT_MODULE, '--ros-args', '-r', f'__ns:=/{name}',
+    args = ['-m', ROBOT_MODULE, '--ros-args', '-r', f'__ns:=/{name}', '-r', 'map:=/map',
             '-p', f'use_sim_time:={str(sim_time).lower()}', '-p', f'strategy:={strategy}']
     for item in extra:
         args += ['-p', item]
