@@ -12,13 +12,38 @@
 # See the License for the specific language governing permissions and
 # limitations under the License.
 
-"""nodes/common.py helpers that need no running ROS: validators and throttled warnings."""
+"""nodes/common.py helpers that need no running ROS: value checks and throttled warnings."""
 
 import math
 
 import pytest
-from region_tracking.nodes.common import float_list, in_range, one_of, positive, \
-    ThrottledWarnings
+from region_tracking.core.params import check, ParamSpec
+from region_tracking.nodes.common import ThrottledWarnings
+
+
+def spec(default, **rule):
+    """Return a ParamSpec with a rule, as a config field's param(...) makes it."""
+    return ParamSpec('p', default, 'test', **rule)
+
+
+def in_range(low, high, *, low_open=False):
+    """Return the check of a float in [low, high] (or (low, high])."""
+    return lambda value: check(spec(0.5, low=low, high=high, low_open=low_open), value)
+
+
+def positive(value):
+    """Check a finite number > 0 (the old validator's cases, now a spec's rule)."""
+    return check(spec(1.0, low=0.0, high=math.inf, low_open=True), value)
+
+
+def one_of(*choices):
+    """Return the check of a choice."""
+    return lambda value: check(spec(choices[0], choices=choices), value)
+
+
+def float_list(length):
+    """Return the check of a list of length finite numbers."""
+    return lambda value: check(spec([0.0] * length, length=length), value)
 
 
 class FakeLogger:

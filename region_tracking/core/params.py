@@ -46,7 +46,8 @@ class ParamSpec:
 
     ``low``/``high`` bound numbers (each element for a list); ``low_open`` excludes ``low``;
     ``choices`` lists the allowed values; ``length`` fixes a list's length; ``special``
-    values are accepted besides the range (e.g. -1 = unlimited).
+    values are accepted besides the range (e.g. -1 = unlimited); ``non_empty`` refuses a blank
+    string; ``excluded`` lists refused values (e.g. a frame name that is taken).
     """
 
     name: str
@@ -60,6 +61,8 @@ class ParamSpec:
     read_only: bool = False
     length: Optional[int] = None
     special: tuple = ()
+    non_empty: bool = False
+    excluded: tuple = ()
 
     @property
     def kind(self) -> type:
@@ -90,11 +93,13 @@ class ParamSpec:
 def param(default: Any, description: str, *, unit: str = '', low: Optional[float] = None,
           high: Optional[float] = None, low_open: bool = False,
           choices: Optional[Sequence] = None, read_only: bool = False,
-          length: Optional[int] = None, special: Sequence[float] = ()) -> Any:
+          length: Optional[int] = None, special: Sequence[float] = (),
+          non_empty: bool = False, excluded: Sequence = ()) -> Any:
     """Declare a dataclass field as a parameter (see :class:`ParamSpec` for the arguments)."""
     spec = {'description': description, 'unit': unit, 'low': low, 'high': high,
             'low_open': low_open, 'choices': tuple(choices) if choices is not None else None,
-            'read_only': read_only, 'length': length, 'special': tuple(special)}
+            'read_only': read_only, 'length': length, 'special': tuple(special),
+            'non_empty': non_empty, 'excluded': tuple(excluded)}
     if isinstance(default, (list, tuple)):
         value = tuple(default)
         return field(default_factory=lambda: value if isinstance(default, tuple)
@@ -157,6 +162,8 @@ def _number_reason(spec: ParamSpec, value: Any) -> Optional[str]:
 def check(spec: ParamSpec, value: Any) -> Optional[str]:
     """Return None when value is acceptable for spec, else the reason it is not."""
     value = coerce(spec, value)
+    if spec.excluded and value in spec.excluded:
+        return f'must not be {value!r}'
     if spec.choices is not None:
         if value not in spec.choices:
             return f'must be one of {list(spec.choices)}, got {value!r}'
@@ -165,7 +172,9 @@ def check(spec: ParamSpec, value: Any) -> Optional[str]:
     if kind is bool:
         return None if isinstance(value, bool) else f'must be true or false, got {value!r}'
     if kind is str:
-        return None if isinstance(value, str) else f'must be a string, got {value!r}'
+        if not isinstance(value, str):
+            return f'must be a string, got {value!r}'
+        return 'must not be empty' if spec.non_empty and not value.strip() else None
     if kind in (int, float):
         if kind is int and not (isinstance(value, int) and not isinstance(value, bool)):
             return f'must be a whole number, got {value!r}'

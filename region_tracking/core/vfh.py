@@ -40,13 +40,14 @@ the direction k * alpha. No rclpy.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass
 import math
 from typing import Optional
 
 import numpy as np
 
 from region_tracking.core.geometry import Pose2D, wrap_angle
+from region_tracking.core.params import check, param, specs
 
 TWO_PI = 2.0 * math.pi
 #: Poses farther than this from the map origin (m) are refused as garbage.
@@ -59,8 +60,8 @@ def _pose_ok(pose: Pose2D) -> bool:
 
 
 def _p(default, description: str, low: float, high: float):
-    """Return a dataclass field carrying its description and valid range as metadata."""
-    return field(default=default, metadata={'description': description, 'range': (low, high)})
+    """Return a parameter field (region_tracking.core.params) with its [low, high] range."""
+    return param(default, f'VFH+: {description}.', low=low, high=high)
 
 
 @dataclass
@@ -121,14 +122,13 @@ class VfhParams:
 
     def __post_init__(self) -> None:
         """Refuse values out of range or inconsistent with each other."""
-        for f in fields(self):
-            value = getattr(self, f.name)
-            low, high = f.metadata['range']
-            if isinstance(value, bool) or not isinstance(value, (int, float)) or \
-                    not math.isfinite(value) or not low <= value <= high:
-                raise ValueError(f'{f.name} must be a number in [{low}, {high}], got {value!r}')
-            if isinstance(f.default, int) and int(value) != value:
-                raise ValueError(f'{f.name} must be a whole number, got {value!r}')
+        for spec in specs(VfhParams):
+            value = getattr(self, spec.name)
+            if spec.kind is int and isinstance(value, float) and value.is_integer():
+                value = int(value)
+            reason = check(spec, value)
+            if reason:
+                raise ValueError(f'{spec.name} {reason}')
         if int(self.window_cells) % 2 != 1:
             raise ValueError(f'window_cells must be odd, got {self.window_cells}')
         if abs(360.0 / self.sector_deg - round(360.0 / self.sector_deg)) > 1e-9:

@@ -15,14 +15,16 @@
 """
 Plumbing shared by every node: declared and validated parameters, QoS profiles, main().
 
-A node lists its parameters as :class:`Param` entries; :func:`declare_parameters` declares
-each with a description, validates the start-up values (a bad one stops the node with a clear
-reason) and refuses bad run-time changes with a reason the caller sees.
+A node declares its parameters from core config dataclasses (``param(...)`` fields, see
+region_tracking.core.params) with :func:`declare_parameters`: each gets a descriptor with its
+description, unit and range, the start-up values are validated (a bad one stops the node with
+a clear reason, exit code 2) and bad run-time changes are refused with a reason the caller
+sees. :func:`add_combination_check` adds a config's cross-field rules.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, is_dataclass
+from dataclasses import fields, is_dataclass
 import math
 import re
 import signal
@@ -63,73 +65,6 @@ LATCHED_QOS = QoSProfile(
 #: Maps (planner/urgency, planner/utility): REP 2003's map profile, the latched one.
 MAP_QOS = LATCHED_QOS
 
-Validator = Callable[[Any], Optional[str]]
-
-
-@dataclass(frozen=True)
-class Param:
-    """
-    One node parameter: name, default, description and an optional validator.
-
-    The validator returns None when the value is acceptable, else the reason it is not.
-    """
-
-    name: str
-    default: Any
-    description: str
-    validator: Optional[Validator] = None
-    read_only: bool = False
-
-
-def in_range(low: float, high: float, *, low_open: bool = False) -> Validator:
-    """Validate a finite number in [low, high] (or (low, high] with low_open)."""
-    def check(value: Any) -> Optional[str]:
-        if isinstance(value, bool) or not isinstance(value, (int, float)):
-            return f'must be a number, got {value!r}'
-        if not math.isfinite(value):
-            return f'must be finite, got {value!r}'
-        if value < low or value > high or (low_open and value == low):
-            left = '(' if low_open else '['
-            return f'must be in {left}{low}, {high}], got {value!r}'
-        return None
-    return check
-
-
-def positive(value: Any) -> Optional[str]:
-    """Validate a finite number > 0."""
-    return in_range(0.0, math.inf, low_open=True)(value) if value != math.inf else 'must be finite'
-
-
-def non_negative(value: Any) -> Optional[str]:
-    """Validate a finite number >= 0."""
-    return in_range(0.0, math.inf)(value) if value != math.inf else 'must be finite'
-
-
-def boolean(value: Any) -> Optional[str]:
-    """Validate true or false."""
-    return None if isinstance(value, bool) else f'must be true or false, got {value!r}'
-
-
-def one_of(*choices: str) -> Validator:
-    """Validate a value among choices."""
-    def check(value: Any) -> Optional[str]:
-        return None if value in choices else f'must be one of {list(choices)}, got {value!r}'
-    return check
-
-
-def float_list(length: int) -> Validator:
-    """Validate a list of exactly length finite numbers."""
-    def check(value: Any) -> Optional[str]:
-        try:
-            items = [float(v) for v in value]
-        except (TypeError, ValueError):
-            return f'must be a list of {length} numbers, got {value!r}'
-        if len(items) != length or not all(math.isfinite(v) for v in items):
-            return f'must be a list of {length} finite numbers, got {value!r}'
-        return None
-    return check
-
-
 _NUMBERS = re.compile(r'[-+]?\d[\d.e+-]*')
 
 
@@ -162,12 +97,7 @@ class ParameterError(RuntimeError):
     """A start-up parameter value was refused."""
 
 
-Source = Union[type, object, Sequence[Union[ParamSpec, 'Param']]]
-
-
-def _legacy_spec(p: 'Param') -> ParamSpec:
-    return ParamSpec(name=p.name, default=p.default, description=p.description,
-                     read_only=p.read_only)
+Source = Union[type, object, Sequence[ParamSpec]]
 
 
 def param_specs(*sources: Source) -> list[ParamSpec]:
@@ -179,22 +109,9 @@ def param_specs(*sources: Source) -> list[ParamSpec]:
     """
     result: dict[str, ParamSpec] = {}
     for source in sources:
-        items = specs(source) if is_dataclass(source) else list(source)
-        for item in items:
-            spec = _legacy_spec(item) if isinstance(item, Param) else item
+        for spec in specs(source) if is_dataclass(source) else list(source):
             result[spec.name] = spec
     return list(result.values())
-
-
-def _checks(table: dict, sources) -> dict:
-    """Return {name: value -> reason or None}: check(spec) plus a legacy Param's validator."""
-    legacy = {item.name: item.validator for source in sources if not is_dataclass(source)
-              for item in source if isinstance(item, Param) and item.validator is not None}
-
-    def make(spec: ParamSpec) -> Validator:
-        extra = legacy.get(spec.name)
-        return lambda value: check(spec, value) or (extra(value) if extra else None)
-    return {name: make(spec) for name, spec in table.items()}
 
 
 def descriptor(spec: ParamSpec) -> ParameterDescriptor:
@@ -262,14 +179,13 @@ def declare_parameters(node: Node, *sources: Source,
     {name: value} items.
     """
     table = {spec.name: spec for spec in param_specs(*sources)}
-    checks = _checks(table, sources)
     overrides = getattr(node, '_parameter_overrides', {})
     values: dict = {}
     for spec in table.values():
         value = spec.default
         if spec.name in overrides:
             value = coerce(spec, overrides[spec.name].value)
-        reason = checks[spec.name](value)
+        reason = check(spec, value)
         if reason:
             raise ParameterError(f"parameter '{spec.name}' {reason}")
         try:
@@ -288,7 +204,7 @@ def declare_parameters(node: Node, *sources: Source,
             spec = table.get(p.name)
             if spec is None or spec.read_only:
                 continue
-            reason = checks[p.name](coerce(spec, p.value))
+            reason = check(spec, p.value)
             if reason:
                 return SetParametersResult(successful=False,
                                            reason=f"parameter '{p.name}' {reason}")
@@ -320,14 +236,33 @@ def declare_parameters(node: Node, *sources: Source,
     return values
 
 
+def config_from(config_class: type, values: dict) -> Any:
+    """Return config_class built from the values of its fields among values (a node's dict)."""
+    names = {f.name for f in fields(config_class)}
+    return config_class(**{k: v for k, v in values.items() if k in names})
+
+
+def validate_config(config_class: type) -> Callable[[dict], None]:
+    """Return build(values) for :func:`add_combination_check`: config_class(...).validate()."""
+    def build(values: dict) -> None:
+        config_from(config_class, values).validate()
+    return build
+
+
 def add_combination_check(node: Node, values: dict, build: Callable[[dict], Any]) -> None:
     """
     Refuse run-time changes that make the parameters inconsistent as a whole.
 
     build(proposed) gets the current values with the changes applied (ints coerced to float
     where the current value is a float) and raises ValueError or TypeError with the reason
-    when the combination is invalid (e.g. a config dataclass's validate()).
+    when the combination is invalid (e.g. a config dataclass's validate()). The start-up
+    values are checked at once: an invalid combination raises :class:`ParameterError`.
     """
+    try:
+        build(dict(values))
+    except (ValueError, TypeError) as error:
+        raise ParameterError(str(error)) from error
+
     def check(changes) -> SetParametersResult:
         proposed = dict(values)
         for change in changes:

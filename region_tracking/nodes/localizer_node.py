@@ -45,9 +45,10 @@ from region_tracking.core.ekf import (EkfConfig, gps_covariance, GpsMeasurement,
                                       imu_yaw, ImuMeasurement, SpeedMeasurement, UnicycleEkf)
 from region_tracking.core.geodesy import Datum, enu_from_geodetic
 from region_tracking.core.geometry import quaternion_from_yaw
-from region_tracking.nodes.common import (boolean, declare_parameters, float_list, in_range,
-                                          non_negative, Param, ParameterError, positive,
-                                          RELIABLE_QOS, run_node, SENSOR_QOS, ThrottledWarnings)
+from region_tracking.core.node_configs import LocalizerConfig
+from region_tracking.nodes.common import (add_combination_check, declare_parameters,
+                                          param_specs, ParameterError, RELIABLE_QOS, run_node,
+                                          SENSOR_QOS, ThrottledWarnings, validate_config)
 from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 
 MAP_FRAME = 'map'
@@ -57,117 +58,8 @@ PLANAR_VARIANCE = 1e-6
 WARN_PERIOD = 5.0
 
 
-def _datum(value) -> Optional[str]:
-    reason = float_list(3)(value)
-    if reason:
-        return reason
-    try:
-        Datum(*[float(v) for v in value])
-    except ValueError as error:
-        return str(error)
-    return None
-
-
-def _antenna(value) -> Optional[str]:
-    reason = float_list(2)(value)
-    if reason is None and any(abs(float(v)) > 10.0 for v in value):
-        reason = f'must be within 10 m of base_link, got {value!r}'
-    return reason
-
-
-def _frame(value) -> Optional[str]:
-    if not isinstance(value, str) or not value.strip() or value == MAP_FRAME:
-        return f'must be a non-empty frame name other than {MAP_FRAME!r}, got {value!r}'
-    return None
-
-
-_D = EkfConfig()
-PARAMS = [
-    Param('publish_rate', 20.0, 'Rate of odometry/filtered, Hz.', in_range(0.1, 1000.0)),
-    Param('base_frame', 'base_link', 'child_frame_id of odometry/filtered.', _frame),
-    Param('use_fixed_datum', True,
-          'true: the map frame is ENU at `datum` (a team must share one datum); false: at '
-          'the first good GPS fix.', boolean, read_only=True),
-    Param('datum', [34.0205, -118.2856, 0.0],
-          'Map-frame origin [latitude deg, longitude deg, ellipsoid altitude m], WGS84 '
-          '(default: gps_datum of the sim world).', _datum, read_only=True),
-    Param('gps_default_stddev', 1.0,
-          'GPS position stddev (m) when the fix says COVARIANCE_TYPE_UNKNOWN.', positive),
-    Param('gps_antenna', [0.0, 0.0],
-          'Position [x forward, y left] (m) of the GPS antenna on base_link.',
-          _antenna),
-    Param('gps_gate', _D.gps_gate,
-          'Chi-square threshold on the squared Mahalanobis distance of a GPS innovation '
-          '(2 dof; 13.8 = 99.9 %); fixes beyond it are rejected as outliers; 0 = no gate.',
-          non_negative),
-    Param('gps_reset_timeout', _D.gps_reset_timeout,
-          'After this many seconds of nothing but rejected fixes the filter re-centres on GPS.',
-          positive),
-    Param('use_imu_orientation', True, 'Use the IMU orientation (yaw).', boolean),
-    Param('imu_yaw_gate', _D.imu_yaw_gate,
-          'Chi-square threshold (1 dof; 10.8 = 99.9 %) on an IMU yaw innovation (magnetic '
-          'disturbances); 0 = no gate. The gyro is never gated.', non_negative),
-    Param('imu_reset_timeout', _D.imu_reset_timeout,
-          'After this many seconds of nothing but rejected IMU yaw the heading is set to it.',
-          positive),
-    Param('use_imu_yaw_rate', True, 'Use the IMU angular velocity about z.', boolean),
-    Param('imu_yaw_stddev', 0.05,
-          'IMU yaw stddev (rad) when its orientation covariance is all zeros (unknown).',
-          positive),
-    Param('imu_yaw_rate_stddev', 0.02,
-          'IMU yaw-rate stddev (rad/s) when its angular velocity covariance is all zeros.',
-          positive),
-    Param('yaw_offset', 0.0,
-          'Added to the IMU yaw so that it reads 0 facing east (rad).',
-          in_range(-2.0 * math.pi, 2.0 * math.pi)),
-    Param('magnetic_declination', 0.0,
-          'Magnetic declination (rad, east positive) for an IMU referenced to magnetic north; '
-          'map yaw = imu yaw + yaw_offset - magnetic_declination.',
-          in_range(-math.pi, math.pi)),
-    Param('use_odom', True, 'Use the speed of wheel odometry (odom twist.twist.linear.x).',
-          boolean, read_only=True),
-    Param('odom_speed_stddev', 0.05,
-          'Odometry speed stddev (m/s) when its twist covariance[0] is 0 (unknown).', positive),
-    Param('accel_stddev', _D.accel_stddev, 'Process noise: white forward acceleration, m/s^2.',
-          positive),
-    Param('yaw_accel_stddev', _D.yaw_accel_stddev,
-          'Process noise: white yaw acceleration, rad/s^2.', positive),
-    Param('slip_stddev', _D.slip_stddev,
-          'Process noise: position random walk not explained by the unicycle, m/sqrt(s).',
-          non_negative),
-    Param('gyro_bias_walk', _D.gyro_bias_walk,
-          'Process noise: random walk of the gyro bias, rad/s/sqrt(s).', non_negative),
-    Param('initial_yaw', _D.initial_yaw,
-          'Heading at the first fix when no IMU orientation has been seen (rad).',
-          in_range(-math.pi, math.pi)),
-    Param('initial_yaw_stddev', _D.initial_yaw_stddev,
-          'Stddev of initial_yaw (rad).', in_range(0.0, 10.0, low_open=True)),
-    Param('max_lag', _D.max_lag,
-          'Out-of-order window, s: a measurement up to this much older than the newest is '
-          'inserted in order (later ones replayed); older ones are dropped.',
-          in_range(0.0, 30.0)),
-    Param('max_future', 0.5,
-          'Measurements stamped more than this ahead of the clock are dropped, s.',
-          in_range(0.0, 60.0)),
-    Param('sensor_timeout', 2.0,
-          'No odometry/filtered is published when no sensor has spoken for this long, s.',
-          positive),
-    Param('max_gap', _D.max_gap,
-          'A measurement this long after the previous one restarts the filter, s.', positive),
-]
-
-#: Parameters that are EkfConfig fields of the same name.
-_EKF_FIELDS = ('gps_antenna', 'gps_gate', 'gps_reset_timeout', 'imu_yaw_gate',
-               'imu_reset_timeout', 'accel_stddev', 'yaw_accel_stddev', 'slip_stddev',
-               'gyro_bias_walk', 'initial_yaw', 'initial_yaw_stddev', 'max_lag', 'max_gap')
-
-
-def _ekf_values(params: dict) -> dict:
-    """Return the EkfConfig fields among params, converted."""
-    values = {n: float(v) for n, v in params.items() if n in _EKF_FIELDS and n != 'gps_antenna'}
-    if 'gps_antenna' in params:
-        values['gps_antenna'] = tuple(float(v) for v in params['gps_antenna'])
-    return values
+#: The parameters (declared once in region_tracking.core.node_configs).
+PARAMS = param_specs(LocalizerConfig)
 
 
 def _seconds(stamp) -> float:
@@ -181,6 +73,7 @@ class LocalizerNode(Node):
         super().__init__('localizer', **kwargs)
         self._warn = ThrottledWarnings(self.get_logger(), WARN_PERIOD)
         self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
+        add_combination_check(self, self.params, validate_config(LocalizerConfig))
         self.ekf = UnicycleEkf(self._ekf_config())
         self.datum: Optional[Datum] = None
         if self.params['use_fixed_datum']:
@@ -198,13 +91,13 @@ class LocalizerNode(Node):
     # ------------------------------------------------------------------ parameters
     def _ekf_config(self) -> EkfConfig:
         try:
-            return EkfConfig(**_ekf_values(self.params))
+            return EkfConfig(**LocalizerConfig.ekf_values(self.params))
         except ValueError as error:
             raise ParameterError(str(error)) from error
 
     def _on_params(self, changed: dict) -> None:
-        if any(name in _EKF_FIELDS for name in changed):
-            self.ekf.configure(**_ekf_values(changed))
+        if any(name in LocalizerConfig.EKF_FIELDS for name in changed):
+            self.ekf.configure(**LocalizerConfig.ekf_values(changed))
         if 'publish_rate' in changed:
             self._timer.cancel()
             self.destroy_timer(self._timer)

@@ -40,9 +40,10 @@ from nav_msgs.msg import Odometry
 import numpy as np
 from rclpy.node import Node
 from region_tracking.core.geometry import compose, Pose2D, yaw_from_quaternion
+from region_tracking.core.node_configs import NavigatorNodeConfig
 from region_tracking.core.vfh import VfhParams, VfhPlus
-from region_tracking.nodes.common import (add_combination_check, declare_parameters, in_range,
-                                          LATCHED_QOS, Param, ParameterError, positive,
+from region_tracking.nodes.common import (add_combination_check, declare_parameters,
+                                          LATCHED_QOS, param_specs, ParameterError,
                                           RELIABLE_QOS, run_node, SENSOR_QOS, ThrottledWarnings)
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
@@ -55,41 +56,8 @@ MAX_BEAMS = 20000
 _THROTTLE = 5.0
 
 
-def _frame_name(value) -> Optional[str]:
-    if not isinstance(value, str):
-        return f'must be a string, got {value!r}'
-    return None
-
-
-def _vfh_params() -> list[Param]:
-    """Return one Param per VfhParams field, with its default, description and range."""
-    out = []
-    for f in dataclasses.fields(VfhParams):
-        low, high = f.metadata['range']
-        out.append(Param(f.name, f.default, 'VFH+: ' + f.metadata['description'] + '.',
-                         in_range(low, high)))
-    return out
-
-
-NODE_PARAMS = [
-    Param('control_rate', 10.0, 'cmd_vel publishing rate (Hz).', in_range(0.5, 100.0),
-          read_only=True),
-    Param('scan_timeout', 0.5, 'A scan older than this (s) gives zero velocity.', positive),
-    Param('pose_timeout', 0.5, 'A pose older than this (s) gives zero velocity.', positive),
-    Param('use_stamped', False, 'Publish geometry_msgs/TwistStamped instead of Twist (as Nav2 '
-          'on Jazzy allows).', read_only=True),
-    Param('global_frame', 'map', 'Frame of goal_pose and odometry/filtered; others are '
-          'dropped.', _frame_name, read_only=True),
-    Param('scan_frame', '', "Required frame_id of scan; '' = any frame but the global and "
-          'odom frames (robot frames such as base_link, robot1/base_link).', _frame_name),
-    Param('base_frame', 'base_link', 'frame_id of TwistStamped commands.', _frame_name),
-    Param('laser_x', 0.0, 'Laser position ahead of the robot centre (m; no tf here).',
-          in_range(-5.0, 5.0)),
-    Param('laser_y', 0.0, 'Laser position left of the robot centre (m).', in_range(-5.0, 5.0)),
-    Param('laser_yaw', 0.0, 'Laser mounting yaw relative to the robot heading (rad).',
-          in_range(-math.pi, math.pi)),
-]
-PARAMS = NODE_PARAMS + _vfh_params()
+#: The parameters: the node's own, then VFH+'s (one per VfhParams field).
+PARAMS = param_specs(NavigatorNodeConfig, VfhParams)
 VFH_NAMES = [f.name for f in dataclasses.fields(VfhParams)]
 
 

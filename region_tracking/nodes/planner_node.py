@@ -41,14 +41,13 @@ from nav_msgs.msg import OccupancyGrid, Odometry
 import numpy as np
 from rclpy.node import Node
 from region_tracking.core.geometry import Pose2D, quaternion_from_yaw, yaw_from_quaternion
-from region_tracking.core.planner import PlannerConfig, RegionPlanner, STRATEGIES
+from region_tracking.core.node_configs import PlannerNodeConfig
+from region_tracking.core.planner import PlannerConfig, RegionPlanner
 from region_tracking.core.team import TeamState, valid_covariance
-from region_tracking.nodes.common import (add_combination_check, declare_parameters, float_list,
-                                          in_range, non_negative, one_of, Param, ParameterError,
-                                          positive, RELIABLE_QOS, run_node, SENSOR_QOS,
-                                          ThrottledWarnings)
+from region_tracking.nodes.common import (add_combination_check, declare_parameters,
+                                          param_specs, ParameterError, RELIABLE_QOS, run_node,
+                                          SENSOR_QOS, ThrottledWarnings)
 
-_DEFAULTS = PlannerConfig()
 POSE_TYPE = 'geometry_msgs/msg/PoseWithCovarianceStamped'
 TARGETS_TYPE = 'geometry_msgs/msg/PoseArray'
 #: Repeats of one warning (same key) are logged at most this often, s (wall time).
@@ -56,110 +55,8 @@ WARN_PERIOD = 5.0
 _TEAM_TOPIC = re.compile(r'^(.*)/team/(pose|targets)$')
 
 
-def _comm_range(value) -> str | None:
-    reason = in_range(-1.0, 1e7)(value)
-    if reason is None and not (value > 0.0 or value == -1.0):
-        return f'must be > 0 m or -1 (unlimited), got {value!r}'
-    return reason
-
-
-PARAMS = [
-    Param('strategy', _DEFAULTS.strategy,
-          'Motion strategy: global_max (peak of utility, Eq. 13), local_gradient (hill climb '
-          'on utility, Eq. 12), cog_following (centre of own targets, no communication), '
-          'acmommt (A-CMOMMT force law, Parker 2002) or region_plus (Global Max with the '
-          'teammates goals, lost-target memory, exploration prior). The sim-only oracle is '
-          'refused.',
-          one_of(*STRATEGIES)),
-    Param('robot_model', _DEFAULTS.robot_model,
-          'Robot position model: delta (Eq. 2) or gaussian (Eq. 3, from the pose covariance).',
-          one_of('delta', 'gaussian')),
-    Param('target_model', _DEFAULTS.target_model,
-          'Target position model: delta (Eq. 4) or gaussian (Eq. 5, sigma = target_sigma).',
-          one_of('delta', 'gaussian')),
-    Param('region_model', _DEFAULTS.region_model,
-          'Region boundary: binary disk of region_radius (Eq. 6) or gaussian N(0, '
-          'region_sigma^2 I) (Eq. 7).', one_of('binary', 'gaussian')),
-    Param('region_radius', _DEFAULTS.region_radius,
-          'Radius r of the binary region, m (>= grid_resolution).', positive),
-    Param('region_sigma', _DEFAULTS.region_sigma, 'Sigma of the Gaussian region, m.', positive),
-    Param('target_sigma', _DEFAULTS.target_sigma,
-          'Position sigma of every target in the Gaussian target model, m.', non_negative),
-    Param('robot_sigma', _DEFAULTS.robot_sigma,
-          'Robot position sigma used when a pose carries no usable covariance, m.',
-          non_negative),
-    Param('grid_resolution', _DEFAULTS.grid_resolution, 'Grid cell size, m.', positive),
-    Param('bounds', [float(v) for v in _DEFAULTS.bounds],
-          'Environment bounds [xmin, ymin, xmax, ymax] in the map frame, m (floats).',
-          float_list(4)),
-    Param('comm_range', _DEFAULTS.comm_range,
-          'Radio range: teammates farther than this from the robot are ignored, m; -1 = '
-          'unlimited.', _comm_range),
-    Param('peer_timeout', _DEFAULTS.peer_timeout,
-          'A teammate (or own pose) not heard from for this long is forgotten, s.', positive),
-    Param('merge_radius', _DEFAULTS.merge_radius,
-          'Targets reported by different robots closer than this count once, m.',
-          non_negative),
-    Param('cost_scale', _DEFAULTS.cost_scale,
-          'Travel cost scale: c_r(d) = 1 + d / cost_scale, m.', positive),
-    Param('regularisation', _DEFAULTS.regularisation,
-          'Urgency regularisation: u = Dt / (Dr + regularisation * R(0)), > 0.', positive),
-    Param('gradient_horizon', _DEFAULTS.gradient_horizon,
-          'Longest local_gradient climb (and explore step), m (>= grid_resolution).', positive),
-    Param('explore_spacing', _DEFAULTS.explore_spacing,
-          'Lattice spacing of the patrol tour followed when there is nothing to track, m.',
-          positive),
-    Param('gaussian_cutoff', _DEFAULTS.gaussian_cutoff,
-          'Gaussian stamps are truncated at this many sigmas.', in_range(2.0, 10.0)),
-    # acmommt and region_plus (issue 9): ranges and switches; validated by PlannerConfig.
-    Param('acmommt_do1', _DEFAULTS.acmommt_do1,
-          'acmommt: targets nearer than this repel the robot, m.', non_negative),
-    Param('acmommt_do2', _DEFAULTS.acmommt_do2,
-          'acmommt: target attraction rises linearly from do1 to 1 at do2, m.', positive),
-    Param('acmommt_do3', _DEFAULTS.acmommt_do3,
-          'acmommt: full attraction up to do3 (the sensing range), m.', positive),
-    Param('acmommt_do4', _DEFAULTS.acmommt_do4,
-          'acmommt: attraction falls to 0 at do4 (the predictive range), m.', positive),
-    Param('acmommt_dr1', _DEFAULTS.acmommt_dr1,
-          'acmommt: teammates nearer than this repel with full force, m.', non_negative),
-    Param('acmommt_dr2', _DEFAULTS.acmommt_dr2,
-          'acmommt: teammate repulsion falls to 0 at dr2, m.', positive),
-    Param('acmommt_robot_weight', _DEFAULTS.acmommt_robot_weight,
-          'acmommt: weight of the teammate repulsion.', non_negative),
-    Param('acmommt_weighting', _DEFAULTS.acmommt_weighting,
-          'acmommt: weight of a target teammates observe: inverse (1 / (1 + observers)), '
-          'fixed (acmommt_observed_weight) or none.', one_of('inverse', 'fixed', 'none')),
-    Param('acmommt_observed_weight', _DEFAULTS.acmommt_observed_weight,
-          'acmommt: weight of an observed target with weighting fixed, 0..1.', in_range(0.0, 1.0)),
-    Param('acmommt_step', _DEFAULTS.acmommt_step,
-          'acmommt: goal distance along the resultant force (scaled by min(1, |F|)), m.',
-          positive),
-    Param('plus_goals', _DEFAULTS.plus_goals,
-          'region_plus: count the (re-enacted) goals of teammates in the robot density.',
-          one_of(True, False)),
-    Param('plus_memory', _DEFAULTS.plus_memory,
-          'region_plus: keep recently lost targets, with growing uncertainty.',
-          one_of(True, False)),
-    Param('plus_prior', _DEFAULTS.plus_prior,
-          'region_plus: weak target prior over space not seen lately (exploration).',
-          one_of(True, False)),
-    Param('sensing_range', _DEFAULTS.sensing_range,
-          'region_plus: target sensor range of every robot, m.', positive),
-    Param('target_speed', _DEFAULTS.target_speed,
-          'region_plus: growth rate of the sigma of a lost target, m/s.', non_negative),
-    Param('memory_horizon', _DEFAULTS.memory_horizon,
-          'region_plus: a lost target is forgotten after this long, s.', positive),
-    Param('prior_weight', _DEFAULTS.prior_weight,
-          'region_plus: prior density of long-unseen space, fraction of R(0).', non_negative),
-    Param('prior_tau', _DEFAULTS.prior_tau,
-          'region_plus: time for seen space to regain the full prior, s.', positive),
-    Param('update_rate', 2.0, 'Rate of planning and of goal_pose, Hz.', in_range(0.01, 100.0)),
-    Param('map_rate', 0.5, 'Rate of planner/urgency and planner/utility, Hz (0 = never).',
-          in_range(0.0, 10.0)),
-    Param('discovery_period', 1.0, 'Period of the graph scan for teammates, s.',
-          in_range(0.1, 60.0)),
-    Param('map_frame', 'map', 'Frame of goals, team topics and own odometry.', None, True),
-]
+#: The parameters: the algorithm's (PlannerConfig, with every strategy's) and the node's own.
+PARAMS = param_specs(PlannerConfig, PlannerNodeConfig)
 
 _CONFIG_FIELDS = {f.name for f in dataclasses.fields(PlannerConfig)}
 

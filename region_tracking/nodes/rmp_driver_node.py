@@ -39,28 +39,17 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from region_tracking.core import rmp_protocol as rp
 from region_tracking.core.geometry import quaternion_from_rpy, quaternion_from_yaw
+from region_tracking.core.node_configs import RmpDriverConfig
 from region_tracking.core.rmp_kinematics import CommandShaper, WheelOdometry
 from region_tracking.drivers.can_transport import CanTransport
 from region_tracking.drivers.link import RmpLink
 from region_tracking.drivers.serial_transport import SerialTransport
 from region_tracking.drivers.transport import Backoff
-from region_tracking.nodes.common import (boolean, declare_parameters, in_range, one_of, Param,
-                                          ParameterError, positive, RELIABLE_QOS, run_node,
-                                          SENSOR_QOS)
+from region_tracking.nodes.common import (add_combination_check, declare_parameters,
+                                          param_specs, RELIABLE_QOS, run_node, SENSOR_QOS,
+                                          validate_config)
 from sensor_msgs.msg import BatteryState, Imu
 from std_srvs.srv import SetBool, Trigger
-
-
-def _non_empty(value) -> str | None:
-    return None if isinstance(value, str) and value else 'must be a non-empty string'
-
-
-def _int_range(low: int, high: int):
-    def check(value) -> str | None:
-        if isinstance(value, bool) or not isinstance(value, int):
-            return f'must be an integer, got {value!r}'
-        return None if low <= value <= high else f'must be in [{low}, {high}], got {value}'
-    return check
 
 
 CONFIG_PARAMS = ('velocity_scale', 'acceleration_scale', 'turn_rate_scale', 'gain_schedule',
@@ -68,75 +57,8 @@ CONFIG_PARAMS = ('velocity_scale', 'acceleration_scale', 'turn_rate_scale', 'gai
 SHAPER_PARAMS = ('max_linear_velocity', 'max_angular_velocity', 'max_linear_acceleration',
                  'max_angular_acceleration', 'motor_timeout')
 
-PARAMS = [
-    Param('interface', 'serial', 'Transport to the base: serial (RS-232 or FTDI USB) or can',
-          one_of('serial', 'can'), read_only=True),
-    Param('port', '/dev/ttyUSB0', 'Serial device path (or pyserial URL)', _non_empty,
-          read_only=True),
-    Param('baud', 460800, 'Serial baud rate', _int_range(1200, 4000000), read_only=True),
-    Param('can_interface', 'socketcan',
-          'python-can interface (socketcan on robots; udp_multicast or virtual to test)',
-          _non_empty, read_only=True),
-    Param('can_channel', 'can0', 'python-can channel (e.g. can0; a multicast group for '
-          'udp_multicast)', _non_empty, read_only=True),
-    Param('can_bitrate', 500000, 'CAN bit rate, bit/s (the RMP uses 500 kbit/s)',
-          _int_range(10000, 1000000), read_only=True),
-    Param('can_port', 0, 'udp_multicast only: UDP port (0 = python-can default)',
-          _int_range(0, 65535), read_only=True),
-    Param('rmp_type', rp.DEFAULT_RMP_TYPE, 'RMP model for the scale factors: rmp50, rmp100, '
-          'rmp200, rmp400', one_of(*sorted(rp.RMP_TYPES)), read_only=True),
-    Param('keepalive_rate', 20.0, 'Command re-send rate, Hz (the RMP wants one every '
-          '10-300 ms)', in_range(3.4, 100.0), read_only=True),
-    Param('motor_timeout', 0.5, 'Command zero when no cmd_vel came for this long, s',
-          in_range(0.05, 10.0)),
-    Param('max_linear_velocity', 1.0, 'Clamp of cmd_vel linear.x, m/s (also limited by the '
-          'model, 3.54 m/s on an RMP 200)', in_range(0.0, 4.0)),
-    Param('max_angular_velocity', 1.0, 'Clamp of cmd_vel angular.z, rad/s (protocol limit '
-          '2.29 rad/s)', in_range(0.0, 2.3)),
-    Param('max_linear_acceleration', 1.0, 'Acceleration limit of the commanded velocity, '
-          'm/s^2', positive),
-    Param('max_angular_acceleration', 2.0, 'Acceleration limit of the commanded yaw rate, '
-          'rad/s^2', positive),
-    Param('velocity_scale', 1.0, 'RMP max velocity scale (config command 10), 0..1',
-          in_range(0.0, 1.0)),
-    Param('acceleration_scale', 1.0, 'RMP max acceleration scale (config command 11), 0..1',
-          in_range(0.0, 1.0)),
-    Param('turn_rate_scale', 1.0, 'RMP max turn-rate scale (config command 12), 0..1',
-          in_range(0.0, 1.0)),
-    Param('gain_schedule', 'light', 'RMP gain schedule (config command 13): light, tall, '
-          'heavy', one_of(*rp.GAIN_SCHEDULES)),
-    Param('current_limit_scale', 1.0, 'RMP current limit scale (config command 14), 0..1',
-          in_range(0.0, 1.0)),
-    Param('balance_lockout', False, 'Lock out balance mode (config command 15)', boolean),
-    Param('operational_mode', 'keep', 'Operational mode to set (config command 16): keep '
-          '(send nothing), tractor, balance, disabled',
-          one_of('keep', 'tractor', 'balance', 'disabled')),
-    Param('config_param_layout', 'word', "Config parameter bytes: 'word' (uint16 in bytes "
-          "6-7, libsegwayrmp) or 'duplicate' (byte in 6 and 7, Player)",
-          one_of('word', 'duplicate'), read_only=True),
-    Param('commanded_yaw_divisor', rp.COUNTS_PER_DEG, 'Counts per deg/s of the commanded '
-          'yaw rate in status 0x0407 (sources disagree: 7.8 or 1024)', positive,
-          read_only=True),
-    Param('status_timeout', 1.0, 'Link counts as lost after this long without a valid '
-          'status cycle, s', in_range(0.1, 30.0), read_only=True),
-    Param('reconnect_initial', 0.5, 'First reconnect back-off delay, s', in_range(0.05, 60.0),
-          read_only=True),
-    Param('reconnect_max', 5.0, 'Largest reconnect back-off delay, s', in_range(0.05, 300.0),
-          read_only=True),
-    Param('start_enabled', True, 'Accept cmd_vel from start (else call ~/enable first)',
-          boolean, read_only=True),
-    Param('odom_frame', 'odom', 'Frame of the odometry pose', _non_empty, read_only=True),
-    Param('base_frame', 'base_link', 'Child frame of odom, frame of rmp/imu', _non_empty,
-          read_only=True),
-    Param('publish_rate', 50.0, 'odom and rmp/imu publish rate, Hz (the RMP streams '
-          '100 Hz)', in_range(1.0, 100.0), read_only=True),
-    Param('diagnostics_period', 1.0, 'Period of /diagnostics and battery, s',
-          in_range(0.1, 60.0), read_only=True),
-    Param('battery_empty_voltage', 60.0, 'Powerbase voltage reported as 0 % charge, V',
-          in_range(0.0, 200.0)),
-    Param('battery_full_voltage', 80.0, 'Powerbase voltage reported as 100 % charge, V',
-          in_range(0.0, 200.0)),
-]
+#: The parameters (declared once in region_tracking.core.node_configs).
+PARAMS = param_specs(RmpDriverConfig)
 
 
 def _finite_status(s: rp.RmpStatus) -> bool:
@@ -152,9 +74,8 @@ class RmpDriverNode(Node):
         """Declare parameters, open the link in the background, start the timers."""
         super().__init__('rmp_driver', **kwargs)
         self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
+        add_combination_check(self, self.params, validate_config(RmpDriverConfig))
         p = self.params
-        if p['reconnect_initial'] > p['reconnect_max']:
-            raise ParameterError("parameter 'reconnect_initial' must be <= reconnect_max")
         self.rmp = rp.rmp_type(p['rmp_type'])
         self.layout = p['config_param_layout']
         self.shaper = CommandShaper(*self._shaper_limits())

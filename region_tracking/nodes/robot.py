@@ -28,6 +28,7 @@ that parameter. All nodes share one executor (nodes/common.py spin_nodes).
 from __future__ import annotations
 
 import argparse
+from dataclasses import dataclass
 import importlib
 import os
 import sys
@@ -36,7 +37,10 @@ from typing import Optional
 import rclpy
 from rclpy.node import Node
 
-from region_tracking.nodes.common import declare_parameters, Param, ParameterError, spin_nodes
+from region_tracking.core.params import param
+from region_tracking.nodes.common import (add_combination_check, declare_parameters,
+                                          param_specs, ParameterError, spin_nodes,
+                                          validate_config)
 
 #: (executable = config file stem, module, class) of the nodes every robot runs, in order.
 TEAM_NODES = (
@@ -59,14 +63,26 @@ def _team_subset(value) -> Optional[str]:
     return None
 
 
-PARAMS = [
-    Param('with_driver', False, 'Also run the Segway RMP driver in this process (real robot).',
-          read_only=True),
-    Param('nodes', TEAM_NAMES, 'Team nodes to run here (e.g. without navigator when Nav2 '
-          'drives the robot from goal_pose).', _team_subset, read_only=True),
-    Param('config_dir', '', "Directory of the per-node defaults <executable>.yaml; '' = the "
-          "package's config/ directory.", read_only=True),
-]
+@dataclass
+class RobotConfig:
+    """The robot process's own parameters (each team node has its own config)."""
+
+    with_driver: bool = param(False, 'Also run the Segway RMP driver in this process (real '
+                              'robot).', read_only=True)
+    nodes: list = param(list(TEAM_NAMES), 'Team nodes to run here (e.g. without navigator '
+                        'when Nav2 drives the robot from goal_pose); a non-empty list without '
+                        'repeats of these.', read_only=True)
+    config_dir: str = param('', "Directory of the per-node defaults <executable>.yaml; '' = "
+                            "the package's config/ directory.", read_only=True)
+
+    def validate(self) -> None:
+        """Raise ValueError unless nodes is a non-empty subset of the team nodes."""
+        reason = _team_subset(self.nodes)
+        if reason:
+            raise ValueError(f"parameter 'nodes' {reason}")
+
+
+PARAMS = param_specs(RobotConfig)
 
 
 def default_config_dir() -> str:
@@ -101,6 +117,7 @@ class RobotNode(Node):
     def __init__(self, **kwargs) -> None:
         super().__init__('robot', **kwargs)
         self.params = declare_parameters(self, PARAMS)
+        add_combination_check(self, self.params, validate_config(RobotConfig))
 
 
 def build_nodes(robot: RobotNode, with_driver: bool, user_ros_args: list[str]) -> list[Node]:

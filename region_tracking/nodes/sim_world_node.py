@@ -32,9 +32,7 @@ world's time when publish_clock is on (that is what /clock says), else the node 
 from __future__ import annotations
 
 import math
-import re
 import time
-from typing import Optional
 
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Point, Pose, PoseArray, Twist
@@ -44,149 +42,22 @@ from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from region_tracking.core.geodesy import Datum
 from region_tracking.core.geometry import Pose2D, quaternion_from_yaw
-from region_tracking.nodes.common import (declare_parameters, float_list, in_range, non_negative,
-                                          one_of, Param, ParameterError, positive, RELIABLE_QOS,
-                                          run_node, SENSOR_QOS)
+from region_tracking.nodes.common import (add_combination_check, declare_parameters,
+                                          param_specs, ParameterError, RELIABLE_QOS, run_node,
+                                          SENSOR_QOS, validate_config)
+from region_tracking.sim.node_config import NAME_RE, SimWorldNodeConfig
 from region_tracking.sim.obstacles import ObstacleMap
 from region_tracking.sim.sensors import (GpsSensor, ImuSensor, LaserScanner, TargetSensor,
                                          WheelOdometry)
 from region_tracking.sim.simulation import SensorModels, SensorRates, Simulation
-from region_tracking.sim.world import TARGET_MODELS, World, WorldConfig
+from region_tracking.sim.world import World, WorldConfig
 from rosgraph_msgs.msg import Clock as ClockMsg
 from sensor_msgs.msg import Imu, LaserScan, NavSatFix, NavSatStatus
 from std_msgs.msg import ColorRGBA, Float64, Int32, String
 from visualization_msgs.msg import Marker, MarkerArray
 
-NAME_RE = re.compile(r'^[A-Za-z][A-Za-z0-9_]*$')
-
-
-def _prob(value) -> Optional[str]:
-    return in_range(0.0, 1.0)(value)
-
-
-def _names(value) -> Optional[str]:
-    items = list(value) if not isinstance(value, str) else None
-    if items is None or not all(isinstance(v, str) and NAME_RE.match(v) for v in items):
-        return f'must be a list of robot names ([A-Za-z][A-Za-z0-9_]*), got {value!r}'
-    if len(set(items)) != len(items):
-        return f'must not repeat a name, got {value!r}'
-    return None
-
-
-def _flat(multiple: int):
-    """Validate a flat list of finite numbers, a multiple long, or [0.0] meaning none."""
-    def check(value) -> Optional[str]:
-        try:
-            items = [float(v) for v in value]
-        except (TypeError, ValueError):
-            return f'must be a list of numbers, got {value!r}'
-        if items in ([], [0.0]):
-            return None
-        if len(items) % multiple or not all(math.isfinite(v) for v in items):
-            return f'must be finite numbers, a multiple of {multiple}, got {value!r}'
-        return None
-    return check
-
-
-def _polygons(value) -> Optional[str]:
-    for text in value:
-        if not text:
-            continue
-        try:
-            nums = [float(v) for v in str(text).replace(',', ' ').split()]
-        except ValueError:
-            return f'polygons are strings of numbers "x y x y x y ...", got {text!r}'
-        if len(nums) < 6 or len(nums) % 2 or not all(math.isfinite(v) for v in nums):
-            return f'a polygon needs >= 3 finite x y pairs, got {text!r}'
-    return None
-
-
-PARAMS = [
-    Param('robot_names', ['robot1', 'robot2', 'robot3'],
-          'Robots present at start (each gets <name>/... topics).', _names, read_only=True),
-    Param('robot_poses', [0.0], 'Initial poses, flat [x, y, yaw, ...] (map, m, rad), one '
-          'triple per robot_names entry; [0.0] = random free poses.', _flat(3),
-          read_only=True),
-    Param('world_bounds', [0.0, 0.0, 50.0, 50.0], 'World rectangle [x_min, y_min, x_max, '
-          'y_max] (map, m).', float_list(4), read_only=True),
-    Param('obstacle_circles', [0.0], 'Static discs, flat [x, y, r, ...] (m); [0.0] = none.',
-          _flat(3), read_only=True),
-    Param('obstacle_rectangles', [0.0], 'Static boxes, flat [x_min, y_min, x_max, y_max, '
-          '...] (m); [0.0] = none.', _flat(4), read_only=True),
-    Param('obstacle_polygons', [''], 'Static polygons, one string "x y x y x y ..." each.',
-          _polygons, read_only=True),
-    Param('num_targets', 12, 'Targets placed at random at start.', in_range(0, 10000),
-          read_only=True),
-    Param('target_model', 'random', f'Target motion model: {", ".join(TARGET_MODELS)}.',
-          one_of(*TARGET_MODELS), read_only=True),
-    Param('target_speed', 0.5, 'Target walking speed (m/s).', non_negative, read_only=True),
-    Param('heading_change_rate', 0.1, "Random heading changes per second ('random').",
-          non_negative, read_only=True),
-    Param('seed', 0, 'Random seed: same seed, same world.', in_range(0, 2 ** 31 - 1),
-          read_only=True),
-    Param('step', 0.05, 'World time step (simulated s).', in_range(0.001, 0.5),
-          read_only=True),
-    Param('real_time_factor', 1.0, 'Simulated seconds per wall second (1x and faster).',
-          in_range(0.1, 100.0)),
-    Param('publish_clock', False, 'Publish /clock with the world time (for use_sim_time).',
-          read_only=True),
-    Param('robot_max_speed', 1.0, 'Robot speed limit (m/s).', positive, read_only=True),
-    Param('robot_max_turn_rate', 1.5, 'Robot turn-rate limit (rad/s).', positive,
-          read_only=True),
-    Param('robot_max_accel', 2.0, 'Robot acceleration limit (m/s^2).', positive,
-          read_only=True),
-    Param('robot_radius', 0.35, 'Robot disc radius for collisions and scans (m).', positive,
-          read_only=True),
-    Param('cmd_timeout', 0.5, 'A robot stops when its cmd_vel is older than this (sim s).',
-          positive, read_only=True),
-    Param('sensing_range', 8.0, 'Target sensor range (m); also the Observation range.',
-          positive, read_only=True),
-    Param('detection_noise_std', 0.0, 'Detection position noise (m, per axis).', non_negative,
-          read_only=True),
-    Param('detection_miss_prob', 0.0, 'Chance a target in range is missed.', _prob,
-          read_only=True),
-    Param('detection_false_alarm_rate', 0.0, 'Expected clutter detections per message.',
-          non_negative, read_only=True),
-    Param('detection_occlusion', False, 'Obstacles hide targets behind them.', read_only=True),
-    Param('gps_datum', [34.0205, -118.2856, 0.0], 'Map origin [lat, lon, alt] (WGS84 deg, m).',
-          float_list(3), read_only=True),
-    Param('gps_noise_std', 0.5, 'GPS horizontal noise (m).', non_negative, read_only=True),
-    Param('gps_dropout_prob', 0.0, 'Chance a GPS fix is missing.', _prob, read_only=True),
-    Param('imu_orientation_noise_std', 0.01, 'IMU yaw noise (rad).', non_negative, read_only=True),
-    Param('imu_gyro_noise_std', 0.005, 'Gyro noise (rad/s).', non_negative, read_only=True),
-    Param('imu_gyro_bias', 0.0, 'Gyro z bias (rad/s).', in_range(-1.0, 1.0), read_only=True),
-    Param('imu_accel_noise_std', 0.05, 'Accelerometer noise (m/s^2).', non_negative,
-          read_only=True),
-    Param('imu_accel_bias', 0.0, 'Accelerometer forward bias (m/s^2).', in_range(-5.0, 5.0),
-          read_only=True),
-    Param('odom_scale_error', 0.01, 'Wheel odometry speed scale error (fraction).',
-          in_range(-0.4, 0.4), read_only=True),
-    Param('odom_yaw_rate_bias', 0.002, 'Wheel odometry turn-rate bias (rad/s).',
-          in_range(-1.0, 1.0), read_only=True),
-    Param('odom_noise_v', 0.01, 'Wheel odometry speed noise (m/s).', non_negative, read_only=True),
-    Param('odom_noise_w', 0.005, 'Wheel odometry turn-rate noise (rad/s).', non_negative,
-          read_only=True),
-    Param('odom_origin', 'start', "Odom frame origin: 'start' (REP 105: the spawn pose) or "
-          "'map' (odom = map pose at spawn).", one_of('start', 'map'), read_only=True),
-    Param('scan_beams', 360, 'Laser beams over 360 degrees.', in_range(1, 4096),
-          read_only=True),
-    Param('scan_range_max', 20.0, 'Laser maximum range (m).', positive, read_only=True),
-    Param('scan_noise_std', 0.01, 'Laser range noise (m).', non_negative, read_only=True),
-    Param('odom_rate', 20.0, 'odom rate (Hz, sim time; 0 = off).', in_range(0.0, 200.0),
-          read_only=True),
-    Param('imu_rate', 50.0, 'imu/data rate (Hz, sim time; 0 = off).', in_range(0.0, 400.0),
-          read_only=True),
-    Param('gps_rate', 5.0, 'gps/fix rate (Hz, sim time; 0 = off).', in_range(0.0, 50.0),
-          read_only=True),
-    Param('scan_rate', 10.0, 'scan rate (Hz, sim time; 0 = off).', in_range(0.0, 50.0),
-          read_only=True),
-    Param('detections_rate', 5.0, 'detections rate (Hz, sim time; 0 = off).',
-          in_range(0.0, 50.0), read_only=True),
-    Param('truth_rate', 5.0, 'Ground truth, markers and Observation rate (Hz, sim time).',
-          in_range(0.0, 50.0), read_only=True),
-    Param('frame_prefix', False, 'Prefix child frames with the robot name '
-          "('robot1/base_link') instead of plain 'base_link' / 'odom'.", read_only=True),
-]
+#: The parameters (declared once in region_tracking.sim.node_config).
+PARAMS = param_specs(SimWorldNodeConfig)
 
 TICK = 0.02  # wall seconds between timer callbacks
 
@@ -212,6 +83,7 @@ class SimWorldNode(Node):
         """Declare parameters, build the world and its robots, start the timer."""
         super().__init__('sim_world', **kwargs)
         self.params = p = declare_parameters(self, PARAMS, on_change=self._on_params)
+        add_combination_check(self, p, validate_config(SimWorldNodeConfig))
         self.sim = self._build(p)
         self._robot_io: dict[str, dict] = {}
         self._pub_targets = self.create_publisher(PoseArray, 'sim/targets', SENSOR_QOS)

@@ -42,56 +42,21 @@ from rclpy.node import Node
 from rclpy.time import Time
 
 from region_tracking.core import pose_history as ph
-from region_tracking.core.detections import detections_to_targets, TargetSet, valid_bounds
+from region_tracking.core.detections import detections_to_targets, TargetSet
 from region_tracking.core.geometry import Pose2D, quaternion_from_yaw, yaw_from_quaternion
+from region_tracking.core.node_configs import TrackerAdapterConfig
 from region_tracking.core.pose_history import PoseHistory
-from region_tracking.nodes.common import (declare_parameters, float_list, in_range, Param,
-                                          positive, RELIABLE_QOS, run_node, SENSOR_QOS,
-                                          ThrottledWarnings)
+from region_tracking.nodes.common import (add_combination_check, declare_parameters,
+                                          param_specs, RELIABLE_QOS, run_node, SENSOR_QOS,
+                                          ThrottledWarnings, validate_config)
 
 MAP_FRAME = 'map'
 #: Repeats of one kind of warning are logged at most this often, s (steady time).
 WARN_PERIOD = 5.0
 
 
-def _bounds(value) -> Optional[str]:
-    reason = float_list(4)(value)
-    if reason:
-        return reason
-    if not valid_bounds(value):
-        return f'must be [xmin, ymin, xmax, ymax] with xmin < xmax, ymin < ymax, got {value!r}'
-    return None
-
-
-def _max_targets(value) -> Optional[str]:
-    if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= 10000:
-        return f'must be an integer in [0, 10000], got {value!r}'
-    return None
-
-
-PARAMS = [
-    Param('broadcast_rate', 5.0, 'Rate of team/pose and team/targets, Hz.',
-          in_range(0.1, 100.0)),
-    Param('bounds', [0.0, 0.0, 50.0, 50.0],
-          'Environment [xmin, ymin, xmax, ymax] in the map frame (m); targets outside are '
-          'dropped (default: the sim world).', _bounds),
-    Param('max_targets', 50, 'At most this many targets per team/targets (the nearest).',
-          _max_targets),
-    Param('sensor_offset', [0.0, 0.0, 0.0],
-          'Pose [x m, y m, yaw rad] of the sensor frame of the tracker on the robot.',
-          float_list(3)),
-    Param('history_duration', 5.0,
-          'Pose history kept to place detections at their stamp, s; older ones are dropped.',
-          in_range(0.1, 600.0)),
-    Param('max_pose_extrapolation', 0.25,
-          'A detection stamped up to this long after the newest pose uses that pose, s.',
-          in_range(0.0, 10.0)),
-    Param('detection_timeout', 1.0,
-          'Targets older than this (s, by their stamp) are no longer broadcast.', positive),
-    Param('pose_timeout', 1.0,
-          'team/pose is not broadcast while odometry/filtered is older than this, s.',
-          positive),
-]
+#: The parameters (declared once in region_tracking.core.node_configs).
+PARAMS = param_specs(TrackerAdapterConfig)
 
 
 def _seconds(stamp) -> float:
@@ -114,6 +79,7 @@ class TrackerAdapterNode(Node):
         super().__init__('tracker_adapter', **kwargs)
         self._warn = ThrottledWarnings(self.get_logger(), WARN_PERIOD)
         self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
+        add_combination_check(self, self.params, validate_config(TrackerAdapterConfig))
         self.history = PoseHistory(self.params['history_duration'],
                                    self.params['max_pose_extrapolation'])
         self.targets = TargetSet(self.params['detection_timeout'])
