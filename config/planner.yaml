@@ -1,45 +1,134 @@
 # Parameters of the `planner` node (region_tracking.nodes.planner_node), one per robot
-# namespace. Every key is described in docs/planner.md; floats must be written as floats.
+# namespace (docs/planner.md).
+# Keys, order and comments are generated from the parameter declarations (python -m
+# region_tracking.tools.param_reference --yaml); edit values only. Reference:
+# docs/parameters.md. Whole numbers are fine for float parameters.
 /**:
   ros__parameters:
-    strategy: global_max        # global_max | local_gradient | cog_following
-    robot_model: gaussian       # delta (Eq. 2) | gaussian (Eq. 3)
-    target_model: gaussian      # delta (Eq. 4) | gaussian (Eq. 5)
-    region_model: gaussian      # binary (Eq. 6) | gaussian (Eq. 7)
-    region_radius: 8.0          # m, binary region radius
-    region_sigma: 4.0           # m, Gaussian region sigma
-    target_sigma: 0.5           # m, Gaussian target sigma
-    robot_sigma: 0.5            # m, robot sigma when a pose has no covariance
-    grid_resolution: 1.0        # m
-    bounds: [0.0, 0.0, 50.0, 50.0]   # xmin, ymin, xmax, ymax (map frame, m)
-    comm_range: -1.0            # m, -1 = unlimited
-    peer_timeout: 3.0           # s
-    merge_radius: 1.0           # m
-    cost_scale: 10.0            # m, c_r(d) = 1 + d / cost_scale
-    regularisation: 0.05        # u = Dt / (Dr + regularisation * R(0))
-    gradient_horizon: 5.0       # m
-    gaussian_cutoff: 5.0        # sigmas
-    explore_spacing: 10.0       # m, patrol tour lattice when nothing is tracked
-    update_rate: 2.0            # Hz, goal_pose
-    map_rate: 0.5               # Hz, planner/urgency and planner/utility
-    discovery_period: 1.0       # s
-    # strategy acmommt (Parker's A-CMOMMT force law; docs/beyond_the_paper.md)
-    acmommt_do1: 1.0            # m, targets nearer than this repel
-    acmommt_do2: 4.0            # m, attraction rises to 1 at do2
-    acmommt_do3: 8.0            # m, full attraction up to do3 (the sensing range)
-    acmommt_do4: 16.0           # m, attraction falls to 0 at do4 (predictive range)
-    acmommt_dr1: 4.0            # m, teammates nearer than this repel fully
-    acmommt_dr2: 12.0           # m, teammate repulsion falls to 0 at dr2
+    # Motion strategy (the registry in region_tracking/core/strategy/ lists and describes
+    #   them). The sim-only oracle is refused. (one of [global_max, local_gradient,
+    #   acmommt, region_plus, cog_following, horizon_cover])
+    strategy: global_max
+    # Robot position model: delta (Eq. 2) or gaussian (Eq. 3, from the pose covariance).
+    #   (one of [delta, gaussian])
+    robot_model: gaussian
+    # Target position model: delta (Eq. 4) or gaussian (Eq. 5, sigma = target_sigma). (one
+    #   of [delta, gaussian])
+    target_model: gaussian
+    # Region boundary: binary disk of region_radius (Eq. 6) or gaussian N(0, region_sigma^2
+    #   I) (Eq. 7). (one of [binary, gaussian])
+    region_model: gaussian
+    # Radius r of the binary region (>= grid_resolution). (m, range (0, 1000])
+    region_radius: 8.0
+    # Sigma of the Gaussian region. (m, range [0.1, 1000])
+    region_sigma: 4.0
+    # Position sigma of every target in the Gaussian target model. (m, range [0, 100])
+    target_sigma: 0.5
+    # Robot position sigma used when a pose carries no usable covariance. (m, range [0,
+    #   100])
+    robot_sigma: 0.5
+    # Grid cell size. (m, range [0.01, 100])
+    grid_resolution: 1.0
+    # Environment bounds [xmin, ymin, xmax, ymax] in the map frame (floats; at most
+    #   MAX_CELLS grid cells). (m, range [-1e+06, 1e+06], 4 values)
+    bounds: [0.0, 0.0, 50.0, 50.0]
+    # Radio range: teammates farther than this from the robot are ignored; -1 = unlimited.
+    #   (m, range [1, 100000] or -1)
+    comm_range: -1.0
+    # A teammate (or own pose) not heard from for this long is forgotten. (s, range [0.1,
+    #   600])
+    peer_timeout: 3.0
+    # Targets reported by different robots closer than this count once. (m, range [0, 50])
+    merge_radius: 1.0
+    # Travel cost scale: c_r(d) = 1 + d / cost_scale. (m, range [0.1, 10000])
+    cost_scale: 10.0
+    # Urgency regularisation: u = Dt / (Dr + regularisation * R(0)). (range [0.0001, 100])
+    regularisation: 0.05
+    # Longest local_gradient climb (and explore step) (>= grid_resolution). (m, range (0,
+    #   1000])
+    gradient_horizon: 5.0
+    # Gaussian stamps are truncated at this many sigmas. (range [2, 10])
+    gaussian_cutoff: 5.0
+    # Lattice spacing of the patrol tour followed when there is nothing to track. (m, range
+    #   [0.5, 1000])
+    explore_spacing: 10.0
+    # With a map (set_map; the node subscribes to map): the robot and target regions count
+    #   only the cells in line of sight (the walls cut the disc or Gaussian of Eqs. 6-7).
+    #   Off: the paper's regions. Without a map it has no effect.
+    line_of_sight: false
+    # acmommt: targets nearer than this repel the robot. (m, range [0, 1000])
+    acmommt_do1: 1.0
+    # acmommt: target attraction rises linearly from do1 to 1 at do2. (m, range (0, 1000])
+    acmommt_do2: 4.0
+    # acmommt: full attraction up to do3 (the sensing range). (m, range (0, 1000])
+    acmommt_do3: 8.0
+    # acmommt: attraction falls to 0 at do4 (the predictive range). (m, range (0, 1000])
+    acmommt_do4: 16.0
+    # acmommt: teammates nearer than this repel with full force. (m, range [0, 1000])
+    acmommt_dr1: 4.0
+    # acmommt: teammate repulsion falls to 0 at dr2. (m, range (0, 1000])
+    acmommt_dr2: 12.0
+    # acmommt: weight of the teammate repulsion. (range [0, 1000])
     acmommt_robot_weight: 1.0
-    acmommt_weighting: inverse  # inverse | fixed | none: weight of targets teammates see
+    # acmommt: weight of a target teammates observe: inverse (1 / (1 + observers)), fixed
+    #   (acmommt_observed_weight) or none. (one of [inverse, fixed, none])
+    acmommt_weighting: inverse
+    # acmommt: weight of an observed target with weighting fixed. (range [0, 1])
     acmommt_observed_weight: 0.5
-    acmommt_step: 5.0           # m, goal distance along the resultant force
-    # strategy region_plus (Global Max + the three ideas, each switchable)
-    plus_goals: true            # teammates' goals counted in the robot density
-    plus_memory: true           # recently lost targets kept with growing uncertainty
-    plus_prior: true            # weak prior over space not seen lately
-    sensing_range: 8.0          # m, every robot's target sensor range
-    target_speed: 0.5           # m/s, growth of a lost target's uncertainty
-    memory_horizon: 30.0        # s
-    prior_weight: 0.02          # of R(0)
-    prior_tau: 30.0             # s
+    # acmommt: goal distance along the resultant force (scaled by min(1, |F|)). (m, range
+    #   (0, 1000])
+    acmommt_step: 5.0
+    # region_plus: count the (re-enacted) goals of teammates in the robot density.
+    plus_goals: true
+    # region_plus: keep recently lost targets, with growing uncertainty.
+    plus_memory: true
+    # region_plus: weak target prior over space not seen lately (exploration).
+    plus_prior: true
+    # Target sensor range of every robot (region_plus, horizon_cover). (m, range (0, 1000])
+    sensing_range: 8.0
+    # region_plus: growth rate of the sigma of a lost target. (m/s, range [0, 50])
+    target_speed: 0.5
+    # region_plus: a lost target is forgotten after this long. (s, range (0, 3600])
+    memory_horizon: 30.0
+    # region_plus: prior density of long-unseen space, fraction of R(0). (range [0, 10])
+    prior_weight: 0.02
+    # region_plus: time for seen space to regain the full prior. (s, range (0, 3600])
+    prior_tau: 30.0
+    # horizon_cover: prediction horizon of the team plan. (s, range [1, 120])
+    cover_horizon: 10.0
+    # horizon_cover: worth of a target seen t s ahead is discount^t. (range (0, 1])
+    cover_discount: 0.9
+    # horizon_cover: cover radius = sensing_range - margin. (m, range [0, 10])
+    cover_margin: 0.5
+    # horizon_cover: lattice of candidate goals (0 = none). (m, range [0, 100])
+    cover_grid_step: 5.0
+    # horizon_cover: top speed of every robot, for travel times. (m/s, range (0, 20])
+    cover_robot_speed: 1.0
+    # horizon_cover: keep the previous goal unless another is better by this fraction of
+    #   the horizon worth (0 = off). (range [0, 1])
+    cover_commitment: 0.05
+    # horizon_cover: predict targets along velocities estimated from consecutive reports.
+    cover_velocity: true
+    # horizon_cover: a lost target is kept (predicted, fading) this long (0 = off). (s,
+    #   range [0, 600])
+    cover_memory: 20.0
+    # horizon_cover: keep teammates that left radio range at their last report, with their
+    #   targets.
+    cover_teammates: true
+    # horizon_cover: how long an out-of-range teammate is kept. (s, range [0, 3600])
+    cover_teammate_memory: 60.0
+    # horizon_cover: worth of space not seen lately.
+    cover_explore: true
+    # horizon_cover: worth of a long-unseen candidate, target-seconds. (range [0, 100])
+    cover_explore_weight: 0.5
+    # horizon_cover: unseen space reaches the full worth after this long. (s, range (0,
+    #   3600])
+    cover_explore_tau: 60.0
+    # Rate of planning and of goal_pose. (Hz, range [0.01, 100])
+    update_rate: 2.0
+    # Rate of planner/urgency and planner/utility (0 = never). (Hz, range [0, 10])
+    map_rate: 0.5
+    # Period of the graph scan for teammates. (s, range [0.1, 60])
+    discovery_period: 1.0
+    # Frame of goals, team topics and own odometry. (read-only)
+    map_frame: map

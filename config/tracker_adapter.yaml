@@ -1,13 +1,30 @@
 # Parameters of the `tracker_adapter` node (region_tracking.nodes.tracker_adapter_node):
 # detections -> team/targets (map frame) and odometry/filtered -> team/pose.
-# Described in docs/localization.md. Floats must be written as floats.
+# Keys, order and comments are generated from the parameter declarations (python -m
+# region_tracking.tools.param_reference --yaml); edit values only. Reference:
+# docs/parameters.md. Whole numbers are fine for float parameters.
 /**:
   ros__parameters:
-    broadcast_rate: 5.0               # Hz, team/pose and team/targets
-    bounds: [0.0, 0.0, 50.0, 50.0]    # [xmin, ymin, xmax, ymax] m, map frame (the sim world)
-    max_targets: 50                   # per team/targets message (the nearest are kept)
-    sensor_offset: [0.0, 0.0, 0.0]    # [x m, y m, yaw rad] of the tracker's sensor on the robot
-    history_duration: 5.0             # s of pose history for detection stamps
-    max_pose_extrapolation: 0.25      # s a detection may be newer than the newest pose
-    detection_timeout: 1.0            # s: older targets are no longer broadcast
-    pose_timeout: 1.0                 # s: older odometry/filtered is not broadcast
+    # Rate of team/pose and team/targets. (Hz, range [0.1, 100])
+    broadcast_rate: 5.0
+    # Environment [xmin, ymin, xmax, ymax] in the map frame; targets outside are dropped
+    #   (default: the sim world); xmin < xmax, ymin < ymax, each side at most 100000 m. (m,
+    #   range [-1e+06, 1e+06], 4 values)
+    bounds: [0.0, 0.0, 50.0, 50.0]
+    # At most this many targets per team/targets (the nearest). (range [0, 10000])
+    max_targets: 50
+    # Pose [x m, y m, yaw rad] of the sensor frame of the tracker on the robot. (range
+    #   [-100, 100], 3 values)
+    sensor_offset: [0.0, 0.0, 0.0]
+    # Pose history kept to place detections at their stamp; older ones are dropped. (s,
+    #   range [0.1, 600])
+    history_duration: 5.0
+    # A detection stamped up to this long after the newest pose uses that pose. (s, range
+    #   [0, 10])
+    max_pose_extrapolation: 0.25
+    # Targets older than this (by their stamp) are no longer broadcast. (s, range [0.01,
+    #   3600])
+    detection_timeout: 1.0
+    # team/pose is not broadcast while odometry/filtered is older than this. (s, range
+    #   [0.01, 3600])
+    pose_timeout: 1.0

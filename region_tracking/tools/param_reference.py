@@ -13,12 +13,17 @@
 # limitations under the License.
 
 """
-Write the parameter reference of every node (docs/parameters.md) from the nodes' own tables.
+Write the parameter reference (docs/parameters.md) and config/<node>.yaml from the declarations.
 
     python -m region_tracking.tools.param_reference [--check] [--out docs/parameters.md]
+    python -m region_tracking.tools.param_reference --yaml [--check]
 
-Each node module lists its parameters as nodes.common.Param entries in PARAMS; this renders
-them, so the reference can never drift from the code (test/test_param_reference.py checks).
+Every parameter is declared once, as a ``param(...)`` field of a config dataclass
+(region_tracking.core.params); each node module's PARAMS is the list of its ParamSpecs. This
+renders them, so neither the reference nor the config files can drift from the code
+(test/test_param_reference.py and test/test_config_files.py check). A config file keeps its
+own header comment and values (a value may differ from the default); its keys, their order
+and their comments are generated.
 """
 
 from __future__ import annotations
@@ -27,6 +32,11 @@ import argparse
 import importlib
 import os
 import sys
+import textwrap
+from typing import Optional
+
+from region_tracking.core.params import ParamSpec
+import yaml
 
 NODES = [
     ('localizer', 'region_tracking.nodes.localizer_node'),
@@ -37,8 +47,15 @@ NODES = [
     ('sim_world', 'region_tracking.nodes.sim_world_node'),
     ('robot', 'region_tracking.nodes.robot'),
 ]
-DEFAULT_OUT = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
-    os.path.abspath(__file__)))), 'docs', 'parameters.md')
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+DEFAULT_OUT = os.path.join(ROOT, 'docs', 'parameters.md')
+CONFIG_DIR = os.path.join(ROOT, 'config')
+
+
+def node_specs(module_name: str) -> list[ParamSpec]:
+    """Return the ParamSpecs a node module declares (its PARAMS)."""
+    from region_tracking.nodes.common import param_specs
+    return param_specs(importlib.import_module(module_name).PARAMS)
 
 
 def _cell(text: str) -> str:
@@ -48,44 +65,108 @@ def _cell(text: str) -> str:
 def render() -> str:
     """Return the Markdown reference of every node's parameters."""
     lines = ['# Parameter reference', '',
-             "Generated from the nodes' own parameter tables by",
-             '`python -m region_tracking.tools.param_reference`; do not edit by hand.',
-             'Every parameter is declared with this description, validated at start-up (a bad',
-             'value stops the node with exit code 2 and the reason) and at run time (refused',
-             'with the reason). Defaults are in `config/<executable>.yaml` too.', '']
+             'Generated from the parameter declarations (`param(...)` fields of the core config',
+             'dataclasses) by `python -m region_tracking.tools.param_reference`; do not edit by',
+             'hand. Every parameter is declared with this description, unit and range (shown by',
+             '`ros2 param describe`), validated at start-up (a bad value stops the node with exit',
+             'code 2 and the reason) and at run time (refused with the reason). Whole numbers',
+             'are accepted for float parameters. Defaults are in `config/<executable>.yaml` too.',
+             '']
     for exe, module_name in NODES:
-        module = importlib.import_module(module_name)
-        lines += [f'## {exe}', '', '| parameter | default | description |', '|---|---|---|']
-        for param in module.PARAMS:
-            flag = ' (read-only)' if param.read_only else ''
-            lines.append(f'| `{param.name}` | `{_cell(repr(param.default))}` | '
-                         f'{_cell(param.description)}{flag} |')
+        lines += [f'## {exe}', '', '| parameter | default | unit | range | description |',
+                  '|---|---|---|---|---|']
+        for spec in node_specs(module_name):
+            flag = ' (read-only)' if spec.read_only else ''
+            rule = spec.range_text()
+            if spec.length is not None:
+                rule = f'{spec.length} values' + (f', each {rule}' if rule else '')
+            lines.append(f'| `{spec.name}` | `{_cell(repr(spec.default))}` | {_cell(spec.unit)} '
+                         f'| {_cell(rule)} | {_cell(spec.description)}{flag} |')
         lines.append('')
     return '\n'.join(lines)
 
 
+def _yaml_value(value) -> str:
+    text = yaml.safe_dump(value, default_flow_style=True, width=1000).strip()
+    return text[:-len('\n...')].strip() if text.endswith('\n...') else text
+
+
+def _comment(spec: ParamSpec) -> list[str]:
+    text = spec.description
+    extras = [spec.unit] if spec.unit else []
+    rule = spec.range_text()
+    if rule:
+        extras.append(rule if spec.choices is not None else 'range ' + rule)
+    if spec.length is not None:
+        extras.append(f'{spec.length} values')
+    if spec.read_only:
+        extras.append('read-only')
+    if extras:
+        text += ' (' + ', '.join(extras) + ')'
+    return textwrap.wrap(text, width=91, initial_indent='    # ', subsequent_indent='    #   ')
+
+
+def render_yaml(exe: str, module_name: str, current: Optional[str] = None) -> str:
+    """
+    Return config/<exe>.yaml: current's header and values, keys and comments from the specs.
+
+    current is the file's present text (None: no header, default values).
+    """
+    header, values = [], {}
+    if current:
+        for line in current.splitlines():
+            if not line.startswith('#'):
+                break
+            header.append(line)
+        data = yaml.safe_load(current) or {}
+        values = (data.get('/**') or {}).get('ros__parameters') or {}
+    lines = header + ['/**:', '  ros__parameters:']
+    for spec in node_specs(module_name):
+        lines += _comment(spec)
+        lines.append(f'    {spec.name}: {_yaml_value(values.get(spec.name, spec.default))}')
+    return '\n'.join(lines) + '\n'
+
+
+def config_path(exe: str) -> str:
+    """Return the path of config/<exe>.yaml."""
+    return os.path.join(CONFIG_DIR, exe + '.yaml')
+
+
+def _read(path: str) -> Optional[str]:
+    try:
+        with open(path, encoding='utf-8') as handle:
+            return handle.read()
+    except FileNotFoundError:
+        return None
+
+
 def main(argv: list | None = None) -> int:
-    """Write (or with --check, verify) the reference file."""
+    """Write (or with --check, verify) the reference file, or with --yaml the config files."""
     parser = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
     parser.add_argument('--out', default=DEFAULT_OUT)
+    parser.add_argument('--yaml', action='store_true',
+                        help='the config/<executable>.yaml files instead of the reference')
     parser.add_argument('--check', action='store_true',
-                        help='exit 1 if the file differs from what the code says')
+                        help='exit 1 if a file differs from what the code says')
     args = parser.parse_args(argv)
-    text = render()
+    if args.yaml:
+        targets = []
+        for exe, module_name in NODES:
+            path = config_path(exe)
+            targets.append((path, render_yaml(exe, module_name, _read(path))))
+    else:
+        targets = [(args.out, render())]
+    stale = [path for path, text in targets if _read(path) != text]
     if args.check:
-        try:
-            with open(args.out, encoding='utf-8') as handle:
-                current = handle.read()
-        except FileNotFoundError:
-            current = ''
-        if current != text:
-            print(f'{args.out} is out of date: run python -m '
-                  'region_tracking.tools.param_reference', file=sys.stderr)
-            return 1
-        return 0
-    with open(args.out, 'w', encoding='utf-8') as handle:
-        handle.write(text)
-    print(f'wrote {args.out}')
+        for path in stale:
+            print(f'{path} is out of date: run python -m region_tracking.tools.param_reference'
+                  + (' --yaml' if args.yaml else ''), file=sys.stderr)
+        return 1 if stale else 0
+    for path, text in targets:
+        if path in stale:
+            with open(path, 'w', encoding='utf-8') as handle:
+                handle.write(text)
+            print(f'wrote {path}')
     return 0
 
 
