@@ -57,10 +57,11 @@ README_PLANNER_RUN = ('ros2 run region_tracking planner --ros-args -r __ns:=/rob
                       '-p strategy:=local_gradient')
 README_TEAM_LAUNCH = 'ros2 launch region_tracking sim_team.launch.py robots:=2 targets:=3'
 README_GOAL_ECHO = 'ros2 topic echo /robot1/goal_pose'
+README_DESCRIBE = 'ros2 param describe /robot1/planner grid_resolution'
 README_RECORD = ('ros2 run region_tracking record -o team_bag --ros-args '
                  '-p use_sim_time:=true')
 README_LINES = [README_ROBOT_LAUNCH, README_ROBOT_RUN, README_PLANNER_RUN, README_TEAM_LAUNCH,
-                README_GOAL_ECHO, README_RECORD]
+                README_GOAL_ECHO, README_DESCRIBE, README_RECORD]
 
 
 def console_scripts() -> dict:
@@ -137,7 +138,7 @@ NODE_RUNS = {
 def emulator(ros2):
     """`ros2 run region_tracking rmp_emulator`: a Segway RMP on a pty; yield its tty path."""
     proc = ros2.start('ros2', 'run', 'region_tracking', 'rmp_emulator', name='rmp_emulator')
-    tty = proc.wait_for(r'RMP emulator ready on serial (\S+)', timeout=60).group(1)
+    tty = proc.wait_for(r'RMP emulator .*ready on serial (\S+)', timeout=60).group(1)
     yield tty
     ros2.interrupt(proc)
 
@@ -377,6 +378,8 @@ def test_team_record_line_from_readme(team):
     shutil.rmtree(os.path.join(ros2.home, 'team_bag'))
     echo = ros2.run(*bash(README_GOAL_ECHO.replace('echo', 'echo --once')), timeout=60)
     assert 'frame_id: map' in echo.stdout, echo.stdout
+    described = ros2.run(*bash(README_DESCRIBE), timeout=60).stdout
+    assert re.search(r'Min value: .*\n.*Max value: ', described), described
 
 
 def test_teammate_joins_the_launched_team(team):

@@ -61,6 +61,11 @@ class PoseHistory:
             return None
         return self._times[-1], self._poses[-1]
 
+    @property
+    def span(self) -> float:
+        """Return the time between the oldest and the newest stored pose, s (0 when empty)."""
+        return self._times[-1] - self._times[0] if self._times else 0.0
+
     def clear(self) -> None:
         """Forget every pose (for example after the clock jumped back)."""
         self._times.clear()

@@ -191,7 +191,8 @@ class PlannerNode(Node):
     def _note_teammate(self, name: str) -> None:
         if name not in self.heard:
             self.heard.add(name)
-            self.get_logger().info(f'teammate {name} heard')
+            if name != self.self_name:
+                self.get_logger().info(f'teammate {name} heard')
 
     # Discovery -----------------------------------------------------------------------------
     def _discover(self) -> None:
@@ -220,7 +221,10 @@ class PlannerNode(Node):
                     PoseArray, topic, lambda msg, n=name: self._on_team_targets(n, msg),
                     RELIABLE_QOS)
             self.team_subs[topic] = sub
-            self.get_logger().info(f'discovered teammate {name}: subscribed to {topic}')
+            if name == self.self_name:  # our own broadcast: a fallback for our own pose
+                self.get_logger().info(f'subscribed to our own {topic}')
+            else:
+                self.get_logger().info(f'discovered teammate {name}: subscribed to {topic}')
         for topic in list(self.team_subs):
             if self.count_publishers(topic) == 0:
                 self.destroy_subscription(self.team_subs.pop(topic))

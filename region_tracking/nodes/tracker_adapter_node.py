@@ -173,6 +173,11 @@ class TrackerAdapterNode(Node):
             return f'detections in frame {frame!r} but no robot pose yet: dropped'
         latest = self.history.latest
         age = (latest[0] - t) if latest else math.nan
+        if reason == ph.TOO_OLD and age <= self.history.duration:
+            # within the history's duration, but it holds less so far (just started)
+            return (f'detections {age:.2f} s older than the newest pose, before the oldest '
+                    f'pose kept ({self.history.span:.2f} s of pose history so far, up to '
+                    f'{self.history.duration} s): dropped')
         if reason == ph.TOO_OLD:
             return (f'detections {age:.2f} s older than the newest pose, beyond the '
                     f'{self.history.duration} s pose history: dropped')

@@ -43,6 +43,8 @@ from rclpy.node import Node
 from rclpy.qos import (QoSDurabilityPolicy, QoSHistoryPolicy, QoSProfile,
                        QoSReliabilityPolicy)
 from region_tracking.tools.topic import message_class
+from rosbags.interfaces import (Qos, QosDurability, QosHistory, QosLiveliness,
+                                QosReliability, QosTime)
 from rosbags.rosbag2 import StoragePlugin, Writer
 from rosbags.typesys import get_typestore, Stores
 
@@ -65,6 +67,27 @@ def select_topics(graph: Iterable[tuple[str, list[str]]], patterns: Iterable[str
         if record_all or any(fnmatch.fnmatchcase(name, p) for p in patterns):
             chosen[name] = types[0]
     return chosen
+
+
+def _bag_time(duration) -> QosTime:
+    nanoseconds = int(duration.nanoseconds)
+    return QosTime(sec=nanoseconds // 1_000_000_000, nsec=nanoseconds % 1_000_000_000)
+
+
+def bag_qos(profile: QoSProfile) -> Qos:
+    """
+    Return a publisher's QoS as rosbag2 metadata's offered_qos_profiles entry.
+
+    `ros2 bag play` replays each topic with the QoS its publishers offered (without it, with
+    the defaults: a latched map would not be latched).
+    """
+    return Qos(history=QosHistory(int(profile.history)), depth=int(profile.depth),
+               reliability=QosReliability(int(profile.reliability)),
+               durability=QosDurability(int(profile.durability)),
+               deadline=_bag_time(profile.deadline), lifespan=_bag_time(profile.lifespan),
+               liveliness=QosLiveliness(int(profile.liveliness)),
+               liveliness_lease_duration=_bag_time(profile.liveliness_lease_duration),
+               avoid_ros_namespace_conventions=bool(profile.avoid_ros_namespace_conventions))
 
 
 class Recorder(Node):
@@ -144,7 +167,9 @@ class Recorder(Node):
                 self.skipped_types.add(type_name)
                 continue
             self.connections[topic] = self.writer.add_connection(
-                topic, type_name, typestore=self.typestore)
+                topic, type_name, typestore=self.typestore,
+                offered_qos_profiles=[bag_qos(i.qos_profile)
+                                      for i in self.get_publishers_info_by_topic(topic)])
             self.counts[topic] = 0
             self._subscribe(topic)
             self.get_logger().info(f'recording {topic} [{type_name}]')
