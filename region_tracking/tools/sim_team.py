@@ -16,7 +16,7 @@
 Run the simulated team: the sim world plus N robot processes on sim time, then the result.
 
     python -m region_tracking.tools.sim_team [--robots 3] [--targets 12] [--duration 120]
-        [--strategy global_max|local_gradient|cog_following] [--seed 0]
+        [--strategy NAME] [--seed 0]
         [--real-time-factor 1.0] [--output DIR] [--no-record] [--no-report]
         [--sim-param NAME:=VALUE]... [--robot-param NAME:=VALUE]...
         [--live [--host 127.0.0.1] [--port 8765]]
