@@ -38,16 +38,18 @@ from typing import Callable, Optional
 import numpy as np
 from region_tracking.experiments.runner import run_job
 from region_tracking.experiments.scenario import dump, parse_range, range_label, Scenario
+from region_tracking.sim.central import CENTRAL
 
 LABELS = {'global_max': 'Global Max', 'local_gradient': 'Local Gradient',
-          'acmommt': 'A-CMOMMT', 'region_plus': 'Region Plus', 'oracle': 'Oracle',
-          'cog_following': 'COG Following'}
+          'acmommt': 'A-CMOMMT', 'region_plus': 'Region Plus', 'oracle': 'Greedy oracle',
+          'cog_following': 'COG Following', 'upper_bound': 'Upper bound',
+          'horizon_cover': 'Horizon Cover'}
 CSV_FIELDS = ['scenario', 'strategy', 'comm_range', 'run', 'seed', 'observation', 'sim_time',
               'wall_time', 'plans', 'exploring', 'isolated', 'overlap', 'reused_from']
 #: Strategies whose runs do not depend on the comm range: COG Following uses no
 #: communication (paper Sec. 4.1) and the oracle knows every target. With reuse_range_free
 #: they run once per seed, at the first range, and that run stands for every range.
-RANGE_FREE = ('cog_following', 'oracle')
+RANGE_FREE = ('cog_following',) + tuple(CENTRAL)
 
 
 def jobs(scenario: Scenario) -> list[tuple]:
