@@ -1,0 +1,130 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+Every message <-> core conversion of the nodes, written once.
+
+Poses (geometry_msgs/Pose <-> :class:`~region_tracking.core.geometry.Pose2D`), stamps
+(builtin_interfaces/Time <-> seconds, "a zero stamp means now") and the row-major 6x6
+covariances of Odometry / PoseWithCovariance (x, y, z, roll, pitch, yaw) and
+TwistWithCovariance (vx, vy, vz, wx, wy, wz).
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Optional, Sequence
+
+from builtin_interfaces.msg import Time
+from geometry_msgs.msg import Pose
+import numpy as np
+from region_tracking.core.geometry import Pose2D, quaternion_from_yaw, yaw_from_quaternion
+
+#: A quaternion whose norm is farther than this from 1 is not a usable orientation.
+QUATERNION_TOLERANCE = 0.1
+
+
+# -- poses ------------------------------------------------------------------------------
+def set_pose(msg: Pose, x: float, y: float, yaw: float) -> Pose:
+    """Fill a geometry_msgs/Pose in place with a planar pose (z = 0, rotation about z)."""
+    msg.position.x, msg.position.y = float(x), float(y)
+    o = msg.orientation
+    o.x, o.y, o.z, o.w = quaternion_from_yaw(float(yaw))
+    return msg
+
+
+def pose_msg(x: float, y: float, yaw: float) -> Pose:
+    """Return a geometry_msgs/Pose of a planar pose."""
+    return set_pose(Pose(), x, y, yaw)
+
+
+def pose_from_2d(pose: Pose2D) -> Pose:
+    """Return the geometry_msgs/Pose of a Pose2D."""
+    return pose_msg(pose.x, pose.y, pose.yaw)
+
+
+def pose_2d(msg: Pose) -> Pose2D:
+    """Return the Pose2D of a geometry_msgs/Pose (yaw from the quaternion as given)."""
+    q = msg.orientation
+    return Pose2D(float(msg.position.x), float(msg.position.y),
+                  yaw_from_quaternion(q.x, q.y, q.z, q.w))
+
+
+def checked_yaw(msg: Pose) -> float:
+    """Yaw of a geometry_msgs/Pose orientation, NaN when it is not a usable quaternion."""
+    q = msg.orientation
+    norm = math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w)
+    if not math.isfinite(norm) or abs(norm - 1.0) > QUATERNION_TOLERANCE:
+        return math.nan
+    return yaw_from_quaternion(q.x / norm, q.y / norm, q.z / norm, q.w / norm)
+
+
+# -- stamps -----------------------------------------------------------------------------
+def seconds(stamp: Time) -> float:
+    """Return a builtin_interfaces/Time in seconds."""
+    return (int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)) * 1e-9
+
+
+def stamp(value: float) -> Time:
+    """Return the builtin_interfaces/Time of value seconds (nanoseconds rounded)."""
+    sec = int(math.floor(value))
+    return Time(sec=sec, nanosec=min(int(round((value - sec) * 1e9)), 999_999_999))
+
+
+def clock_seconds(clock) -> float:
+    """Return the time of an rclpy Clock (e.g. node.get_clock()) in seconds."""
+    return clock.now().nanoseconds * 1e-9
+
+
+def is_zero(value: Time) -> bool:
+    """Return True for a zero stamp (sec = nanosec = 0): by convention "now"."""
+    return value.sec == 0 and value.nanosec == 0
+
+
+def stamp_or_now(value: Time, now: float) -> float:
+    """Return a stamp in seconds, or now (s) when it is zero ("a zero stamp means now")."""
+    return now if is_zero(value) else seconds(value)
+
+
+# -- covariances ------------------------------------------------------------------------
+def diagonal_covariance(variances: Sequence[float]) -> list[float]:
+    """Return the row-major 6x6 covariance with these 6 variances on the diagonal."""
+    values = [0.0] * 36
+    for i, v in enumerate(variances):
+        values[7 * i] = float(v)
+    return values
+
+
+def covariance_from(matrix: np.ndarray, index: Sequence[Optional[int]],
+                    fill: float) -> list[float]:
+    """
+    Return the row-major 6x6 covariance of a state covariance matrix.
+
+    index[i] is the row of matrix for message axis i (None: not estimated, which gets the
+    variance fill on the diagonal and no correlation).
+    """
+    out = np.zeros((6, 6))
+    for i, a in enumerate(index):
+        if a is None:
+            out[i, i] = fill
+            continue
+        for j, b in enumerate(index):
+            if b is not None:
+                out[i, j] = matrix[a, b]
+    return [float(v) for v in out.reshape(-1)]
+
+
+def xy_covariance(covariance: Sequence[float]) -> np.ndarray:
+    """Return the 2x2 (x, y) block of a row-major 6x6 covariance."""
+    return np.array(covariance, dtype=float).reshape(6, 6)[:2, :2]
