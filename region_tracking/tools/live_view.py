@@ -38,10 +38,12 @@ robots that join later appear). Channels served:
     /sim/targets         foxglove.PosesInFrame (sim only)
 
 The scene, transforms and Observation are sent at --rate Hz of wall time (a steady timer, so
-a fast sim does not cost more); a channel nobody subscribes to costs no conversion. Stamps
-and the server's time are the node's clock (sim time under use_sim_time). It binds to
-127.0.0.1 unless told otherwise: --host 0.0.0.0 opens it to the network (the protocol has
-no authentication).
+a fast sim does not cost more). To cost the team little, a channel nobody subscribes to
+costs no conversion, and grids, scans and GPS are not even taken from ROS until a client
+subscribes to their channel; the robot's pose comes from its 5 Hz team/pose broadcast, not
+the 20 Hz odometry/filtered. Stamps and the server's time are the node's clock (sim time
+under use_sim_time). It binds to 127.0.0.1 unless told otherwise: --host 0.0.0.0 opens it
+to the network (the protocol has no authentication).
 """
 
 from __future__ import annotations
@@ -51,7 +53,7 @@ import sys
 from typing import Callable, Optional, Sequence
 
 from geometry_msgs.msg import PoseArray, PoseStamped, PoseWithCovarianceStamped
-from nav_msgs.msg import OccupancyGrid, Odometry
+from nav_msgs.msg import OccupancyGrid
 import rclpy
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
@@ -125,6 +127,7 @@ class LiveView(Node):
         self.observation: Optional[float] = None
         self.observed: Optional[int] = None
         self.robots: dict[str, dict] = {}      # namespace -> its channels
+        self.on_demand: list[list] = []        # [channel, type, topic, callback, qos, sub]
         self.create_subscription(PoseArray, '/sim/targets', self._on_sim_targets, SENSOR_QOS)
         self.create_subscription(PoseArray, '/sim/robots', self._on_sim_robots, SENSOR_QOS)
         self.create_subscription(Float64, '/sim/observation', self._on_observation,
@@ -182,27 +185,39 @@ class LiveView(Node):
         }
         self.robots[ns] = out
         self.team.robot(ns)
+        # Always: what the scene draws (the pose from the robot's own broadcast, 5 Hz; its
+        # odometry/filtered says the same at 20 Hz).
         sub = self.create_subscription
-        sub(Odometry, base + 'odometry/filtered', self._bind(self._on_odometry, ns), SENSOR_QOS)
         sub(PoseWithCovarianceStamped, base + 'team/pose', self._bind(self._on_team_pose, ns),
             RELIABLE_QOS)
         sub(PoseArray, base + 'team/targets', self._bind(self._on_targets, ns), RELIABLE_QOS)
         sub(PoseStamped, base + 'goal_pose', self._bind(self._on_goal, ns), RELIABLE_QOS)
+        # Only while a client subscribes to the channel (_reconcile): grids, scans, GPS.
         for name in ('planner/urgency', 'planner/utility'):
-            sub(OccupancyGrid, base + name, self._bind(self._on_grid, ns, name), RELIABLE_QOS)
-        sub(LaserScan, base + 'scan', self._bind(self._on_scan, ns), SENSOR_QOS)
-        sub(NavSatFix, base + 'gps/fix', self._bind(self._on_fix, ns), SENSOR_QOS)
+            self.on_demand.append([out[name], OccupancyGrid, base + name,
+                                   self._bind(self._on_grid, ns, name), RELIABLE_QOS, None])
+        self.on_demand.append([out['scan'], LaserScan, base + 'scan',
+                               self._bind(self._on_scan, ns), SENSOR_QOS, None])
+        self.on_demand.append([out['gps/fix'], NavSatFix, base + 'gps/fix',
+                               self._bind(self._on_fix, ns), SENSOR_QOS, None])
         self.get_logger().info(f'live view: robot {ns}')
+
+    def _reconcile(self) -> None:
+        """Subscribe to an on-demand ROS topic while its channel has a client, not longer."""
+        for entry in self.on_demand:
+            channel, kind, topic, callback, qos, subscription = entry
+            wanted = channel.has_sinks()
+            if wanted and subscription is None:
+                entry[5] = self.create_subscription(kind, topic, callback, qos)
+            elif not wanted and subscription is not None:
+                self.destroy_subscription(subscription)
+                entry[5] = None
 
     @staticmethod
     def _bind(callback: Callable, *bound) -> Callable:
         return lambda msg: callback(msg, *bound)
 
     # --- callbacks: plain data into the team view, on-demand Foxglove conversions --------
-    def _on_odometry(self, msg: Odometry, ns: str) -> None:
-        p = msg.pose.pose
-        self.team.set_pose(ns, p.position.x, p.position.y, _yaw(p.orientation))
-
     def _on_team_pose(self, msg: PoseWithCovarianceStamped, ns: str) -> None:
         p = msg.pose.pose
         self.team.set_pose(ns, p.position.x, p.position.y, _yaw(p.orientation))
@@ -278,6 +293,7 @@ class LiveView(Node):
 
     # --- the periodic picture ------------------------------------------------------------
     def _tick(self) -> None:
+        self._reconcile()
         now = self._now_ns()
         self.server.broadcast_time(now)
         if self.scene.has_sinks():
