@@ -48,8 +48,14 @@ MAX_BOUNDS_SIDE = 1e5
 class PlannerNodeConfig:
     """The planner node's own parameters (the algorithm's are PlannerConfig's)."""
 
-    update_rate: float = param(2.0, 'Rate of planning and of goal_pose.', unit='Hz', low=0.01,
-                               high=100.0)
+    update_rate: float = param(2.0, 'Least rate of planning and of goal_pose (it also plans '
+                               'when new team information arrives, up to max_replan_rate).',
+                               unit='Hz', low=0.01, high=100.0)
+    max_replan_rate: float = param(20.0, 'Most plans per second when new team information '
+                                   '(a changed team/targets, a new teammate) arrives; news '
+                                   'sooner than 1/max_replan_rate after the last plan waits '
+                                   'for it. 0 = plan only at update_rate.', unit='Hz',
+                                   low=0.0, high=1000.0)
     map_rate: float = param(0.5, 'Rate of planner/urgency and planner/utility (0 = never).',
                             unit='Hz', low=0.0, high=10.0)
     discovery_period: float = param(1.0, 'Period of the graph scan for teammates.', unit='s',
@@ -189,8 +195,9 @@ class NavigatorNodeConfig:
 class TrackerAdapterConfig:
     """The tracker_adapter node's parameters."""
 
-    broadcast_rate: float = param(5.0, 'Rate of team/pose and team/targets.', unit='Hz',
-                                  low=0.1, high=100.0)
+    broadcast_rate: float = param(5.0, 'Rate of team/pose and team/targets while no detections '
+                                  'arrive (each detections message is broadcast at once).',
+                                  unit='Hz', low=0.1, high=100.0)
     bounds: list = param([0.0, 0.0, 50.0, 50.0], 'Environment [xmin, ymin, xmax, ymax] in the '
                          'map frame; targets outside are dropped (default: the sim world); '
                          f'xmin < xmax, ymin < ymax, each side at most {MAX_BOUNDS_SIDE:g} m.',

@@ -42,7 +42,7 @@ from rclpy.parameter import Parameter
 from rclpy.qos import (qos_profile_sensor_data, QoSDurabilityPolicy, QoSHistoryPolicy,
                        QoSProfile, QoSReliabilityPolicy)
 from region_tracking.core.params import check, coerce, ParamSpec, specs
-from region_tracking.nodes.guard import GuardedExecutor
+from region_tracking.nodes.lean_executor import LeanExecutor
 
 # QoS per REP 2003: sensor drivers (the RMP driver, the sim's sensors) publish with the
 # default profile (reliable, volatile), so a default-QoS subscriber (many tools, Nav2) gets
@@ -283,7 +283,9 @@ def add_combination_check(node: Node, values: dict, build: Callable[[dict], Any]
 
 def spin_nodes(nodes: Sequence[Node]) -> None:
     """Spin nodes on one executor until shutdown (SIGINT or SIGTERM), then destroy them."""
-    executor = GuardedExecutor()  # a failing callback is logged and skipped (nodes/guard.py)
+    # A failing callback is logged and skipped (nodes/guard.py); QoS events and services are
+    # waited on only every so often (nodes/lean_executor.py).
+    executor = LeanExecutor()
     for node in nodes:
         executor.add_node(node)
     try:

@@ -39,13 +39,12 @@ from typing import Optional
 from nav_msgs.msg import Odometry
 import numpy as np
 from rclpy.node import Node
-from rclpy.time import Time
 from region_tracking.core import ekf as core
 from region_tracking.core.ekf import (EkfConfig, gps_covariance, GpsMeasurement, imu_variance,
                                       imu_yaw, ImuMeasurement, SpeedMeasurement, UnicycleEkf)
 from region_tracking.core.geodesy import Datum, enu_from_geodetic
-from region_tracking.core.geometry import quaternion_from_yaw
 from region_tracking.core.node_configs import LocalizerConfig
+from region_tracking.nodes import convert
 from region_tracking.nodes.common import (add_combination_check, declare_parameters,
                                           param_specs, ParameterError, RELIABLE_QOS, run_node,
                                           SENSOR_QOS, ThrottledWarnings, validate_config)
@@ -60,10 +59,6 @@ WARN_PERIOD = 5.0
 
 #: The parameters (declared once in region_tracking.core.node_configs).
 PARAMS = param_specs(LocalizerConfig)
-
-
-def _seconds(stamp) -> float:
-    return Time.from_msg(stamp).nanoseconds * 1e-9
 
 
 class LocalizerNode(Node):
@@ -106,10 +101,10 @@ class LocalizerNode(Node):
     # ------------------------------------------------------------------ helpers
     def _stamp(self, header, what: str) -> Optional[float]:
         """Return the message time in s (a zero stamp is now), or None if in the future."""
-        now = self.get_clock().now().nanoseconds * 1e-9
-        if header.stamp.sec == 0 and header.stamp.nanosec == 0:
+        now = convert.clock_seconds(self.get_clock())
+        if convert.is_zero(header.stamp):
             return now
-        t = _seconds(header.stamp)
+        t = convert.seconds(header.stamp)
         if now > 0.0 and t > now + self.params['max_future']:
             self._warn(f'{what} stamped {t - now:.2f} s in the future: dropped')
             return None
@@ -239,28 +234,13 @@ class LocalizerNode(Node):
         msg.header.stamp = stamp
         msg.header.frame_id = MAP_FRAME
         msg.child_frame_id = self.params['base_frame']
-        msg.pose.pose.position.x = float(x[core.X])
-        msg.pose.pose.position.y = float(x[core.Y])
-        qx, qy, qz, qw = quaternion_from_yaw(float(x[core.YAW]))
-        o = msg.pose.pose.orientation
-        o.x, o.y, o.z, o.w = qx, qy, qz, qw
-        pose_cov = np.diag([0.0, 0.0, PLANAR_VARIANCE, PLANAR_VARIANCE, PLANAR_VARIANCE, 0.0])
-        index = [core.X, core.Y, None, None, None, core.YAW]
-        twist_cov = np.diag([0.0, PLANAR_VARIANCE, PLANAR_VARIANCE, PLANAR_VARIANCE,
-                             PLANAR_VARIANCE, 0.0])
-        twist_index = [core.V, None, None, None, None, core.W]
-        for i, a in enumerate(index):
-            for j, b in enumerate(index):
-                if a is not None and b is not None:
-                    pose_cov[i, j] = P[a, b]
-        for i, a in enumerate(twist_index):
-            for j, b in enumerate(twist_index):
-                if a is not None and b is not None:
-                    twist_cov[i, j] = P[a, b]
-        msg.pose.covariance = [float(v) for v in pose_cov.reshape(-1)]
+        convert.set_pose(msg.pose.pose, x[core.X], x[core.Y], x[core.YAW])
+        msg.pose.covariance = convert.covariance_from(
+            P, [core.X, core.Y, None, None, None, core.YAW], PLANAR_VARIANCE)
         msg.twist.twist.linear.x = float(x[core.V])
         msg.twist.twist.angular.z = float(x[core.W])
-        msg.twist.covariance = [float(v) for v in twist_cov.reshape(-1)]
+        msg.twist.covariance = convert.covariance_from(
+            P, [core.V, None, None, None, None, core.W], PLANAR_VARIANCE)
         return msg
 
 

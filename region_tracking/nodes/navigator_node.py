@@ -39,9 +39,10 @@ from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from nav_msgs.msg import Odometry
 import numpy as np
 from rclpy.node import Node
-from region_tracking.core.geometry import compose, Pose2D, yaw_from_quaternion
+from region_tracking.core.geometry import compose, Pose2D
 from region_tracking.core.node_configs import NavigatorNodeConfig
 from region_tracking.core.vfh import VfhParams, VfhPlus
+from region_tracking.nodes import convert
 from region_tracking.nodes.common import (add_combination_check, declare_parameters,
                                           LATCHED_QOS, param_specs, ParameterError,
                                           RELIABLE_QOS, run_node, SENSOR_QOS, ThrottledWarnings)
@@ -108,7 +109,7 @@ class NavigatorNode(Node):
     # -- inputs ---------------------------------------------------------------------------
 
     def _now(self) -> float:
-        return self.get_clock().now().nanoseconds * 1e-9
+        return convert.clock_seconds(self.get_clock())
 
     def _on_goal(self, msg: PoseStamped) -> None:
         frame = self.params['global_frame']
@@ -132,12 +133,12 @@ class NavigatorNode(Node):
             self._warn(f"odometry/filtered in frame '{msg.header.frame_id}', expected "
                        f"'{frame}': dropped")
             return
-        p, q = msg.pose.pose.position, msg.pose.pose.orientation
+        q = msg.pose.pose.orientation
         norm = math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w)
         if not (math.isfinite(norm) and norm > 1e-6):
             self._warn('odometry/filtered orientation is not a valid quaternion: dropped')
             return
-        pose = Pose2D(p.x, p.y, yaw_from_quaternion(q.x, q.y, q.z, q.w))
+        pose = convert.pose_2d(msg.pose.pose)
         if not pose.is_finite():
             self._warn('odometry/filtered pose is not finite: dropped')
             return

@@ -40,10 +40,10 @@ from geometry_msgs.msg import PoseArray, PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import OccupancyGrid, Odometry
 import numpy as np
 from rclpy.node import Node
-from region_tracking.core.geometry import Pose2D, quaternion_from_yaw, yaw_from_quaternion
 from region_tracking.core.node_configs import PlannerNodeConfig
 from region_tracking.core.planner import PlannerConfig, RegionPlanner
 from region_tracking.core.team import TeamState, valid_covariance
+from region_tracking.nodes import convert
 from region_tracking.nodes.common import (add_combination_check, declare_parameters,
                                           param_specs, ParameterError, RELIABLE_QOS, run_node,
                                           SENSOR_QOS, ThrottledWarnings)
@@ -59,10 +59,6 @@ _TEAM_TOPIC = re.compile(r'^(.*)/team/(pose|targets)$')
 PARAMS = param_specs(PlannerConfig, PlannerNodeConfig)
 
 _CONFIG_FIELDS = {f.name for f in dataclasses.fields(PlannerConfig)}
-
-
-def _stamp_seconds(clock_now) -> float:
-    return clock_now.nanoseconds * 1e-9
 
 
 class PlannerNode(Node):
@@ -140,7 +136,7 @@ class PlannerNode(Node):
 
     # Inputs --------------------------------------------------------------------------------
     def _now(self) -> float:
-        return _stamp_seconds(self.get_clock().now())
+        return convert.clock_seconds(self.get_clock())
 
     def _pose_in(self, name: str, frame: str, pose, covariance, source: str) -> None:
         if frame != self.frame:
@@ -151,7 +147,7 @@ class PlannerNode(Node):
         if not all(math.isfinite(v) for v in values):
             self._warn(f'dropped {source} of {name}: non-finite pose')
             return
-        cov = np.array(covariance, dtype=float).reshape(6, 6)[:2, :2]
+        cov = convert.xy_covariance(covariance)
         if not np.isfinite(cov).all():
             self._warn(f'dropped {source} of {name}: non-finite covariance')
             return
@@ -161,8 +157,7 @@ class PlannerNode(Node):
             self._warn(f'dropped {source} of {name}: xy covariance is not symmetric positive '
                        f'semi-definite')
             return
-        pose2d = Pose2D(float(p.x), float(p.y), yaw_from_quaternion(q.x, q.y, q.z, q.w))
-        if not self.team.update_pose(name, pose2d, cov, self._now()):
+        if not self.team.update_pose(name, convert.pose_2d(pose), cov, self._now()):
             self._warn(f'dropped {source} of {name}: pose ({p.x:.2f}, {p.y:.2f}) outside bounds '
                        f'{list(self.planner.config.bounds)}', key=f'{source} {name} bounds')
 
@@ -253,10 +248,7 @@ class PlannerNode(Node):
         msg = PoseStamped()
         msg.header.stamp = self.get_clock().now().to_msg()
         msg.header.frame_id = self.frame
-        msg.pose.position.x, msg.pose.position.y = goal.x, goal.y
-        qx, qy, qz, qw = quaternion_from_yaw(goal.yaw)
-        o = msg.pose.orientation
-        o.x, o.y, o.z, o.w = qx, qy, qz, qw
+        convert.set_pose(msg.pose, goal.x, goal.y, goal.yaw)
         self.goal_pub.publish(msg)
         summary = (plan.strategy, plan.reason, plan.robots, plan.targets)
         if summary != self.last_reason:

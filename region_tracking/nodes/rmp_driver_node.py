@@ -38,13 +38,14 @@ from nav_msgs.msg import Odometry
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from region_tracking.core import rmp_protocol as rp
-from region_tracking.core.geometry import quaternion_from_rpy, quaternion_from_yaw
+from region_tracking.core.geometry import quaternion_from_rpy
 from region_tracking.core.node_configs import RmpDriverConfig
 from region_tracking.core.rmp_kinematics import CommandShaper, WheelOdometry
 from region_tracking.drivers.can_transport import CanTransport
 from region_tracking.drivers.link import RmpLink
 from region_tracking.drivers.serial_transport import SerialTransport
 from region_tracking.drivers.transport import Backoff
+from region_tracking.nodes import convert
 from region_tracking.nodes.common import (add_combination_check, declare_parameters,
                                           param_specs, RELIABLE_QOS, run_node, SENSOR_QOS,
                                           validate_config)
@@ -275,20 +276,12 @@ class RmpDriverNode(Node):
         msg.header.frame_id = self.params['odom_frame']
         msg.child_frame_id = self.params['base_frame']
         pose = self.odometry.pose
-        msg.pose.pose.position.x = pose.x
-        msg.pose.pose.position.y = pose.y
-        q = quaternion_from_yaw(pose.yaw)
-        (msg.pose.pose.orientation.x, msg.pose.pose.orientation.y,
-         msg.pose.pose.orientation.z, msg.pose.pose.orientation.w) = q
+        convert.set_pose(msg.pose.pose, pose.x, pose.y, pose.yaw)
         big = 1e6
-        msg.pose.covariance = [0.0] * 36
-        for i, v in enumerate((1e-3, 1e-3, big, big, big, 1e-2)):
-            msg.pose.covariance[7 * i] = v
+        msg.pose.covariance = convert.diagonal_covariance((1e-3, 1e-3, big, big, big, 1e-2))
         msg.twist.twist.linear.x = 0.5 * (s.left_wheel_speed + s.right_wheel_speed)
         msg.twist.twist.angular.z = s.yaw_rate
-        msg.twist.covariance = [0.0] * 36
-        for i, v in enumerate((1e-3, 1e-3, big, big, big, 1e-3)):
-            msg.twist.covariance[7 * i] = v
+        msg.twist.covariance = convert.diagonal_covariance((1e-3, 1e-3, big, big, big, 1e-3))
         return msg
 
     def _imu_msg(self, s: rp.RmpStatus, stamp) -> Imu:

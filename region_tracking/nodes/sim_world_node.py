@@ -35,13 +35,14 @@ import math
 import time
 
 from builtin_interfaces.msg import Time
-from geometry_msgs.msg import Point, Pose, PoseArray, Twist
+from geometry_msgs.msg import Point, PoseArray, Twist
 from nav_msgs.msg import Odometry
 import numpy as np
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from region_tracking.core.geodesy import Datum
-from region_tracking.core.geometry import Pose2D, quaternion_from_yaw
+from region_tracking.core.geometry import Pose2D
+from region_tracking.nodes import convert
 from region_tracking.nodes.common import (add_combination_check, declare_parameters,
                                           param_specs, ParameterError, RELIABLE_QOS, run_node,
                                           SENSOR_QOS, validate_config)
@@ -60,20 +61,6 @@ from visualization_msgs.msg import Marker, MarkerArray
 PARAMS = param_specs(SimWorldNodeConfig)
 
 TICK = 0.02  # wall seconds between timer callbacks
-
-
-def _stamp(seconds: float) -> Time:
-    sec = int(math.floor(seconds))
-    return Time(sec=sec, nanosec=min(int(round((seconds - sec) * 1e9)), 999_999_999))
-
-
-def _pose_msg(x: float, y: float, yaw: float) -> Pose:
-    msg = Pose()
-    msg.position.x, msg.position.y = float(x), float(y)
-    qx, qy, qz, qw = quaternion_from_yaw(float(yaw))
-    msg.orientation.x, msg.orientation.y = qx, qy
-    msg.orientation.z, msg.orientation.w = qz, qw
-    return msg
 
 
 class SimWorldNode(Node):
@@ -219,11 +206,11 @@ class SimWorldNode(Node):
             self._rebase()
         if self._pub_clock is not None and self.sim.time > self._clock_sent:
             self._clock_sent = self.sim.time  # only when time moved: /clock never repeats
-            self._pub_clock.publish(ClockMsg(clock=_stamp(self.sim.time)))
+            self._pub_clock.publish(ClockMsg(clock=convert.stamp(self.sim.time)))
 
     def _now(self, sim_time: float) -> Time:
         if self.params['publish_clock']:
-            return _stamp(sim_time)
+            return convert.stamp(sim_time)
         return self.get_clock().now().to_msg()
 
     # -- publishing -----------------------------------------------------------------------
@@ -249,7 +236,7 @@ class SimWorldNode(Node):
             msg = PoseArray()
             msg.header.stamp = stamp
             msg.header.frame_id = self._frame(name, 'base_link')
-            msg.poses = [_pose_msg(x, y, 0.0) for x, y in np.asarray(data).reshape(-1, 2)]
+            msg.poses = [convert.pose_msg(x, y, 0.0) for x, y in np.asarray(data).reshape(-1, 2)]
             io['detections'].publish(msg)
 
     def _odom_msg(self, name: str, stamp: Time, snap) -> Odometry:
@@ -257,19 +244,17 @@ class SimWorldNode(Node):
         msg.header.stamp = stamp
         msg.header.frame_id = self._frame(name, 'odom')
         msg.child_frame_id = self._frame(name, 'base_link')
-        msg.pose.pose = _pose_msg(snap.pose.x, snap.pose.y, snap.pose.yaw)
+        msg.pose.pose = convert.pose_msg(snap.pose.x, snap.pose.y, snap.pose.yaw)
         pos_var, yaw_var = snap.pose_variance
-        cov = np.zeros((6, 6))
-        cov[0, 0] = cov[1, 1] = pos_var
-        cov[2, 2] = cov[3, 3] = cov[4, 4] = 1e6  # z, roll, pitch: not measured
-        cov[5, 5] = yaw_var
-        msg.pose.covariance = cov.reshape(-1).tolist()
+        # z, roll, pitch: not measured
+        msg.pose.covariance = convert.diagonal_covariance(
+            (pos_var, pos_var, 1e6, 1e6, 1e6, yaw_var))
         msg.twist.twist.linear.x = float(snap.velocity[0])
         msg.twist.twist.angular.z = float(snap.velocity[1])
-        tcov = np.zeros((6, 6))
-        tcov[0, 0], tcov[5, 5] = snap.twist_variance
-        tcov[1, 1] = tcov[2, 2] = tcov[3, 3] = tcov[4, 4] = 1e-6  # non-holonomic: ~0
-        msg.twist.covariance = tcov.reshape(-1).tolist()
+        v_var, w_var = snap.twist_variance
+        # vy, vz, wx, wy: non-holonomic, ~0
+        msg.twist.covariance = convert.diagonal_covariance(
+            (v_var, 1e-6, 1e-6, 1e-6, 1e-6, w_var))
         return msg
 
     def _imu_msg(self, name: str, stamp: Time, reading) -> Imu:
@@ -320,12 +305,12 @@ class SimWorldNode(Node):
         world = self.sim.world
         targets = PoseArray()
         targets.header.stamp, targets.header.frame_id = stamp, 'map'
-        targets.poses = [_pose_msg(x, y, h) for (x, y), h in
+        targets.poses = [convert.pose_msg(x, y, h) for (x, y), h in
                          zip(world.targets_xy(), world.target_headings())]
         self._pub_targets.publish(targets)
         robots = PoseArray()
         robots.header.stamp, robots.header.frame_id = stamp, 'map'
-        robots.poses = [_pose_msg(*row) for row in world.robot_poses()]
+        robots.poses = [convert.pose_msg(*row) for row in world.robot_poses()]
         self._pub_robots.publish(robots)
         for name in world.robot_names:
             io = self._robot_io.get(name)
@@ -336,7 +321,7 @@ class SimWorldNode(Node):
             msg = Odometry()
             msg.header.stamp, msg.header.frame_id = stamp, 'map'
             msg.child_frame_id = self._frame(name, 'base_link')
-            msg.pose.pose = _pose_msg(pose.x, pose.y, pose.yaw)
+            msg.pose.pose = convert.pose_msg(pose.x, pose.y, pose.yaw)
             msg.twist.twist.linear.x, msg.twist.twist.angular.z = v, w
             io['truth'].publish(msg)
         self._pub_obs.publish(Float64(data=float(self.sim.meter.value)))
@@ -366,20 +351,20 @@ class SimWorldNode(Node):
             pose = world.robot_pose(name)
             body = Marker(ns='robots', id=i, type=Marker.CYLINDER, action=Marker.ADD)
             body.header.stamp, body.header.frame_id = stamp, 'map'
-            body.pose = _pose_msg(pose.x, pose.y, pose.yaw)
+            body.pose = convert.pose_msg(pose.x, pose.y, pose.yaw)
             body.scale.x = body.scale.y = 2.0 * world.config.robot_radius
             body.scale.z = 0.8
             body.color = ColorRGBA(r=0.2, g=0.3, b=0.9, a=1.0)
             label = Marker(ns='robot_names', id=i, type=Marker.TEXT_VIEW_FACING,
                            action=Marker.ADD, text=name)
             label.header.stamp, label.header.frame_id = stamp, 'map'
-            label.pose = _pose_msg(pose.x, pose.y, 0.0)
+            label.pose = convert.pose_msg(pose.x, pose.y, 0.0)
             label.pose.position.z = 1.4
             label.scale.z = 0.6
             label.color = ColorRGBA(r=1.0, g=1.0, b=1.0, a=1.0)
             ring = Marker(ns='sensing_range', id=i, type=Marker.LINE_STRIP, action=Marker.ADD)
             ring.header.stamp, ring.header.frame_id = stamp, 'map'
-            ring.pose = _pose_msg(pose.x, pose.y, 0.0)
+            ring.pose = convert.pose_msg(pose.x, pose.y, 0.0)
             ring.scale.x = 0.05
             ring.color = ColorRGBA(r=0.2, g=0.3, b=0.9, a=0.6)
             ring.points = circle

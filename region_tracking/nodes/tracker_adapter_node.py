@@ -35,17 +35,17 @@ import math
 import sys
 from typing import Optional
 
-from geometry_msgs.msg import Pose, PoseArray, PoseWithCovarianceStamped
+from geometry_msgs.msg import PoseArray, PoseWithCovarianceStamped
 from nav_msgs.msg import Odometry
 import numpy as np
 from rclpy.node import Node
-from rclpy.time import Time
 
 from region_tracking.core import pose_history as ph
 from region_tracking.core.detections import detections_to_targets, TargetSet
-from region_tracking.core.geometry import Pose2D, quaternion_from_yaw, yaw_from_quaternion
+from region_tracking.core.geometry import Pose2D
 from region_tracking.core.node_configs import TrackerAdapterConfig
 from region_tracking.core.pose_history import PoseHistory
+from region_tracking.nodes import convert
 from region_tracking.nodes.common import (add_combination_check, declare_parameters,
                                           param_specs, RELIABLE_QOS, run_node, SENSOR_QOS,
                                           ThrottledWarnings, validate_config)
@@ -57,19 +57,6 @@ WARN_PERIOD = 5.0
 
 #: The parameters (declared once in region_tracking.core.node_configs).
 PARAMS = param_specs(TrackerAdapterConfig)
-
-
-def _seconds(stamp) -> float:
-    return Time.from_msg(stamp).nanoseconds * 1e-9
-
-
-def _pose_yaw(pose) -> float:
-    """Yaw of a geometry_msgs/Pose orientation, NaN when it is not a usable quaternion."""
-    q = pose.orientation
-    norm = math.sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w)
-    if not math.isfinite(norm) or abs(norm - 1.0) > 0.1:
-        return math.nan
-    return yaw_from_quaternion(q.x / norm, q.y / norm, q.z / norm, q.w / norm)
 
 
 class TrackerAdapterNode(Node):
@@ -107,12 +94,10 @@ class TrackerAdapterNode(Node):
             self._timer = self.create_timer(1.0 / changed['broadcast_rate'], self._broadcast)
 
     def _now(self) -> float:
-        return self.get_clock().now().nanoseconds * 1e-9
+        return convert.clock_seconds(self.get_clock())
 
     def _stamp(self, header) -> float:
-        if header.stamp.sec == 0 and header.stamp.nanosec == 0:
-            return self._now()
-        return _seconds(header.stamp)
+        return convert.stamp_or_now(header.stamp, self._now())
 
     # ------------------------------------------------------------------ callbacks
     def _on_odometry(self, msg: Odometry) -> None:
@@ -122,7 +107,7 @@ class TrackerAdapterNode(Node):
                            f'{MAP_FRAME!r}: dropped')
                 return
             p = msg.pose.pose.position
-            yaw = _pose_yaw(msg.pose.pose)
+            yaw = convert.checked_yaw(msg.pose.pose)
             pose = Pose2D(p.x, p.y, yaw)
             covariance = np.asarray(msg.pose.covariance, dtype=float)
             if not pose.is_finite() or not np.all(np.isfinite(covariance)):
@@ -151,7 +136,8 @@ class TrackerAdapterNode(Node):
                 if robot is None:
                     self._warn(self._lookup_failure(reason, t, msg.header.frame_id))
                     return
-            points = np.array([[p.position.x, p.position.y, _pose_yaw(p)] for p in msg.poses],
+            points = np.array([[p.position.x, p.position.y, convert.checked_yaw(p)]
+                               for p in msg.poses],
                               dtype=float).reshape(-1, 3)
             latest = self.history.latest
             reference = None if latest is None else (latest[1].x, latest[1].y)
@@ -206,12 +192,7 @@ class TrackerAdapterNode(Node):
         targets.header.stamp = stamp
         targets.header.frame_id = MAP_FRAME
         for x, y, yaw in self.targets.current(now_s):
-            pose = Pose()
-            pose.position.x, pose.position.y = float(x), float(y)
-            qx, qy, qz, qw = quaternion_from_yaw(float(yaw))
-            pose.orientation.x, pose.orientation.y = qx, qy
-            pose.orientation.z, pose.orientation.w = qz, qw
-            targets.poses.append(pose)
+            targets.poses.append(convert.pose_msg(x, y, yaw))
         self._pub_targets.publish(targets)
 
 
