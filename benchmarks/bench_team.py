@@ -18,8 +18,8 @@ The team over real DDS: detection -> goal_pose latency, and CPU per robot proces
 Latency: one `robot` process (its four nodes, wall time, default config) on the sim world's
 sensors, with the sim's own detections off. A probe publishes a tracker's detections
 (robot frame, 5 Hz) of one static target that jumps between two places 12 m apart at
-random phases of the planner's timer, and times, on its own clock, the first goal_pose
-closer to the new place than to the old one.
+random times, and times, on its own clock, the first goal_pose closer to the new place than
+to the old one (detections -> tracker_adapter -> team/targets -> planner -> goal_pose).
 
 CPU: the sim world (3 robots, 12 targets, 1x real time, /clock) and three `robot` processes
 on sim time; CPU time from /proc over a window after warm-up, in percent of one core.
@@ -41,7 +41,7 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, 'test'))
 sys.path.insert(0, ROOT)
 
-JUMPS = 12          # target jumps timed
+JUMPS = 40          # target jumps timed
 JUMP_PERIOD = 1.5   # s between jumps, plus a random 0-0.5 s
 CPU_WARMUP = 6.0    # s after every robot is up
 CPU_WINDOW = 15.0   # s measured
@@ -148,14 +148,18 @@ def bench_latency(RosEnv):
         latencies = json.loads(line.split(' ', 1)[1]) if line else []
     finally:
         env.close()
-    note = (f'{len(latencies)} of {JUMPS} jumps answered within {JUMP_PERIOD} s; planner '
-            'update_rate 2 Hz (default) bounds it')
     p50, p99 = _percentile(latencies, 0.5), _percentile(latencies, 0.99)
+    slowest = ', '.join(f'{1e3 * v:.0f}' for v in sorted(latencies)[-3:])
+    note = (f'{len(latencies)} of {JUMPS} jumps answered within {JUMP_PERIOD} s (slowest '
+            f'{slowest} ms); the adapter broadcasts each detections message, the planner '
+            f'replans on news (max_replan_rate 20 Hz, bursts of 2); {os.cpu_count()} CPUs, '
+            f'load average {os.getloadavg()[0]:.1f} (shared machine)')
     return [
         {'name': 'detection -> goal_pose latency p50', 'value': p50 * 1e3, 'unit': 'ms',
-         'goal': '< 500 ms', 'met': bool(p50 < 0.5), 'note': note},
+         'goal': '', 'met': None, 'note': note},
         {'name': 'detection -> goal_pose latency p99', 'value': p99 * 1e3, 'unit': 'ms',
-         'goal': '< 1000 ms', 'met': bool(p99 < 1.0), 'note': note},
+         'goal': '<= 50 ms', 'met': bool(p99 <= 0.05 and len(latencies) == JUMPS),
+         'note': note},
     ]
 
 
