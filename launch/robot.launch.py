@@ -61,6 +61,10 @@ def _planner(context):
 def generate_launch_description():
     """Declare the arguments and the five nodes of one robot."""
     return LaunchDescription([
+        # launch's own argument: seconds from Ctrl-C (SIGINT) to SIGTERM; its default of 5 s
+        # is too short for a team cleaning up at once on a loaded 2-core machine
+        DeclareLaunchArgument('sigterm_timeout', default_value='20',
+                              description='s a node has to exit after SIGINT before SIGTERM'),
         DeclareLaunchArgument('namespace', default_value='robot1',
                               description='the robot name; every topic lives under it'),
         DeclareLaunchArgument('params_file', default_value=_config('robot.yaml'),

@@ -87,6 +87,10 @@ def _team(context):
 def generate_launch_description():
     """Declare the arguments; the sim world and the robots start once they are checked."""
     return LaunchDescription([
+        # launch's own argument: seconds from Ctrl-C (SIGINT) to SIGTERM; its default of 5 s
+        # is too short for a team cleaning up at once on a loaded 2-core machine
+        DeclareLaunchArgument('sigterm_timeout', default_value='20',
+                              description='s a node has to exit after SIGINT before SIGTERM'),
         DeclareLaunchArgument('robots', default_value='3', description='team size N (1-100)'),
         DeclareLaunchArgument('targets', default_value='12', description='targets at start'),
         DeclareLaunchArgument('seed', default_value='1', description='sim random seed'),

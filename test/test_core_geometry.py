@@ -21,8 +21,9 @@ from hypothesis import strategies as st
 import numpy as np
 import pytest
 from region_tracking.core.geodesy import Datum, enu_from_geodetic, geodetic_from_enu
-from region_tracking.core.geometry import (compose, Pose2D, quaternion_from_rpy,
-                                           quaternion_from_yaw, to_global,
+from region_tracking.core.frames import FrameConfig, Frames, prefixed
+from region_tracking.core.geometry import (compose, inverse, parent_of_odometry, Pose2D,
+                                           quaternion_from_rpy, quaternion_from_yaw, to_global,
                                            to_local, wrap_angle, yaw_from_quaternion)
 
 angles = st.floats(-10.0, 10.0)
@@ -92,3 +93,26 @@ def test_quaternion_from_rpy_is_unit_and_matches_yaw(roll, pitch, yaw):
     # Rotating x by pitch about y tilts it down: z = -sin(pitch) (right-handed).
     x, y, z, w = quaternion_from_rpy(0.0, pitch, 0.0)
     assert math.isclose(2.0 * (x * z - w * y), -math.sin(pitch), abs_tol=1e-9)
+
+
+@given(coords, coords, angles, coords, coords, angles)
+def test_map_to_odom_composes_back_to_the_map_pose(x, y, yaw, ox, oy, oyaw):
+    """REP 105: (map -> odom) composed with (odom -> base) is the base's pose in map."""
+    map_base, odom_base = Pose2D(x, y, yaw), Pose2D(ox, oy, oyaw)
+    back = compose(parent_of_odometry(map_base, odom_base), odom_base)
+    assert back.x == pytest.approx(x, abs=1e-6) and back.y == pytest.approx(y, abs=1e-6)
+    assert math.isclose(wrap_angle(back.yaw - yaw), 0.0, abs_tol=1e-9)
+    identity = compose(map_base, inverse(map_base))
+    assert abs(identity.x) < 1e-6 and abs(identity.y) < 1e-6 and abs(identity.yaw) < 1e-9
+
+
+def test_robot_frames_carry_the_namespace():
+    frames = Frames.of(FrameConfig(), '/robot1')
+    assert (frames.world, frames.odom, frames.base, frames.laser) == \
+        ('map', 'robot1/odom', 'robot1/base_link', 'robot1/laser')
+    assert Frames.of(FrameConfig(), '/').base == 'base_link'
+    assert prefixed('other/base_link', '/robot1') == 'other/base_link'
+    with pytest.raises(ValueError):
+        FrameConfig(base_frame='map').validate()
+    with pytest.raises(ValueError):
+        FrameConfig(odom_frame='').validate()

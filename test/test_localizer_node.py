@@ -66,7 +66,7 @@ def test_odometry_filtered_follows_the_truth_despite_garbage(ros_env):
     errors, yaw_errors = [], []
     for msg in messages:
         assert msg['header']['frame_id'] == 'map'
-        assert msg['child_frame_id'] == 'base_link'
+        assert msg['child_frame_id'] == 'robot1/base_link'  # the namespace as frame prefix
         flat = [msg['pose']['pose']['position'][k] for k in 'xyz'] + msg['pose']['covariance'] \
             + msg['twist']['covariance'] + [msg['twist']['twist']['linear']['x']]
         assert all(math.isfinite(v) for v in flat)

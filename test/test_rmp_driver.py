@@ -132,7 +132,7 @@ def test_serial_motion_timeout_garbage_and_bad_input(ros_env, tmp_path):
                                '{"linear": {"x": 0.5}}', '--rate', '10', name='cmd_vel')
     moving = wait_message(odom, lambda m: m['twist']['twist']['linear']['x'] > 0.49)
     assert moving['header']['frame_id'] == 'odom'
-    assert moving['child_frame_id'] == 'base_link'
+    assert moving['child_frame_id'] == 'robot1/base_link'  # the namespace as frame prefix
     later = wait_message(odom, lambda m: m['pose']['pose']['position']['x']
                          > moving['pose']['pose']['position']['x'] + 0.2)
     assert abs(later['pose']['pose']['position']['y']) < 0.01
@@ -187,7 +187,7 @@ def test_serial_motion_timeout_garbage_and_bad_input(ros_env, tmp_path):
     assert all(math.isfinite(bat[k]) for k in ('current', 'charge', 'capacity', 'temperature'))
     imu = echo(ros_env, 'rmp/imu', 'sensor_msgs/msg/Imu', '--count', '1')
     m = wait_message(imu, lambda m: True)
-    assert m['header']['frame_id'] == 'base_link'
+    assert m['header']['frame_id'] == 'robot1/base_link'
     assert abs(m['orientation']['w'] - 1.0) < 1e-6
     assert m['linear_acceleration_covariance'][0] == -1.0
     assert driver.alive() and 'Traceback' not in driver.output

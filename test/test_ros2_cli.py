@@ -33,6 +33,7 @@ import os
 import re
 import shlex
 import shutil
+import signal
 import subprocess
 import time
 
@@ -83,7 +84,8 @@ def bash(line: str) -> list:
 def assert_clean_exit(proc, code: int, what: str) -> None:
     """Check a stopped ros2 process: exit code 0, no traceback, no node dying of a signal."""
     out = proc.output
-    assert 'Traceback' not in out, f'{what}: traceback on Ctrl-C:\n{out[-6000:]}'
+    where = out.find('Traceback')
+    assert where < 0, f'{what}: traceback on Ctrl-C:\n{out[max(0, where - 2000):where + 4000]}'
     assert not re.search(r'process has died|exit code -?[1-9]', out), \
         f'{what}: a node did not exit cleanly:\n{out[-6000:]}'
     assert code == 0, f'{what}: exit code {code}:\n{out[-4000:]}'
@@ -105,14 +107,23 @@ def run_parallel(ros2, commands: list, timeout: float = 90.0) -> list:
     return results
 
 
+def param_cli(ros2, *args: str) -> str:
+    """Return `ros2 param ...` output (no daemon; again if the node was not discovered yet)."""
+    for _ in range(4):
+        out = ros2.run('ros2', 'param', *args[:1], '--no-daemon', *args[1:]).stdout.strip()
+        if 'Node not found' not in out:
+            break
+    return out
+
+
 def param_get(ros2, node: str, name: str) -> str:
-    """Return `ros2 param get` output (no daemon)."""
-    return ros2.run('ros2', 'param', 'get', '--no-daemon', node, name).stdout.strip()
+    """Return `ros2 param get` output."""
+    return param_cli(ros2, 'get', node, name)
 
 
 def param_set(ros2, node: str, name: str, value: str) -> str:
-    """Return `ros2 param set` output (no daemon)."""
-    return ros2.run('ros2', 'param', 'set', '--no-daemon', node, name, value).stdout.strip()
+    """Return `ros2 param set` output."""
+    return param_cli(ros2, 'set', node, name, value)
 
 
 # -- ros2 run: every executable, its params file, -p overrides ------------------------------
@@ -129,7 +140,7 @@ NODE_RUNS = {
     'sim_world': ('/cli_sim', 'sim_world', ['num_targets:=3', 'robot_names:=[cli1]',
                                             'robot_poses:=[5.0, 5.0, 0.0]'],
                   {'num_targets': r'value is: 3$'}),
-    'robot': ('/cli_robot', 'robot', ['strategy:=cog_following'],
+    'robot': ('/cli_robot', 'planner', ['strategy:=cog_following'],
               {'strategy': r'value is: cog_following'}),
 }
 
@@ -172,8 +183,7 @@ def test_ros2_run_every_node_with_params_file_and_overrides(ros2, emulator):
             assert proc.alive(), f'{exe} exited:\n{proc.output[-4000:]}'
         planner = f'{runs["planner"][0]}/planner'
         # ranges visible, refused for the range (not the type), whole numbers for floats
-        described = ros2.run('ros2', 'param', 'describe', '--no-daemon', planner,
-                             'grid_resolution').stdout
+        described = param_cli(ros2, 'describe', planner, 'grid_resolution')
         assert re.search(r'Min value', described) and re.search(r'Max value', described), \
             described
         refused = param_set(ros2, planner, 'grid_resolution', '-1')
@@ -321,22 +331,19 @@ def test_team_topics_reach_a_default_qos_subscriber(team):
     assert expected <= set(topics), sorted(expected - set(topics))
     # latched topics (transient local) publish on change: a late volatile subscriber gets
     # their history only by asking for it; /parameter_events only on a change
-    latched = re.compile(r'/tf_static$|navigator/status$|planner/(urgency|utility)$')
+    latched = re.compile(r'/tf_static$|navigator/status$|planner/(urgency|utility)$|/map$')
     skip = {'/parameter_events'}
     commands, names = [], []
     for topic, kind in sorted(topics.items()):
-        if topic in skip:
+        if topic in skip or topic.startswith('/robot2/'):  # robot2's are robot1's twins
             continue
         qos = (['--qos-reliability', 'reliable', '--qos-durability', 'transient_local']
                if latched.search(topic) else DEFAULT_QOS)
-        commands.append(['ros2', 'topic', 'echo', '--once', '--timeout', '30', '--no-arr',
+        commands.append(['ros2', 'topic', 'echo', '--once', '--timeout', '40', '--no-arr',
                          '--no-str', *qos, topic, kind])
         names.append(topic)
-    silent = []
-    for start in range(0, len(commands), 8):
-        batch = run_parallel(ros2, commands[start:start + 8], timeout=90)
-        silent += [(names[start + i], out[-300:]) for i, (_, out) in enumerate(batch)
-                   if '---' not in out]
+    results = run_parallel(ros2, commands, timeout=120)
+    silent = [(names[i], out[-300:]) for i, (_, out) in enumerate(results) if '---' not in out]
     assert not silent, silent
 
 
@@ -374,7 +381,8 @@ def test_team_record_line_from_readme(team):
         code = ros2.interrupt(proc)
     assert_clean_exit(proc, code, README_RECORD)
     metadata = open(os.path.join(ros2.home, 'team_bag', 'metadata.yaml'), encoding='utf-8').read()
-    assert re.search(r'offered_qos_profiles: .*reliability', metadata), metadata[:3000]
+    assert re.search(r'offered_qos_profiles:\s*\n\s*- ', metadata) and \
+        'reliability: reliable' in metadata, metadata[:3000]
     shutil.rmtree(os.path.join(ros2.home, 'team_bag'))
     echo = ros2.run(*bash(README_GOAL_ECHO.replace('echo', 'echo --once')), timeout=60)
     assert 'frame_id: map' in echo.stdout, echo.stdout
@@ -427,3 +435,41 @@ def test_readme_shows_the_lines_these_tests_run():
     assert sorted(readme_ros2_lines()) == sorted(README_LINES)
     for line in README_LINES:
         shlex.split(line)
+
+
+# -- without the tools -----------------------------------------------------------------------
+
+def test_without_tf2_msgs_a_process_says_so_once(ros_env):
+    """A venv from PyPI alone has no tf2_msgs: the robot runs without TF and says so once."""
+    try:
+        import tf2_msgs  # noqa: F401
+        pytest.skip('tf2_msgs is importable in this interpreter')
+    except ImportError:
+        pass
+    robot = ros_env.start_module('region_tracking.nodes.robot', '--with-driver', '--ros-args',
+                                 '-r', '__ns:=/r9', '-p', 'port:=/nonexistent/tty')
+    robot.wait_for(r'planner of /r9', timeout=90)
+    time.sleep(1.0)
+    assert robot.output.count('tf2_msgs cannot be imported') == 1, robot.output[-3000:]
+    assert robot.stop() == 0 and 'Traceback' not in robot.output, robot.output[-3000:]
+
+
+def test_on_sim_time_without_clock_a_node_says_so(ros_env):
+    planner = ros_env.start_module('region_tracking.nodes.planner_node', '--ros-args', '-r',
+                                   '__ns:=/r8', '-p', 'use_sim_time:=true')
+    planner.wait_for(r'use_sim_time is true but no /clock message came in \d+ s', timeout=60)
+    assert planner.stop() == 0 and 'Traceback' not in planner.output, planner.output[-3000:]
+
+
+def test_repeated_ctrl_c_during_clean_up_still_exits_0(ros_env):
+    """Ctrl-C in a terminal plus launch's own SIGINT: more SIGINTs while the node cleans up."""
+    planner = ros_env.start_module('region_tracking.nodes.planner_node', '--ros-args', '-r',
+                                   '__ns:=/r7')
+    planner.wait_for(r'planner of /r7', timeout=60)
+    for _ in range(40):
+        if not planner.alive():
+            break
+        planner.popen.send_signal(signal.SIGINT)
+        time.sleep(0.01)
+    code = planner.wait_exit(timeout=30)
+    assert code == 0 and 'Traceback' not in planner.output, (code, planner.output[-3000:])

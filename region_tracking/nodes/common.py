@@ -35,6 +35,7 @@ from typing import Any, Callable, Optional, Sequence, Union
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
 import rclpy
+from rclpy.clock import Clock, ClockType
 from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
@@ -281,14 +282,53 @@ def add_combination_check(node: Node, values: dict, build: Callable[[dict], Any]
     node.add_on_set_parameters_callback(check)
 
 
+#: How often a node on sim time without a (moving) /clock says so, s of steady time.
+CLOCK_WARN_PERIOD = 5.0
+
+
+def watch_clock(node: Node, period: float = CLOCK_WARN_PERIOD) -> None:
+    """
+    Make a node on sim time say (every period s) that no /clock came, or that it stopped.
+
+    Without it a node on use_sim_time with no simulator or bag running only warns about the
+    symptoms (no fresh pose, nothing to publish), if anything.
+    """
+    steady = Clock(clock_type=ClockType.STEADY_TIME)
+    state = {'value': None, 'since': steady.now().nanoseconds * 1e-9}
+
+    def check() -> None:
+        if not node.get_parameter('use_sim_time').value:
+            return
+        now = node.get_clock().now().nanoseconds
+        wall = steady.now().nanoseconds * 1e-9
+        if now != state['value']:
+            state['value'], state['since'] = now, wall
+            if now != 0:
+                return
+        waited = wall - state['since']
+        if waited < period:
+            return
+        if now == 0:
+            node.get_logger().warning(
+                f'use_sim_time is true but no /clock message came in {waited:.0f} s: waiting '
+                'for a simulator (sim_world publish_clock) or `ros2 bag play --clock`')
+        else:
+            node.get_logger().warning(
+                f'use_sim_time is true and /clock has not moved for {waited:.0f} s '
+                f'(stuck at {now * 1e-9:.2f} s): is the simulator or bag paused?')
+
+    node.create_timer(period, check, clock=steady)
+
+
 def spin_nodes(nodes: Sequence[Node]) -> None:
     """Spin nodes on one executor until shutdown (SIGINT or SIGTERM), then destroy them."""
     # A failing callback is logged and skipped (nodes/guard.py); QoS events and services are
     # waited on only every so often (nodes/lean_executor.py).
     executor = LeanExecutor()
-    for node in nodes:
-        executor.add_node(node)
     try:
+        for node in nodes:
+            watch_clock(node)
+            executor.add_node(node)
         executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
@@ -331,5 +371,24 @@ def run_node(factory: Callable[[], Node], args: Optional[list] = None) -> int:
         print(f'[FATAL] {error}', file=sys.stderr)
         rclpy.try_shutdown()
         return 2
-    spin_nodes([node])
+    except (KeyboardInterrupt, ExternalShutdownException):
+        return stopped_while_starting()
+    except RuntimeError:
+        if rclpy.ok():  # the context is valid: a real fault while starting
+            raise
+        return stopped_while_starting()
+    try:
+        spin_nodes([node])
+    except (KeyboardInterrupt, ExternalShutdownException):  # before it could spin
+        _ignore_stop_signals()
+        node.destroy_node()
+        return stopped_while_starting()
+    return 0
+
+
+def stopped_while_starting() -> int:
+    """Finish a Ctrl-C (SIGINT/SIGTERM) that came while the nodes were being built: exit 0."""
+    _ignore_stop_signals()
+    rclpy.try_shutdown()
+    _ignore_stop_signals()
     return 0

@@ -20,6 +20,9 @@ and, when `use_odom`, `odom` (nav_msgs/Odometry: its twist.twist.linear.x is the
 Publishes `odometry/filtered` (nav_msgs/Odometry, frame `map`, child `base_frame`; pose
 covariance of x, y, yaw and twist covariance of v, yaw rate filled in) at `publish_rate`,
 predicted to the publishing time, on RELIABLE_QOS (which best-effort subscribers accept too).
+With it, TF per REP 105 on /tf: map -> odom (the odom frame named by the newest `odom`
+message) while wheel odometry is fresh, else map -> base_link. Frame names come from
+map_frame, odom_frame and base_frame (core/frames.py: `robot1/base_link` in /robot1).
 
 Message conventions: a NavSatFix with status NO_FIX is dropped; position_covariance_type
 decides which covariance is used (UNKNOWN: `gps_default_stddev`); a NaN altitude is allowed.
@@ -42,12 +45,16 @@ from rclpy.node import Node
 from region_tracking.core import ekf as core
 from region_tracking.core.ekf import (EkfConfig, gps_covariance, GpsMeasurement, imu_variance,
                                       imu_yaw, ImuMeasurement, SpeedMeasurement, UnicycleEkf)
+from region_tracking.core.frames import FrameConfig, Frames
 from region_tracking.core.geodesy import Datum, enu_from_geodetic
+from region_tracking.core.geometry import parent_of_odometry, Pose2D, yaw_from_quaternion
 from region_tracking.core.node_configs import LocalizerConfig
 from region_tracking.nodes import convert
-from region_tracking.nodes.common import (add_combination_check, declare_parameters,
-                                          param_specs, ParameterError, RELIABLE_QOS, run_node,
-                                          SENSOR_QOS, ThrottledWarnings, validate_config)
+from region_tracking.nodes.common import (add_combination_check, config_from,
+                                          declare_parameters, param_specs, ParameterError,
+                                          RELIABLE_QOS, run_node, SENSOR_QOS, ThrottledWarnings,
+                                          validate_config)
+from region_tracking.nodes.tf import TfBroadcaster, transform as tf_transform
 from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 
 MAP_FRAME = 'map'
@@ -67,8 +74,14 @@ class LocalizerNode(Node):
     def __init__(self, **kwargs):
         super().__init__('localizer', **kwargs)
         self._warn = ThrottledWarnings(self.get_logger(), WARN_PERIOD)
-        self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
+        self.params = declare_parameters(self, PARAMS, FrameConfig, on_change=self._on_params)
         add_combination_check(self, self.params, validate_config(LocalizerConfig))
+        add_combination_check(self, self.params, validate_config(FrameConfig))
+        self.frames = Frames.of(config_from(FrameConfig, self.params), self.get_namespace())
+        # REP 105: map -> odom when wheel odometry (odom -> base_link) is fused, else
+        # map -> base_link; _odom_pose is the newest base pose in odom
+        self._tf = TfBroadcaster(self)
+        self._odom_pose: Optional[tuple] = None
         self.ekf = UnicycleEkf(self._ekf_config())
         self.datum: Optional[Datum] = None
         if self.params['use_fixed_datum']:
@@ -202,6 +215,10 @@ class LocalizerNode(Node):
             if t is None:
                 return
             self._fuse(SpeedMeasurement(t, msg.twist.twist.linear.x, variance), 'odom')
+            q = msg.pose.pose.orientation
+            self._odom_pose = (t, msg.header.frame_id or self.frames.odom, Pose2D(
+                msg.pose.pose.position.x, msg.pose.pose.position.y,
+                yaw_from_quaternion(q.x, q.y, q.z, q.w)))
         except Exception as error:  # noqa: B902 - a callback must never die on input
             self._warn(f'odom: could not use the message ({error!r}): dropped')
 
@@ -226,14 +243,26 @@ class LocalizerNode(Node):
         if not (np.all(np.isfinite(x)) and np.all(np.isfinite(P))):
             self._warn('state is not finite: not publishing')
             return
-        self._pub.publish(self.to_odometry(x, P, now.to_msg()))
+        stamp = now.to_msg()
+        self._pub.publish(self.to_odometry(x, P, stamp))
+        if self._tf.enabled:
+            self._tf.send([self._map_transform(x, now_s, stamp)])
+
+    def _map_transform(self, x: np.ndarray, now_s: float, stamp):
+        """Return map -> odom (with fresh wheel odometry) or map -> base_link."""
+        base = Pose2D(float(x[core.X]), float(x[core.Y]), float(x[core.YAW]))
+        odom = self._odom_pose
+        if odom is not None and now_s - odom[0] <= self.params['sensor_timeout']:
+            return tf_transform(self.frames.world, odom[1], stamp,
+                                parent_of_odometry(base, odom[2]))
+        return tf_transform(self.frames.world, self.frames.base, stamp, base)
 
     def to_odometry(self, x: np.ndarray, P: np.ndarray, stamp) -> Odometry:  # noqa: N803
         """Fill an Odometry (frame map, child base_frame) from a state and its covariance."""
         msg = Odometry()
         msg.header.stamp = stamp
-        msg.header.frame_id = MAP_FRAME
-        msg.child_frame_id = self.params['base_frame']
+        msg.header.frame_id = self.frames.world
+        msg.child_frame_id = self.frames.base
         convert.set_pose(msg.pose.pose, x[core.X], x[core.Y], x[core.YAW])
         msg.pose.covariance = convert.covariance_from(
             P, [core.X, core.Y, None, None, None, core.YAW], PLANAR_VARIANCE)

@@ -38,6 +38,7 @@ from nav_msgs.msg import Odometry
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from region_tracking.core import rmp_protocol as rp
+from region_tracking.core.frames import FrameConfig, Frames
 from region_tracking.core.geometry import quaternion_from_rpy
 from region_tracking.core.node_configs import RmpDriverConfig
 from region_tracking.core.rmp_kinematics import CommandShaper, WheelOdometry
@@ -46,9 +47,10 @@ from region_tracking.drivers.link import RmpLink
 from region_tracking.drivers.serial_transport import SerialTransport
 from region_tracking.drivers.transport import Backoff
 from region_tracking.nodes import convert
-from region_tracking.nodes.common import (add_combination_check, declare_parameters,
-                                          param_specs, RELIABLE_QOS, run_node, SENSOR_QOS,
-                                          validate_config)
+from region_tracking.nodes.common import (add_combination_check, config_from,
+                                          declare_parameters, DRIVER_QOS, param_specs,
+                                          RELIABLE_QOS, run_node, validate_config)
+from region_tracking.nodes.tf import TfBroadcaster, transform as tf_transform
 from sensor_msgs.msg import BatteryState, Imu
 from std_srvs.srv import SetBool, Trigger
 
@@ -74,9 +76,12 @@ class RmpDriverNode(Node):
     def __init__(self, **kwargs):
         """Declare parameters, open the link in the background, start the timers."""
         super().__init__('rmp_driver', **kwargs)
-        self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
+        self.params = declare_parameters(self, PARAMS, FrameConfig, on_change=self._on_params)
         add_combination_check(self, self.params, validate_config(RmpDriverConfig))
+        add_combination_check(self, self.params, validate_config(FrameConfig))
         p = self.params
+        self.frames = Frames.of(config_from(FrameConfig, p), self.get_namespace())
+        self._tf = TfBroadcaster(self)  # odom -> base_link, REP 105
         self.rmp = rp.rmp_type(p['rmp_type'])
         self.layout = p['config_param_layout']
         self.shaper = CommandShaper(*self._shaper_limits())
@@ -103,9 +108,9 @@ class RmpDriverNode(Node):
                             status_timeout=p['status_timeout'],
                             on_streaming=self._queue_config)
 
-        self.odom_pub = self.create_publisher(Odometry, 'odom', SENSOR_QOS)
-        self.imu_pub = self.create_publisher(Imu, 'rmp/imu', SENSOR_QOS)
-        self.battery_pub = self.create_publisher(BatteryState, 'battery', SENSOR_QOS)
+        self.odom_pub = self.create_publisher(Odometry, 'odom', DRIVER_QOS)
+        self.imu_pub = self.create_publisher(Imu, 'rmp/imu', DRIVER_QOS)
+        self.battery_pub = self.create_publisher(BatteryState, 'battery', DRIVER_QOS)
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
         self.create_subscription(Twist, 'cmd_vel', self._on_cmd_vel, RELIABLE_QOS)
         self.create_service(Trigger, '~/stop', self._on_stop)
@@ -268,13 +273,15 @@ class RmpDriverNode(Node):
         self._last_status = latest
         stamp = self.get_clock().now().to_msg()
         self._publish(self.odom_pub, self._odometry_msg(latest, stamp))
+        self._tf.send([tf_transform(self.frames.odom, self.frames.base, stamp,
+                                    self.odometry.pose)])
         self._publish(self.imu_pub, self._imu_msg(latest, stamp))
 
     def _odometry_msg(self, s: rp.RmpStatus, stamp) -> Odometry:
         msg = Odometry()
         msg.header.stamp = stamp
-        msg.header.frame_id = self.params['odom_frame']
-        msg.child_frame_id = self.params['base_frame']
+        msg.header.frame_id = self.frames.odom
+        msg.child_frame_id = self.frames.base
         pose = self.odometry.pose
         convert.set_pose(msg.pose.pose, pose.x, pose.y, pose.yaw)
         big = 1e6
@@ -287,7 +294,7 @@ class RmpDriverNode(Node):
     def _imu_msg(self, s: rp.RmpStatus, stamp) -> Imu:
         msg = Imu()
         msg.header.stamp = stamp
-        msg.header.frame_id = self.params['base_frame']
+        msg.header.frame_id = self.frames.base
         q = quaternion_from_rpy(s.roll, s.pitch, 0.0)
         msg.orientation.x, msg.orientation.y, msg.orientation.z, msg.orientation.w = q
         var = math.radians(0.5) ** 2
@@ -362,7 +369,7 @@ class RmpDriverNode(Node):
         p = self.params
         msg = BatteryState()
         msg.header.stamp = stamp
-        msg.header.frame_id = p['base_frame']
+        msg.header.frame_id = self.frames.base
         msg.voltage = float(s.powerbase_battery_voltage)
         span = p['battery_full_voltage'] - p['battery_empty_voltage']
         fraction = (s.powerbase_battery_voltage - p['battery_empty_voltage']) / span \

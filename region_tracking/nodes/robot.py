@@ -40,7 +40,7 @@ from rclpy.node import Node
 from region_tracking.core.params import param
 from region_tracking.nodes.common import (add_combination_check, declare_parameters,
                                           param_specs, ParameterError, spin_nodes,
-                                          validate_config)
+                                          stopped_while_starting, validate_config)
 
 #: (executable = config file stem, module, class) of the nodes every robot runs, in order.
 TEAM_NODES = (
@@ -164,6 +164,8 @@ def main(args: Optional[list[str]] = None) -> int:
             robot.destroy_node()
         rclpy.try_shutdown()
         return 2
+    except KeyboardInterrupt:  # Ctrl-C while the nodes were being built
+        return stopped_while_starting()
     robot.get_logger().info(
         f'robot {robot.get_namespace()} running ' + ', '.join(n.get_name() for n in nodes))
     spin_nodes([robot] + nodes)

@@ -44,8 +44,10 @@ from region_tracking.core.geodesy import Datum
 from region_tracking.core.geometry import Pose2D
 from region_tracking.nodes import convert
 from region_tracking.nodes.common import (add_combination_check, declare_parameters,
-                                          param_specs, ParameterError, RELIABLE_QOS, run_node,
-                                          SENSOR_QOS, validate_config)
+                                          DRIVER_QOS, param_specs, ParameterError,
+                                          RELIABLE_QOS, run_node, validate_config)
+from region_tracking.nodes.tf import (StaticTfBroadcaster, TfBroadcaster,
+                                      transform as tf_transform)
 from region_tracking.sim.node_config import NAME_RE, SimWorldNodeConfig
 from region_tracking.sim.obstacles import ObstacleMap
 from region_tracking.sim.sensors import (GpsSensor, ImuSensor, LaserScanner, TargetSensor,
@@ -73,8 +75,10 @@ class SimWorldNode(Node):
         add_combination_check(self, p, validate_config(SimWorldNodeConfig))
         self.sim = self._build(p)
         self._robot_io: dict[str, dict] = {}
-        self._pub_targets = self.create_publisher(PoseArray, 'sim/targets', SENSOR_QOS)
-        self._pub_robots = self.create_publisher(PoseArray, 'sim/robots', SENSOR_QOS)
+        self._tf = TfBroadcaster(self)  # odom -> base_link per robot, as its driver would
+        self._tf_static = StaticTfBroadcaster(self)  # base_link -> laser: the scanner mount
+        self._pub_targets = self.create_publisher(PoseArray, 'sim/targets', DRIVER_QOS)
+        self._pub_robots = self.create_publisher(PoseArray, 'sim/robots', DRIVER_QOS)
         self._pub_markers = self.create_publisher(MarkerArray, 'sim/markers', RELIABLE_QOS)
         self._pub_obs = self.create_publisher(Float64, 'sim/observation', RELIABLE_QOS)
         self._pub_count = self.create_publisher(Int32, 'sim/observed_count', RELIABLE_QOS)
@@ -157,18 +161,23 @@ class SimWorldNode(Node):
 
     def _open_robot(self, name: str) -> None:
         io = {
-            'gps': self.create_publisher(NavSatFix, f'{name}/gps/fix', SENSOR_QOS),
-            'imu': self.create_publisher(Imu, f'{name}/imu/data', SENSOR_QOS),
-            'odom': self.create_publisher(Odometry, f'{name}/odom', SENSOR_QOS),
-            'scan': self.create_publisher(LaserScan, f'{name}/scan', SENSOR_QOS),
-            'detections': self.create_publisher(PoseArray, f'{name}/detections', SENSOR_QOS),
-            'truth': self.create_publisher(Odometry, f'{name}/sim/ground_truth', SENSOR_QOS),
+            'gps': self.create_publisher(NavSatFix, f'{name}/gps/fix', DRIVER_QOS),
+            'imu': self.create_publisher(Imu, f'{name}/imu/data', DRIVER_QOS),
+            'odom': self.create_publisher(Odometry, f'{name}/odom', DRIVER_QOS),
+            'scan': self.create_publisher(LaserScan, f'{name}/scan', DRIVER_QOS),
+            'detections': self.create_publisher(PoseArray, f'{name}/detections', DRIVER_QOS),
+            'truth': self.create_publisher(Odometry, f'{name}/sim/ground_truth', DRIVER_QOS),
         }
         io['cmd'] = self.create_subscription(
             Twist, f'{name}/cmd_vel', lambda msg, n=name: self._on_cmd(n, msg), RELIABLE_QOS)
         self._robot_io[name] = io
+        # the simulated scanner sits at the robot's centre, facing forward
+        self._tf_static.send([tf_transform(self._frame(name, 'base_link'),
+                                           self._frame(name, 'laser'),
+                                           self._now(self.sim.time), Pose2D(0.0, 0.0, 0.0))])
 
     def _close_robot(self, name: str) -> None:
+        self._tf_static.remove([self._frame(name, 'laser')])
         io = self._robot_io.pop(name, {})
         for key, entity in io.items():
             if key == 'cmd':
@@ -225,7 +234,10 @@ class SimWorldNode(Node):
         stamp = self._now(reading.stamp)
         kind, name, data = reading.kind, reading.robot, reading.data
         if kind == 'odom':
-            io['odom'].publish(self._odom_msg(name, stamp, data))
+            odom = self._odom_msg(name, stamp, data)
+            io['odom'].publish(odom)
+            self._tf.send([tf_transform(odom.header.frame_id, odom.child_frame_id, stamp,
+                                        data.pose)])
         elif kind == 'imu':
             io['imu'].publish(self._imu_msg(name, stamp, data))
         elif kind == 'gps':
@@ -292,7 +304,7 @@ class SimWorldNode(Node):
         laser = self.sim.models.laser
         msg = LaserScan()
         msg.header.stamp = stamp
-        msg.header.frame_id = self._frame(name, 'base_link')
+        msg.header.frame_id = self._frame(name, 'laser')
         msg.angle_min, msg.angle_max = float(laser.angle_min), float(laser.angle_max)
         msg.angle_increment = float(laser.angle_increment)
         msg.scan_time = 1.0 / self.sim.rates.scan if self.sim.rates.scan > 0 else 0.0
