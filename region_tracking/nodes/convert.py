@@ -16,20 +16,26 @@
 Every message <-> core conversion of the nodes, written once.
 
 Poses (geometry_msgs/Pose <-> :class:`~region_tracking.core.geometry.Pose2D`), stamps
-(builtin_interfaces/Time <-> seconds, "a zero stamp means now") and the row-major 6x6
+(builtin_interfaces/Time <-> seconds, "a zero stamp means now"), the row-major 6x6
 covariances of Odometry / PoseWithCovariance (x, y, z, roll, pitch, yaw) and
-TwistWithCovariance (vx, vy, vz, wx, wy, wz).
+TwistWithCovariance (vx, vy, vz, wx, wy, wz), and grids (nav_msgs/OccupancyGrid <->
+:class:`~region_tracking.core.grid.Grid` cells and
+:class:`~region_tracking.core.occupancy.OccupancyMap`).
 """
 
 from __future__ import annotations
 
+import array
 import math
 from typing import Optional, Sequence
 
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Pose
+from nav_msgs.msg import OccupancyGrid
 import numpy as np
 from region_tracking.core.geometry import Pose2D, quaternion_from_yaw, yaw_from_quaternion
+from region_tracking.core.grid import Grid
+from region_tracking.core.occupancy import OccupancyMap
 
 #: A quaternion whose norm is farther than this from 1 is not a usable orientation.
 QUATERNION_TOLERANCE = 0.1
@@ -128,3 +134,40 @@ def covariance_from(matrix: np.ndarray, index: Sequence[Optional[int]],
 def xy_covariance(covariance: Sequence[float]) -> np.ndarray:
     """Return the 2x2 (x, y) block of a row-major 6x6 covariance."""
     return np.array(covariance, dtype=float).reshape(6, 6)[:2, :2]
+
+
+# -- grids ------------------------------------------------------------------------------
+def grid_msg(grid: Grid, cells: np.ndarray, frame: str, when: Time) -> OccupancyGrid:
+    """Return a nav_msgs/OccupancyGrid of grid with cells (int8, (ny, nx), row = y)."""
+    msg = OccupancyGrid()
+    msg.header.stamp = when
+    msg.header.frame_id = frame
+    msg.info.map_load_time = when
+    msg.info.resolution = float(grid.resolution)
+    msg.info.width, msg.info.height = grid.nx, grid.ny
+    msg.info.origin.position.x, msg.info.origin.position.y = float(grid.xmin), float(grid.ymin)
+    msg.info.origin.orientation.w = 1.0
+    msg.data = array.array('b', np.asarray(cells, dtype=np.int8).tobytes())
+    return msg
+
+
+def occupancy_from_msg(msg: OccupancyGrid) -> OccupancyMap:
+    """
+    Return the OccupancyMap of a nav_msgs/OccupancyGrid (values >= 50 occupied, -1 free).
+
+    Raises ValueError for a map the planner cannot use: a non-finite or rotated origin, a
+    non-positive resolution, or data of the wrong length.
+    """
+    info = msg.info
+    origin, q = info.origin.position, info.origin.orientation
+    if not all(math.isfinite(v) for v in (origin.x, origin.y, info.resolution)):
+        raise ValueError('non-finite origin or resolution')
+    if info.resolution <= 0.0 or info.width == 0 or info.height == 0:
+        raise ValueError(f'empty map ({info.width} x {info.height} at {info.resolution} m)')
+    if abs(yaw_from_quaternion(q.x, q.y, q.z, q.w)) > 1e-6:
+        raise ValueError('rotated map origin (only axis-aligned maps are supported)')
+    if len(msg.data) != info.width * info.height:
+        raise ValueError(f'{len(msg.data)} cells for a {info.width} x {info.height} map')
+    grid = Grid(origin.x, origin.y, origin.x + info.width * info.resolution,
+                origin.y + info.height * info.resolution, info.resolution)
+    return OccupancyMap.from_values(grid, np.asarray(msg.data, dtype=np.int8))
