@@ -79,10 +79,16 @@ DIVERGED = 'diverged'          # the update would have made the state non-finite
 class EkfConfig:
     """Noise model and robustness settings of :class:`UnicycleEkf` (SI units)."""
 
-    #: Standard deviation of the white forward acceleration (m/s^2).
-    accel_stddev: float = 0.5
-    #: Standard deviation of the white yaw acceleration (rad/s^2).
-    yaw_accel_stddev: float = 0.5
+    #: Density of the white forward acceleration (m/s^2/sqrt(Hz)): the speed random-walks by
+    #: accel_stddev * sqrt(dt) (continuous white-noise acceleration, see process_noise).
+    accel_stddev: float = 0.25
+    #: Density of the white yaw acceleration (rad/s^2/sqrt(Hz)). 2.0 matches a base that
+    #: changes its turn rate in steps (the navigator at 10 Hz, the sim's instant turn rate):
+    #: NIS/NEES at or below their degrees of freedom and ~0.15 % of IMU yaw gated on the
+    #: sim's ground truth (region_tracking.sim.ekf_consistency); the former 0.5 in a
+    #: per-step model made the filter over-confident in yaw (NEES 13 for 3 dof) and its
+    #: 99.9 % IMU gate reject 1-7 % of the yaw measurements.
+    yaw_accel_stddev: float = 2.0
     #: Random walk of the position not explained by the unicycle (slip), m/sqrt(s).
     slip_stddev: float = 0.05
     #: Random walk of the gyro bias, rad/s/sqrt(s), and its initial stddev (rad/s).
@@ -181,6 +187,15 @@ class SpeedMeasurement:
 Measurement = Union[GpsMeasurement, ImuMeasurement, SpeedMeasurement]
 
 
+def sensor_of(measurement) -> str:
+    """Return the sensor a measurement comes from: 'gps', 'imu', 'odom' (or 'other')."""
+    if isinstance(measurement, GpsMeasurement):
+        return 'gps'
+    if isinstance(measurement, ImuMeasurement):
+        return 'imu'
+    return 'odom' if isinstance(measurement, SpeedMeasurement) else 'other'
+
+
 def gps_covariance(covariance_type: int, covariance: Sequence[float],
                    default_stddev: float, min_variance: float = 1e-6) -> np.ndarray:
     """
@@ -273,14 +288,31 @@ def unicycle_step(x: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
 
 
 def process_noise(x: np.ndarray, dt: float, config: EkfConfig) -> np.ndarray:
-    """Discrete process noise Q of one step: white accelerations, slip and bias walk."""
+    """
+    Discrete process noise Q of one step: white accelerations, slip and bias walk.
+
+    Continuous white-noise acceleration (the textbook CWNA model): forward and yaw
+    accelerations are white with densities ``accel_stddev**2`` and ``yaw_accel_stddev**2``,
+    so over dt a rate changes with variance ``q dt``, the quantity it drives with ``q dt^3 / 3``
+    and the two covary by ``q dt^2 / 2``. Q of one step equals the sum of Q over sub-steps
+    (to first order), so the filter's confidence does not depend on how often measurements
+    arrive; the former piecewise-constant model (``q dt^2`` per step) lost process noise at
+    high measurement rates.
+    """
     yaw = float(np.asarray(x).reshape(-1)[YAW])
     c, s = math.cos(yaw), math.sin(yaw)
-    half = 0.5 * dt * dt
-    gain = np.array([[half * c, 0.0], [half * s, 0.0], [0.0, half], [dt, 0.0], [0.0, dt],
-                     [0.0, 0.0]])
-    spectral = np.diag([config.accel_stddev ** 2, config.yaw_accel_stddev ** 2])
-    q = gain @ spectral @ gain.T
+    dt = float(dt)
+    qa, qw = config.accel_stddev ** 2, config.yaw_accel_stddev ** 2
+    third, half = dt ** 3 / 3.0, dt * dt / 2.0
+    q = np.zeros((DIM_X, DIM_X))
+    q[X, X], q[X, Y], q[Y, Y] = qa * third * c * c, qa * third * c * s, qa * third * s * s
+    q[Y, X] = q[X, Y]
+    q[X, V] = q[V, X] = qa * half * c
+    q[Y, V] = q[V, Y] = qa * half * s
+    q[V, V] = qa * dt
+    q[YAW, YAW] = qw * third
+    q[YAW, W] = q[W, YAW] = qw * half
+    q[W, W] = qw * dt
     q[X, X] += config.slip_stddev ** 2 * dt
     q[Y, Y] += config.slip_stddev ** 2 * dt
     q[BIAS, BIAS] += config.gyro_bias_walk ** 2 * dt
@@ -368,6 +400,8 @@ class UnicycleEkf:
         self._yaw_hint: Optional[tuple[float, float, float]] = None
         #: How many measurements ended in each outcome (ACCEPTED, REJECTED, ...).
         self.counts: dict[str, int] = {}
+        #: The same per sensor: {'gps' | 'imu' | 'odom': {outcome: count}}.
+        self.sensor_counts: dict[str, dict[str, int]] = {}
 
     # ---------------------------------------------------------------- state access
     @property
@@ -417,7 +451,13 @@ class UnicycleEkf:
         """
         outcome = self._process(measurement)
         self.counts[outcome] = self.counts.get(outcome, 0) + 1
+        per = self.sensor_counts.setdefault(sensor_of(measurement), {})
+        per[outcome] = per.get(outcome, 0) + 1
         return outcome
+
+    def rejected(self, sensor: str) -> int:
+        """Return how many of sensor's ('gps', 'imu', 'odom') measurements the gate rejected."""
+        return self.sensor_counts.get(sensor, {}).get(REJECTED, 0)
 
     def _process(self, m: Measurement) -> str:
         if not self._valid(m):

@@ -131,8 +131,10 @@ class LocalizerNode(Node):
     def _fuse(self, measurement, what: str) -> str:
         outcome = self.ekf.process(measurement)
         if outcome == core.REJECTED:
+            sensor = core.sensor_of(measurement)
+            total = sum(self.ekf.sensor_counts.get(sensor, {}).values())
             self._warn(f'{what}: outside the Mahalanobis gate (outlier?), rejected '
-                       f'({self.ekf.counts.get(core.REJECTED, 0)} so far)')
+                       f'({self.ekf.rejected(sensor)} of {total} {sensor} measurements so far)')
         elif outcome == core.RESET and isinstance(measurement, GpsMeasurement):
             self.get_logger().warning(f'{what}: GPS disagreed for '
                                       f'{self.params["gps_reset_timeout"]} s: re-centred on GPS')
