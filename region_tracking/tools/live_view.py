@@ -42,8 +42,10 @@ a fast sim does not cost more). To cost the team little, a channel nobody subscr
 costs no conversion, and grids, scans and GPS are not even taken from ROS until a client
 subscribes to their channel; the robot's pose comes from its 5 Hz team/pose broadcast, not
 the 20 Hz odometry/filtered. Stamps and the server's time are the node's clock (sim time
-under use_sim_time). It binds to 127.0.0.1 unless told otherwise: --host 0.0.0.0 opens it
-to the network (the protocol has no authentication).
+under use_sim_time), or with --time stamps the newest stamp of the team's messages, which
+follows sim time without the 50 Hz /clock (sim_team --live does that). It binds to
+127.0.0.1 unless told otherwise: --host 0.0.0.0 opens it to the network (the protocol has
+no authentication).
 """
 
 from __future__ import annotations
@@ -116,6 +118,8 @@ class LiveView(Node):
         self.team = ls.TeamView(bounds=tuple(options.bounds) if options.bounds else None,
                                 sensing_range=options.sensing_range)
         self.fixed = [n.strip('/') for n in options.namespaces or []]
+        self.stamp_time = options.time == 'stamps'
+        self._latest_stamp = 0
         self.server = foxglove.start_server(name='region_tracking live view',
                                             host=options.host, port=options.port,
                                             capabilities=[Capability.Time])
@@ -162,7 +166,13 @@ class LiveView(Node):
         self.server.stop()
 
     def _now_ns(self) -> int:
+        if self.stamp_time:
+            return self._latest_stamp
         return self.get_clock().now().nanoseconds
+
+    def _seen(self, stamp) -> None:
+        """Note a message's stamp (the clock of --time stamps)."""
+        self._latest_stamp = max(self._latest_stamp, _nanoseconds(stamp))
 
     # --- robots -------------------------------------------------------------------------
     def _discover(self) -> None:
@@ -219,10 +229,12 @@ class LiveView(Node):
 
     # --- callbacks: plain data into the team view, on-demand Foxglove conversions --------
     def _on_team_pose(self, msg: PoseWithCovarianceStamped, ns: str) -> None:
+        self._seen(msg.header.stamp)
         p = msg.pose.pose
         self.team.set_pose(ns, p.position.x, p.position.y, _yaw(p.orientation))
 
     def _on_targets(self, msg: PoseArray, ns: str) -> None:
+        self._seen(msg.header.stamp)
         points = [(p.position.x, p.position.y) for p in msg.poses]
         self.team.robot(ns).set_targets(points)
         channel = self.robots[ns]['team/targets']
@@ -231,6 +243,7 @@ class LiveView(Node):
                                           _nanoseconds(msg.header.stamp)))
 
     def _on_goal(self, msg: PoseStamped, ns: str) -> None:
+        self._seen(msg.header.stamp)
         p = msg.pose
         self.team.robot(ns).set_goal(p.position.x, p.position.y)
         channel = self.robots[ns]['goal_pose']
@@ -275,6 +288,7 @@ class LiveView(Node):
                                         self.team.robot(ns).color))
 
     def _on_sim_targets(self, msg: PoseArray) -> None:
+        self._seen(msg.header.stamp)
         points = [(p.position.x, p.position.y) for p in msg.poses]
         self.team.set_true_targets(points)
         if self.sim_targets.has_sinks():
@@ -323,6 +337,10 @@ def parse_args(argv: Sequence[str]) -> argparse.Namespace:
                         help='world bounds to draw (map frame, m)')
     parser.add_argument('--sensing-range', type=float, default=8.0,
                         help='radius of the sensing disc drawn around each robot (m)')
+    parser.add_argument('--time', choices=('node', 'stamps'), default='node',
+                        help="the live view's clock: 'node' (its ROS clock; use_sim_time "
+                        "applies) or 'stamps' (the newest stamp of the team's messages: sim "
+                        'time without subscribing to /clock)')
     args = parser.parse_args(list(argv))
     if not 0.1 <= args.rate <= 50.0 or not 0 <= args.port <= 65535 or \
             not args.sensing_range >= 0.0:

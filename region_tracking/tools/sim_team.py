@@ -135,7 +135,7 @@ def live_command(names: Sequence[str], host: str, port: int,
             '--bounds', *(repr(float(v)) for v in bounds)]
     if 'sensing_range' in values:
         args += ['--sensing-range', repr(float(values['sensing_range']))]
-    return args + ['--ros-args', '-p', 'use_sim_time:=true']
+    return args + ['--time', 'stamps']    # sim time from the stamps: no /clock callbacks
 
 
 def wait_for_line(child: 'Child', prefix: str, timeout: float) -> Optional[str]:
