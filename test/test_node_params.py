@@ -14,6 +14,7 @@
 
 """nodes/common.declare_parameters: descriptors with ranges, int-for-float, our reasons."""
 
+import array
 from dataclasses import dataclass
 
 import pytest
@@ -139,5 +140,24 @@ def test_combination_check_sees_coerced_values(context):
         assert not node.set_parameters([Parameter('rate', value=4)])[0].successful
         assert node.set_parameters([Parameter('rate', value=3)])[0].successful
         assert values['rate'] == 3.0
+    finally:
+        node.destroy_node()
+
+
+def test_array_values_from_the_parameter_service_are_lists(context):
+    """ros2 param set / the SetParameters service deliver arrays as array.array."""
+    node = make_node(context)
+    values = declare_parameters(node, DemoConfig)
+    try:
+        box = Parameter.from_parameter_msg(
+            Parameter('box', value=[1.0, 1.0, 4.0, 4.0]).to_parameter_msg())
+        assert isinstance(box.value, array.array)
+        result = node.set_parameters([box])[0]
+        assert result.successful, result.reason
+        assert values['box'] == [1.0, 1.0, 4.0, 4.0] and isinstance(values['box'], list)
+        ints = Parameter.from_parameter_msg(
+            Parameter('box', value=[0, 0, 2, 2]).to_parameter_msg())
+        assert node.set_parameters([ints])[0].successful
+        assert values['box'] == [0.0, 0.0, 2.0, 2.0]
     finally:
         node.destroy_node()

@@ -24,6 +24,7 @@ sees. :func:`add_combination_check` adds a config's cross-field rules.
 
 from __future__ import annotations
 
+import array
 from dataclasses import fields, is_dataclass
 import math
 import re
@@ -150,6 +151,11 @@ def descriptor(spec: ParamSpec) -> ParameterDescriptor:
     return result
 
 
+def _plain(value: Any) -> Any:
+    """Return a parameter value as a plain Python value (rclpy gives arrays as array.array)."""
+    return list(value) if isinstance(value, array.array) else value
+
+
 def _coerced_parameter(spec: Optional[ParamSpec], parameter: Parameter) -> Parameter:
     """Return parameter with whole numbers as floats where spec is a float (list)."""
     if spec is None:
@@ -185,7 +191,7 @@ def declare_parameters(node: Node, *sources: Source,
     for spec in table.values():
         value = spec.default
         if spec.name in overrides:
-            value = coerce(spec, overrides[spec.name].value)
+            value = coerce(spec, _plain(overrides[spec.name].value))
         reason = check(spec, value)
         if reason:
             raise ParameterError(f"parameter '{spec.name}' {reason}")
@@ -195,7 +201,7 @@ def declare_parameters(node: Node, *sources: Source,
         except (InvalidParameterTypeException, InvalidParameterValueException,
                 TypeError, ValueError) as error:
             raise ParameterError(f"parameter '{spec.name}': {error}") from error
-        values[spec.name] = coerce(spec, declared)
+        values[spec.name] = coerce(spec, _plain(declared))
 
     def coerce_changes(parameters: list) -> list:
         return [_coerced_parameter(table.get(p.name), p) for p in parameters]
@@ -205,7 +211,7 @@ def declare_parameters(node: Node, *sources: Source,
             spec = table.get(p.name)
             if spec is None or spec.read_only:
                 continue
-            reason = check(spec, p.value)
+            reason = check(spec, _plain(p.value))
             if reason:
                 return SetParametersResult(successful=False,
                                            reason=f"parameter '{p.name}' {reason}")
@@ -218,7 +224,7 @@ def declare_parameters(node: Node, *sources: Source,
         changed = {}
         for p in parameters:
             if p.name in table:
-                values[p.name] = changed[p.name] = coerce(table[p.name], p.value)
+                values[p.name] = changed[p.name] = coerce(table[p.name], _plain(p.value))
         if changed and on_change is not None:
             on_change(changed)
 
@@ -268,7 +274,7 @@ def add_combination_check(node: Node, values: dict, build: Callable[[dict], Any]
         proposed = dict(values)
         for change in changes:
             if change.name in proposed:
-                value = change.value
+                value = _plain(change.value)
                 if isinstance(proposed[change.name], float) and isinstance(value, int) \
                         and not isinstance(value, bool):
                     value = float(value)
