@@ -15,8 +15,8 @@
 """
 The localizer's EKF (core/ekf.py): speed of predict+update, and accuracy.
 
-Accuracy is measured on the synthetic figure eight of test/localizer_scenario.py (1 m GPS at
-5 Hz, IMU at 50 Hz, odometry 20 Hz).
+Accuracy is measured on the synthetic figure eight of
+test/processes/probe_localizer_scenario.py (1 m GPS at 5 Hz, IMU at 50 Hz, odometry 20 Hz).
 
 Speed: measurements fused per second (each one a prediction to its stamp plus an update),
 per kind and for the mixed stream a robot produces; the cost of a late GPS fix (rewind and
@@ -30,10 +30,10 @@ import sys
 import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
-                                'test'))
+                                'test', 'processes'))
 
-from localizer_scenario import measurements, SensorModel, truth  # noqa: E402
 import numpy as np  # noqa: E402
+from probe_localizer_scenario import measurements, SensorModel, truth  # noqa: E402
 from region_tracking.core import ekf as core  # noqa: E402
 from region_tracking.core.ekf import (EkfConfig, GpsMeasurement, ImuMeasurement,  # noqa: E402
                                       SpeedMeasurement, UnicycleEkf)

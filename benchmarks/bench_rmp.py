@@ -33,7 +33,7 @@ from region_tracking.core import rmp_protocol as rp  # noqa: E402
 from region_tracking.drivers.link import RmpLink  # noqa: E402
 from region_tracking.drivers.serial_transport import SerialTransport  # noqa: E402
 from region_tracking.drivers.transport import Backoff  # noqa: E402
-from region_tracking.sim.rmp_emulator import RmpEmulator  # noqa: E402
+from region_tracking.sim.rmp_base_model import RmpEmulator  # noqa: E402
 from region_tracking.tools.rmp_emulator import PtyEmulator  # noqa: E402
 
 RMP200 = rp.rmp_type('rmp200')

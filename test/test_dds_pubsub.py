@@ -17,7 +17,10 @@
 import json
 import time
 
+import pytest
 from ros_harness import RosEnv
+
+pytestmark = pytest.mark.ros
 
 TOOL = 'region_tracking.tools.topic'
 

@@ -18,8 +18,8 @@ import math
 import random
 
 from hypothesis import given, settings, strategies as st
-from localizer_scenario import measurements, SensorModel, truth
 import numpy as np
+from processes.probe_localizer_scenario import measurements, SensorModel, truth
 import pytest
 
 from region_tracking.core import ekf as core

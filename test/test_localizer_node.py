@@ -15,9 +15,9 @@
 """
 The localizer node over real DDS, with a probe process standing in for the sensors.
 
-The probe (test/localizer_scenario.py) drives a figure eight and publishes gps/fix (1 m
-noise), imu/data and odom, plus garbage (NaN and NO_FIX fixes, NaN IMU and odometry) when
-asked; odometry/filtered is compared with the closed-form truth at its stamps.
+The probe (test/processes/probe_localizer_scenario.py) drives a figure eight and publishes
+gps/fix (1 m noise), imu/data and odom, plus garbage (NaN and NO_FIX fixes, NaN IMU and
+odometry) when asked; odometry/filtered is compared with the closed-form truth at its stamps.
 """
 
 import json
@@ -26,12 +26,14 @@ import os
 import statistics
 import time
 
-from localizer_scenario import DATUM, truth
-
+from processes.probe_localizer_scenario import DATUM, truth
+import pytest
 from region_tracking.core.geometry import wrap_angle, yaw_from_quaternion
 
+pytestmark = pytest.mark.ros
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SCENARIO = os.path.join(ROOT, 'test', 'localizer_scenario.py')
+SCENARIO = os.path.join(ROOT, 'test', 'processes', 'probe_localizer_scenario.py')
 TOOL = 'region_tracking.tools.topic'
 NS = '/robot1'
 DATUM_ARG = f'datum:=[{DATUM.latitude}, {DATUM.longitude}, {DATUM.altitude}]'

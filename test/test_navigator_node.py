@@ -28,6 +28,8 @@ import time
 
 import pytest
 
+pytestmark = pytest.mark.ros
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CONFIG = os.path.join(ROOT, 'config', 'navigator.yaml')
 NODE = 'region_tracking.nodes.navigator_node'

@@ -31,6 +31,8 @@ import time
 
 import pytest
 
+pytestmark = pytest.mark.ros
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 VENV = os.path.dirname(os.path.dirname(sys.executable))
 SOURCES = ['package.xml', 'setup.py', 'setup.cfg', 'resource', 'region_tracking', 'config',

@@ -13,7 +13,7 @@
 # limitations under the License.
 
 """
-The planner node over real DDS: teammates are other processes (test/planner_probe.py).
+The planner node over real DDS: teammates are other processes (test/processes/probe_planner.py).
 
 Covers the paper's worked example (Section 3.2), teammates leaving (forgotten after
 peer_timeout) and joining (picked up without a restart), malformed team messages (dropped
@@ -25,11 +25,15 @@ import math
 import os
 import time
 
+import pytest
+
+pytestmark = pytest.mark.ros
+
 PLANNER = 'region_tracking.nodes.planner_node'
 TOOL = 'region_tracking.tools.topic'
 HERE = os.path.dirname(os.path.abspath(__file__))
 CONFIG = os.path.join(os.path.dirname(HERE), 'config', 'planner.yaml')
-PROBE = os.path.join(HERE, 'planner_probe.py')
+PROBE = os.path.join(HERE, 'processes', 'probe_planner.py')
 GROUP1 = [[28, 29], [31, 32], [29, 31], [32, 28], [30, 33], [27, 30]]
 GROUP2 = [[79, 81], [82, 79]]
 LONE = [75.0, 35.0]

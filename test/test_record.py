@@ -22,13 +22,16 @@ types, message counts and contents, and that topics outside the selection stay o
 import json
 import os
 
+import pytest
 from region_tracking.tools.record import DEFAULT_PATTERNS, select_topics
 from rosbags.rosbag2 import Reader
 from rosbags.typesys import get_typestore, Stores
 import yaml
 
+pytestmark = pytest.mark.ros
+
 HERE = os.path.dirname(os.path.abspath(__file__))
-PROBE = os.path.join(HERE, 'probe_publish.py')
+PROBE = os.path.join(HERE, 'processes', 'probe_publish.py')
 RECORD = 'region_tracking.tools.record'
 
 

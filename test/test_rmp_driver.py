@@ -37,12 +37,14 @@ from rclpy.parameter import Parameter
 from region_tracking.core import rmp_protocol as rp
 from region_tracking.nodes.common import RELIABLE_QOS, SENSOR_QOS
 from region_tracking.nodes.rmp_driver_node import RmpDriverNode
-from region_tracking.sim.rmp_emulator import RmpEmulator
+from region_tracking.sim.rmp_base_model import RmpEmulator
 from region_tracking.tools.rmp_emulator import CanEmulator
+
+pytestmark = pytest.mark.ros
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CONFIG = os.path.join(ROOT, 'config', 'rmp_driver.yaml')
-PROBE = os.path.join(ROOT, 'test', 'rmp_probe.py')
+PROBE = os.path.join(ROOT, 'test', 'processes', 'probe_rmp.py')
 TOOL = 'region_tracking.tools.topic'
 EMULATOR = 'region_tracking.tools.rmp_emulator'
 DRIVER = 'region_tracking.nodes.rmp_driver_node'
@@ -108,7 +110,7 @@ def state_lines(proc):
 
 
 def probe(ros_env, *args):
-    """Run test/rmp_probe.py; return its RESULT dict."""
+    """Run test/processes/probe_rmp.py; return its RESULT dict."""
     proc = ros_env.start([PROBE] + list(args), name='probe')
     assert proc.wait_exit(timeout=90) == 0, proc.output
     line = [x for x in proc.lines if x.startswith('RESULT ')][-1]

@@ -24,7 +24,7 @@ from region_tracking.drivers.can_transport import CanTransport
 from region_tracking.drivers.link import RmpLink
 from region_tracking.drivers.serial_transport import SerialTransport
 from region_tracking.drivers.transport import Backoff, TransportError
-from region_tracking.sim.rmp_emulator import RmpEmulator
+from region_tracking.sim.rmp_base_model import RmpEmulator
 from region_tracking.tools.rmp_emulator import CanEmulator, PtyEmulator
 
 RMP200 = rp.rmp_type('rmp200')

@@ -20,7 +20,7 @@ from hypothesis import given, settings, strategies as st
 import pytest
 from region_tracking.core import rmp_protocol as rp
 from region_tracking.core.rmp_kinematics import CommandShaper, int32_delta, slew, WheelOdometry
-from region_tracking.sim.rmp_emulator import RmpEmulator
+from region_tracking.sim.rmp_base_model import RmpEmulator
 
 RMP200 = rp.rmp_type('rmp200')
 

@@ -16,6 +16,10 @@
 
 import json
 
+import pytest
+
+pytestmark = pytest.mark.ros
+
 NODE = 'region_tracking.nodes.sim_world_node'
 TOOL = 'region_tracking.tools.topic'
 

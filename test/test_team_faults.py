@@ -30,9 +30,12 @@ import re
 import time
 
 import numpy as np
+import pytest
 from region_tracking.tools.processes import remove_orphan_shm
 from region_tracking.tools.report import load_run
 from region_tracking.tools.sim_team import record_command, robot_command, sim_command
+
+pytestmark = pytest.mark.ros
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 TOPIC = 'region_tracking.tools.topic'
@@ -98,7 +101,7 @@ def test_killed_robot_is_forgotten_and_new_robot_joins(ros_env, tmp_path):
         wait_after(proc, r'forgot /robot2', r'goal \(.*; 2 robot\(s\)')
 
     # robot4 joins: the sim spawns its body, then its process starts.
-    spawn = ros_env.start([os.path.join(HERE, 'probe_publish.py'), '/sim/spawn',
+    spawn = ros_env.start([os.path.join(HERE, 'processes', 'probe_publish.py'), '/sim/spawn',
                            'std_msgs/msg/String', json.dumps({'data': 'robot4 25.0 40.0 0.0'}),
                            '1'], name='spawn')
     assert spawn.wait_exit(timeout=60) == 0, spawn.output
@@ -139,7 +142,7 @@ def test_killed_robot_is_forgotten_and_new_robot_joins(ros_env, tmp_path):
 def test_garbage_on_team_topics_crashes_nobody(ros_env):
     robots = start_team(ros_env, ['robot1', 'robot2'])
     wait_heard(robots)
-    garbage = ros_env.start([os.path.join(HERE, 'probe_garbage.py'), 'robot1',
+    garbage = ros_env.start([os.path.join(HERE, 'processes', 'probe_garbage.py'), 'robot1',
                              '--seconds', '5'], name='garbage')
     assert garbage.wait_exit(timeout=120) == 0, garbage.output
     assert 'garbage sent' in garbage.output

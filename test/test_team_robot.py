@@ -26,8 +26,11 @@ import json
 import re
 import time
 
+import pytest
 from region_tracking.nodes.robot import ros_arguments
 from region_tracking.tools.sim_team import robot_command, sim_command
+
+pytestmark = pytest.mark.ros
 
 TOPIC = 'region_tracking.tools.topic'
 

@@ -31,6 +31,8 @@ import numpy as np
 import pytest
 from region_tracking.tools.report import load_run
 
+pytestmark = pytest.mark.ros
+
 SEED = 3
 DURATION = 60.0
 RTF = 2.0

@@ -26,13 +26,15 @@ import math
 import os
 import time
 
-from localizer_scenario import DATUM, TARGET, truth
+from processes.probe_localizer_scenario import DATUM, TARGET, truth
 import pytest
 
+pytestmark = pytest.mark.ros
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SCENARIO = os.path.join(ROOT, 'test', 'localizer_scenario.py')
-PAIR = os.path.join(ROOT, 'test', 'localizer_pair.py')
-SET_PARAM = os.path.join(ROOT, 'test', 'localizer_set_param.py')
+SCENARIO = os.path.join(ROOT, 'test', 'processes', 'probe_localizer_scenario.py')
+PAIR = os.path.join(ROOT, 'test', 'processes', 'probe_localizer_pair.py')
+SET_PARAM = os.path.join(ROOT, 'test', 'processes', 'probe_set_param.py')
 TOOL = 'region_tracking.tools.topic'
 ADAPTER = 'region_tracking.nodes.tracker_adapter_node'
 NS = '/robot1'

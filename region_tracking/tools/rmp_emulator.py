@@ -23,7 +23,7 @@ with --link, makes a symlink to it (so a driver can keep one port path across re
 Point the driver at it with ``-p port:=<path>``. CAN: joins the bus (udp_multicast works
 across processes; virtual only within one). Either way it parses 0x0413/0x0412, integrates
 the kinematics, streams the status cycle at --rate Hz and enforces the ~0.4 s watchdog
-(see region_tracking.sim.rmp_emulator). --garbage-every N injects garbage bytes and a frame
+(see region_tracking.sim.rmp_base_model). --garbage-every N injects garbage bytes and a frame
 with a bad checksum every N cycles, to exercise a driver's resynchronisation.
 """
 
@@ -41,7 +41,7 @@ import tty
 from typing import Callable, Optional
 
 from region_tracking.core import rmp_protocol as rp
-from region_tracking.sim.rmp_emulator import RmpEmulator
+from region_tracking.sim.rmp_base_model import RmpEmulator
 
 
 class EmulatorServer:

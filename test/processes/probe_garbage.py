@@ -15,7 +15,7 @@
 """
 Test probe: a burst of garbage on the team topics, as a broken or hostile teammate would send.
 
-    python test/probe_garbage.py VICTIM [--seconds 5] [--rate 20]
+    python test/processes/probe_garbage.py VICTIM [--seconds 5] [--rate 20]
 
 On /<VICTIM>/team/pose and /<VICTIM>/team/targets (a real robot's topics, so every planner
 listens) and on a made-up teammate /ghost: NaN and infinite poses, NaN covariances, wrong

@@ -15,7 +15,7 @@
 """
 Probe: the localizer and the tracker adapter in ONE process, on one executor (spin_nodes).
 
-    python test/localizer_pair.py --ros-args -r __ns:=/robot1 --params-file ...
+    python test/processes/probe_localizer_pair.py --ros-args -r __ns:=/robot1 --params-file ...
 
 The ROS arguments apply to both nodes, as in the per-robot `robot` executable.
 """

@@ -19,7 +19,7 @@ As a module: :func:`truth` (closed form, so separate processes agree on it) and
 :func:`measurements` (the core EKF's inputs). As a script it stands in for the sensors over
 DDS, publishing gps/fix, imu/data, odom and detections of one fixed target in real time::
 
-    python test/localizer_scenario.py --ros-args -r __ns:=/robot1
+    python test/processes/probe_localizer_scenario.py --ros-args -r __ns:=/robot1
 
 It prints ``START <t0>`` (the ROS time of trajectory time 0) and ``FIRST FIX <t>`` (the
 stamp of its first fix), then runs until stopped.

@@ -15,8 +15,8 @@
 """
 Test probe for the planner: play teammates, own odometry, or set the planner's parameters.
 
-    python test/planner_probe.py team SPEC_JSON
-    python test/planner_probe.py set NODE PARAMS_JSON
+    python test/processes/probe_planner.py team SPEC_JSON
+    python test/processes/probe_planner.py set NODE PARAMS_JSON
 
 SPEC_JSON: {"rate": 5, "robots": [{"name": "/r1", "pose": [x, y], "cov": 0.25,
 "frame": "map", "targets": [[x, y], ...], "targets_frame": "map", "odometry": false,

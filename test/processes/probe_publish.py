@@ -15,7 +15,7 @@
 """
 Test probe: publish exactly COUNT messages once SUBSCRIBERS readers have matched.
 
-    python test/probe_publish.py TOPIC TYPE JSON COUNT [--rate HZ] [--best-effort]
+    python test/processes/probe_publish.py TOPIC TYPE JSON COUNT [--rate HZ] [--best-effort]
         [--subscribers K] [--index-field pose.position.x]
 
 With --index-field, message i carries i in that (dotted) field, so a reader can check that
@@ -31,7 +31,8 @@ import time
 import rclpy
 from rclpy.qos import qos_profile_sensor_data, QoSProfile, QoSReliabilityPolicy
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(
+    os.path.abspath(__file__)))))
 
 from region_tracking.tools.topic import fill, message_class  # noqa: E402
 

@@ -15,9 +15,9 @@
 """
 Test probe: call an std_srvs service or set a parameter, print the result as one JSON line.
 
-    python test/rmp_probe.py trigger /robot1/rmp_driver/stop
-    python test/rmp_probe.py setbool /robot1/rmp_driver/enable true
-    python test/rmp_probe.py param /robot1/rmp_driver velocity_scale 0.5
+    python test/processes/probe_rmp.py trigger /robot1/rmp_driver/stop
+    python test/processes/probe_rmp.py setbool /robot1/rmp_driver/enable true
+    python test/processes/probe_rmp.py param /robot1/rmp_driver velocity_scale 0.5
 """
 
 import json

@@ -15,7 +15,7 @@
 """
 Probe: set one parameter of a running node, the way `ros2 param set` would.
 
-    python test/localizer_set_param.py /robot1/tracker_adapter max_targets 1
+    python test/processes/probe_set_param.py /robot1/tracker_adapter max_targets 1
 
 The value is JSON (1, 1.0, true, [0.0, 0.0, 50.0, 50.0]). Prints
 ``RESULT ok`` or ``RESULT refused <reason>``; exits 0 either way, 1 if the node is not found.
