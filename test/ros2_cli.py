@@ -42,7 +42,7 @@ from ros_harness import _claim_domain, RosProcess
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 VENV = os.path.dirname(os.path.dirname(sys.executable))
 SOURCES = ['package.xml', 'setup.py', 'setup.cfg', 'resource', 'region_tracking', 'config',
-           'launch', 'LICENSE', 'README.md']
+           'launch', 'rviz', 'foxglove', 'LICENSE', 'README.md']
 #: The kit's place relative to the repository (CI copies shared/ beside the project).
 KIT = os.environ.get('REGION_TRACKING_ROS2_CLI_KIT',
                      os.path.join(os.path.dirname(ROOT), 'shared', 'ros2-cli'))

@@ -24,6 +24,7 @@ same names against a running team's graph and live view.
 import os
 import re
 
+import pytest
 from region_tracking.tools.live_scene import MAP_FRAME, robot_frame
 from region_tracking.tools.live_view import channel_topics
 from view_configs import LAYOUT, layout_names, ROOT, RVIZ, rviz_names
@@ -80,3 +81,11 @@ def test_configs_are_installed():
     for path, pattern in ((RVIZ, "glob('rviz/*.rviz')"), (LAYOUT, "glob('foxglove/*.json')")):
         assert os.path.isfile(path)
         assert pattern in setup
+
+
+@pytest.mark.ros
+def test_colcon_installs_the_configs(colcon_install):
+    share = colcon_install / 'share' / 'region_tracking'
+    for path in (RVIZ, LAYOUT):
+        assert (share / os.path.relpath(path, ROOT)).is_file(), path
+    assert (colcon_install / 'lib' / 'region_tracking' / 'live_view').is_file()
