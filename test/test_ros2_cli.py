@@ -29,6 +29,7 @@ full ROS install's when there is one, else the ros2-cli kit beside the project
 from __future__ import annotations
 
 import ast
+import math
 import os
 import re
 import shlex
@@ -109,11 +110,12 @@ def run_parallel(ros2, commands: list, timeout: float = 90.0) -> list:
 
 def param_cli(ros2, *args: str) -> str:
     """Return `ros2 param ...` output (no daemon; again if the node was not discovered yet)."""
-    for _ in range(4):
+    deadline = time.monotonic() + 60.0
+    while True:  # `ros2 param` has no discovery wait of its own
         out = ros2.run('ros2', 'param', *args[:1], '--no-daemon', *args[1:]).stdout.strip()
-        if 'Node not found' not in out:
-            break
-    return out
+        if 'Node not found' not in out or time.monotonic() > deadline:
+            return out
+        time.sleep(1.0)
 
 
 def param_get(ros2, node: str, name: str) -> str:
@@ -208,9 +210,11 @@ def test_ros2_run_bad_value_exits_2_with_the_reason(ros2):
 
 
 def test_ros2_run_tools(ros2):
-    for exe in ('report', 'experiment', 'sim_team', 'rmp_emulator', 'record'):
-        result = ros2.run('ros2', 'run', 'region_tracking', exe, '--help', timeout=90)
-        assert result.returncode == 0 and 'usage' in result.stdout.lower(), (exe, result.stdout)
+    tools = ('report', 'experiment', 'sim_team', 'rmp_emulator', 'record')
+    results = run_parallel(ros2, [['ros2', 'run', 'region_tracking', exe, '--help']
+                                  for exe in tools])
+    for exe, (code, out) in zip(tools, results):
+        assert code == 0 and 'usage' in out.lower(), (exe, out)
 
 
 # -- ros2 launch: arguments checked before anything starts ----------------------------------
@@ -313,6 +317,9 @@ def test_team_follows_the_launch_arguments(team):
         out[-4000:]
     assert 'robot3' not in out
     assert out.count('process started') == 9
+    # each localizer starts from the IMU's heading (the robots start facing north), not yaw 0
+    yaws = re.findall(r'\[robot\d\.localizer\]: filter started at .* yaw (-?[\d.]+) rad', out)
+    assert len(yaws) == 2 and all(abs(float(y) - math.pi / 2) < 0.2 for y in yaws), yaws
 
 
 def test_team_topics_reach_a_default_qos_subscriber(team):

@@ -37,6 +37,7 @@ from __future__ import annotations
 
 import math
 import sys
+import time
 from typing import Optional
 
 from nav_msgs.msg import Odometry
@@ -58,6 +59,8 @@ from region_tracking.nodes.tf import TfBroadcaster, transform as tf_transform
 from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 
 MAP_FRAME = 'map'
+#: How long the first GPS fix waits for an IMU heading before the filter starts without, s.
+IMU_START_WAIT = 2.0
 #: Variance put on the states a planar filter does not estimate (z, roll, pitch, vy, ...).
 PLANAR_VARIANCE = 1e-6
 #: Repeats of one kind of warning are logged at most this often, s (steady time).
@@ -82,6 +85,9 @@ class LocalizerNode(Node):
         # map -> base_link; _odom_pose is the newest base pose in odom
         self._tf = TfBroadcaster(self)
         self._odom_pose: Optional[tuple] = None
+        #: the filter starts from the IMU's heading: fixes wait for one (_await_imu_heading)
+        self._imu_heading_seen = False
+        self._first_fix_wall: Optional[float] = None
         self.ekf = UnicycleEkf(self._ekf_config())
         self.datum: Optional[Datum] = None
         if self.params['use_fixed_datum']:
@@ -169,7 +175,7 @@ class LocalizerNode(Node):
                 self._warn(f'gps/fix: bad latitude/longitude ({lat}, {lon}): dropped')
                 return
             t = self._stamp(msg.header, 'gps/fix')
-            if t is None:
+            if t is None or self._await_imu_heading():
                 return
             if self.datum is None:
                 self.datum = Datum(lat, lon, alt if math.isfinite(alt) else 0.0)
@@ -180,6 +186,23 @@ class LocalizerNode(Node):
             self._fuse(GpsMeasurement(t, east, north, cov), 'gps/fix')
         except Exception as error:  # noqa: B902 - a callback must never die on input
             self._warn(f'gps/fix: could not use the message ({error!r}): dropped')
+
+    def _await_imu_heading(self) -> bool:
+        """
+        Return True to hold back the fix that would start the filter before any IMU heading.
+
+        Started without one the filter would take yaw 0 (initial_yaw) and then gate the IMU's
+        true heading out; GPS usually matches before the IMU at start-up. Held back for at
+        most IMU_START_WAIT s of steady time (then initial_yaw it is).
+        """
+        if self.ekf.initialized or self._imu_heading_seen or \
+                not self.params['use_imu_orientation']:
+            return False
+        now = time.monotonic()
+        if self._first_fix_wall is None:
+            self._first_fix_wall = now
+            self.get_logger().info('first GPS fix: waiting for an IMU heading to start from')
+        return now - self._first_fix_wall < IMU_START_WAIT
 
     def _on_imu(self, msg: Imu) -> None:
         try:
@@ -205,6 +228,7 @@ class LocalizerNode(Node):
                 return
             self._fuse(ImuMeasurement(t, yaw, yaw_var or 1.0, rate, rate_var or 1.0),
                        'imu/data')
+            self._imu_heading_seen = self._imu_heading_seen or yaw is not None
         except Exception as error:  # noqa: B902 - a callback must never die on input
             self._warn(f'imu/data: could not use the message ({error!r}): dropped')
 
