@@ -51,6 +51,7 @@ no authentication).
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 from typing import Callable, Optional, Sequence
 
@@ -60,8 +61,8 @@ import rclpy
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import QoSDurabilityPolicy, QoSHistoryPolicy, QoSProfile, QoSReliabilityPolicy
-from region_tracking.core.geometry import Pose2D, yaw_from_quaternion
 from region_tracking.nodes.common import RELIABLE_QOS, SENSOR_QOS, spin_nodes
+from region_tracking.nodes.convert import checked_yaw, pose_2d
 from region_tracking.tools import live_scene as ls
 from sensor_msgs.msg import LaserScan, NavSatFix
 from std_msgs.msg import Float64, Int32
@@ -96,10 +97,6 @@ def channel_topics(namespaces: Sequence[str]) -> dict[str, str]:
         for topic, schema in ROBOT_CHANNELS.items():
             topics[f'/{ns.strip("/")}/{topic}'] = schema
     return topics
-
-
-def _yaw(q) -> float:
-    return yaw_from_quaternion(q.x, q.y, q.z, q.w)
 
 
 def _nanoseconds(stamp) -> int:
@@ -231,7 +228,7 @@ class LiveView(Node):
     def _on_team_pose(self, msg: PoseWithCovarianceStamped, ns: str) -> None:
         self._seen(msg.header.stamp)
         p = msg.pose.pose
-        self.team.set_pose(ns, p.position.x, p.position.y, _yaw(p.orientation))
+        self.team.set_pose(ns, p.position.x, p.position.y, checked_yaw(p))
 
     def _on_targets(self, msg: PoseArray, ns: str) -> None:
         self._seen(msg.header.stamp)
@@ -247,8 +244,9 @@ class LiveView(Node):
         p = msg.pose
         self.team.robot(ns).set_goal(p.position.x, p.position.y)
         channel = self.robots[ns]['goal_pose']
-        if channel.has_sinks():
-            channel.log(ls.pose_in_frame(p.position.x, p.position.y, _yaw(p.orientation),
+        yaw = checked_yaw(p)
+        if channel.has_sinks() and math.isfinite(yaw + p.position.x + p.position.y):
+            channel.log(ls.pose_in_frame(p.position.x, p.position.y, yaw,
                                          msg.header.frame_id or ls.MAP_FRAME,
                                          _nanoseconds(msg.header.stamp)))
 
@@ -256,8 +254,7 @@ class LiveView(Node):
         channel = self.robots[ns][name]
         if not channel.has_sinks():
             return
-        info, o = msg.info, msg.info.origin
-        origin = Pose2D(o.position.x, o.position.y, _yaw(o.orientation))
+        info, origin = msg.info, pose_2d(msg.info.origin)
         channel.log(ls.grid_message(info.width, info.height, info.resolution, origin,
                                     bytes(memoryview(msg.data).cast('B')),
                                     msg.header.frame_id or ls.MAP_FRAME,
@@ -296,7 +293,7 @@ class LiveView(Node):
                                                    _nanoseconds(msg.header.stamp)))
 
     def _on_sim_robots(self, msg: PoseArray) -> None:
-        self.team.set_true_robots([(p.position.x, p.position.y, _yaw(p.orientation))
+        self.team.set_true_robots([(p.position.x, p.position.y, checked_yaw(p))
                                    for p in msg.poses])
 
     def _on_observation(self, msg: Float64) -> None:
