@@ -19,9 +19,11 @@ Subscribes to its own `odometry/filtered` (nav_msgs/Odometry, frame map) and to 
 `/<name>/team/pose` (geometry_msgs/PoseWithCovarianceStamped) and `/<name>/team/targets`
 (geometry_msgs/PoseArray) it finds in the ROS graph (checked every `discovery_period` s);
 its own namespace's team topics are itself. Publishes `goal_pose` (geometry_msgs/PoseStamped,
-frame map) at `update_rate` and `planner/urgency`, `planner/utility` (nav_msgs/OccupancyGrid,
-0..100 scaled to the field's maximum) at `map_rate`. All the algorithm is in
-region_tracking.core.planner; this file is plumbing.
+frame map) when new team information arrives (a robot's team/targets changed, its own
+included), at most `max_replan_rate` times a second, and at least at `update_rate`; and
+`planner/urgency`, `planner/utility` (nav_msgs/OccupancyGrid, 0..100 scaled to the field's
+maximum) at `map_rate`. All the algorithm is in region_tracking.core.planner; this file is
+plumbing.
 
 Reports are stamped on receipt with this node's clock (robots' clocks need not agree); a
 teammate silent for longer than `peer_timeout` is forgotten. Malformed messages (non-finite
@@ -31,7 +33,6 @@ warning. Without a fresh own pose the node publishes no goal.
 
 from __future__ import annotations
 
-import array
 import dataclasses
 import math
 import re
@@ -44,7 +45,7 @@ from region_tracking.core.node_configs import PlannerNodeConfig
 from region_tracking.core.planner import PlannerConfig, RegionPlanner
 from region_tracking.core.team import TeamState, valid_covariance
 from region_tracking.nodes import convert
-from region_tracking.nodes.common import (add_combination_check, declare_parameters,
+from region_tracking.nodes.common import (add_combination_check, declare_parameters, MAP_QOS,
                                           param_specs, ParameterError, RELIABLE_QOS, run_node,
                                           SENSOR_QOS, ThrottledWarnings)
 
@@ -52,6 +53,8 @@ POSE_TYPE = 'geometry_msgs/msg/PoseWithCovarianceStamped'
 TARGETS_TYPE = 'geometry_msgs/msg/PoseArray'
 #: Repeats of one warning (same key) are logged at most this often, s (wall time).
 WARN_PERIOD = 5.0
+#: News may start this many plans at once before max_replan_rate spaces them (token bucket).
+REPLAN_BURST = 2
 _TEAM_TOPIC = re.compile(r'^(.*)/team/(pose|targets)$')
 
 
@@ -75,20 +78,26 @@ class PlannerNode(Node):
         except ValueError as error:
             raise ParameterError(str(error)) from error
         self.planner = RegionPlanner(config)
+        #: The last accepted map (nav_msgs/OccupancyGrid on `map`), or None: open space.
+        self.occupancy = None
         self.team = self._team(config)
         ns = self.get_namespace()
         self.self_name = ns if ns else '/'
         self.frame = self.params['map_frame']
         self.goal_pub = self.create_publisher(PoseStamped, 'goal_pose', RELIABLE_QOS)
-        self.urgency_pub = self.create_publisher(OccupancyGrid, 'planner/urgency', RELIABLE_QOS)
-        self.utility_pub = self.create_publisher(OccupancyGrid, 'planner/utility', RELIABLE_QOS)
+        self.urgency_pub = self.create_publisher(OccupancyGrid, 'planner/urgency', MAP_QOS)
+        self.utility_pub = self.create_publisher(OccupancyGrid, 'planner/utility', MAP_QOS)
         self.create_subscription(Odometry, 'odometry/filtered', self._on_odometry, SENSOR_QOS)
+        self.create_subscription(OccupancyGrid, 'map', self._on_map, MAP_QOS)
         self.team_subs: dict[str, object] = {}
         self.heard: set[str] = set()
         self._warn = ThrottledWarnings(self.get_logger(), WARN_PERIOD)
         self.last_plan = None
         self.last_reason = None
-        self.plan_timer = self.map_timer = None
+        #: Each robot's last target set (a changed one is news), and the replan token bucket.
+        self._known_targets: dict[str, bytes] = {}
+        self._tokens, self._tokens_at = float(REPLAN_BURST), -math.inf
+        self.plan_timer = self.map_timer = self.replan_timer = None
         self._start_timers()
         self.discovery_timer = self.create_timer(self.params['discovery_period'],
                                                  self._discover)
@@ -112,10 +121,11 @@ class PlannerNode(Node):
     def _on_params(self, changed: dict) -> None:
         config = self._config(self.params)
         self.planner = RegionPlanner(config)
+        self.planner.set_map(self.occupancy)
         team = self._team(config)
         team.entries = self.team.entries
         self.team = team
-        if {'update_rate', 'map_rate'} & set(changed):
+        if {'update_rate', 'map_rate', 'max_replan_rate'} & set(changed):
             self._start_timers()
         if 'discovery_period' in changed:
             self.discovery_timer.cancel()
@@ -126,15 +136,39 @@ class PlannerNode(Node):
         self.get_logger().info(f'parameters changed: {changed}')
 
     def _start_timers(self) -> None:
-        for timer in (self.plan_timer, self.map_timer):
+        for timer in (self.plan_timer, self.map_timer, self.replan_timer):
             if timer is not None:
                 timer.cancel()
                 self.destroy_timer(timer)
         self.plan_timer = self.create_timer(1.0 / self.params['update_rate'], self._tick)
+        # News sooner than 1 / max_replan_rate after the last plan waits on this (stopped)
+        # timer, which plans once when it fires.
+        replan = self.params['max_replan_rate']
+        self.replan_timer = None
+        if replan > 0:
+            self.replan_timer = self.create_timer(1.0 / replan, self._on_replan_timer)
+            self.replan_timer.cancel()
         rate = self.params['map_rate']
         self.map_timer = self.create_timer(1.0 / rate, self._publish_maps) if rate > 0 else None
 
     # Inputs --------------------------------------------------------------------------------
+    def _on_map(self, msg: OccupancyGrid) -> None:
+        """Plan on the map from now on (a malformed or wrong-frame map is dropped)."""
+        if msg.header.frame_id != self.frame:
+            self._warn(f'dropped map: frame {msg.header.frame_id!r}, expected {self.frame!r}')
+            return
+        try:
+            occupancy = convert.occupancy_from_msg(msg)
+        except ValueError as error:
+            self._warn(f'dropped map: {error}')
+            return
+        self.occupancy = occupancy
+        self.planner.set_map(occupancy)
+        free = int((~occupancy.occupied).sum())
+        self.get_logger().info(f'map {msg.info.width} x {msg.info.height} at '
+                               f'{msg.info.resolution:g} m: planning around '
+                               f'{occupancy.occupied.size - free} occupied cells')
+
     def _now(self) -> float:
         return convert.clock_seconds(self.get_clock())
 
@@ -179,9 +213,41 @@ class PlannerNode(Node):
         xy = np.array([[p.position.x, p.position.y] for p in msg.poses], dtype=float)
         if not self.team.update_targets(name, xy.reshape(-1, 2), self._now()):
             self._warn(f'dropped team/targets of {name}: non-finite target position')
-        elif self.team.last_dropped:
+            return
+        if self.team.last_dropped:
             self._warn(f'dropped {self.team.last_dropped} target(s) of {name} outside bounds',
                        key=f'targets {name} bounds')
+        key = xy.tobytes()
+        if self._known_targets.get(name) != key:
+            self._known_targets[name] = key
+            self._on_news()
+
+    def _take_token(self) -> bool:
+        """Refill the bucket (max_replan_rate per s, up to REPLAN_BURST); take one if there."""
+        now = self._now()
+        elapsed = max(0.0, now - self._tokens_at)
+        self._tokens = min(float(REPLAN_BURST),
+                           self._tokens + elapsed * self.params['max_replan_rate'])
+        self._tokens_at = now
+        if self._tokens >= 1.0:
+            self._tokens -= 1.0
+            return True
+        return False
+
+    def _on_news(self) -> None:
+        """Plan now on new team information, or as soon as max_replan_rate allows."""
+        if self.replan_timer is None:
+            return                          # max_replan_rate 0: plan at update_rate only
+        if self._take_token():
+            self._tick()
+        elif self.replan_timer.is_canceled():
+            self.replan_timer.reset()       # fires once, 1 / max_replan_rate from now
+
+    def _on_replan_timer(self) -> None:
+        self.replan_timer.cancel()
+        if not self._take_token():
+            self._tokens = 0.0              # it waited 1 / max_replan_rate: spend the refill
+        self._tick()
 
     def _note_teammate(self, name: str) -> None:
         if name not in self.heard:
@@ -228,6 +294,8 @@ class PlannerNode(Node):
     # Outputs -------------------------------------------------------------------------------
     def _tick(self) -> None:
         now = self._now()
+        if self.plan_timer is not None:
+            self.plan_timer.reset()         # update_rate is the least rate, counted from here
         for name in self.team.expire(now):
             self.heard.discard(name)
             self.get_logger().info(f'forgot {name}: silent for more than '
@@ -258,22 +326,13 @@ class PlannerNode(Node):
                 f'{plan.robots} robot(s), {plan.targets} target(s)]')
 
     def _grid_msg(self, field: np.ndarray) -> OccupancyGrid:
-        grid = self.planner.grid
-        msg = OccupancyGrid()
-        msg.header.stamp = self.get_clock().now().to_msg()
-        msg.header.frame_id = self.frame
-        msg.info.map_load_time = msg.header.stamp
-        msg.info.resolution = float(grid.resolution)
-        msg.info.width, msg.info.height = grid.nx, grid.ny
-        msg.info.origin.position.x, msg.info.origin.position.y = grid.xmin, grid.ymin
-        msg.info.origin.orientation.w = 1.0
         top = float(np.max(field)) if field.size else 0.0
         if math.isfinite(top) and top > 0.0:
             scaled = np.clip(np.rint(100.0 * field / top), 0, 100).astype(np.int8)
         else:
             scaled = np.zeros(field.shape, dtype=np.int8)
-        msg.data = array.array('b', scaled.tobytes())
-        return msg
+        return convert.grid_msg(self.planner.grid, scaled, self.frame,
+                                self.get_clock().now().to_msg())
 
     def _publish_maps(self) -> None:
         plan = self.last_plan

@@ -36,15 +36,16 @@ import time
 
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Point, PoseArray, Twist
-from nav_msgs.msg import Odometry
+from nav_msgs.msg import OccupancyGrid, Odometry
 import numpy as np
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from region_tracking.core.geodesy import Datum
 from region_tracking.core.geometry import Pose2D
+from region_tracking.core.grid import Grid
 from region_tracking.nodes import convert
 from region_tracking.nodes.common import (add_combination_check, declare_parameters,
-                                          DRIVER_QOS, param_specs, ParameterError,
+                                          DRIVER_QOS, MAP_QOS, param_specs, ParameterError,
                                           RELIABLE_QOS, run_node, validate_config)
 from region_tracking.nodes.tf import (StaticTfBroadcaster, TfBroadcaster,
                                       transform as tf_transform)
@@ -82,6 +83,7 @@ class SimWorldNode(Node):
         self._pub_markers = self.create_publisher(MarkerArray, 'sim/markers', RELIABLE_QOS)
         self._pub_obs = self.create_publisher(Float64, 'sim/observation', RELIABLE_QOS)
         self._pub_count = self.create_publisher(Int32, 'sim/observed_count', RELIABLE_QOS)
+        self._pub_map = self.create_publisher(OccupancyGrid, 'map', MAP_QOS)
         self._pub_clock = (self.create_publisher(ClockMsg, '/clock', 10)
                            if p['publish_clock'] else None)
         self.create_subscription(String, 'sim/spawn', self._on_spawn, RELIABLE_QOS)
@@ -95,6 +97,7 @@ class SimWorldNode(Node):
         self._steady = Clock(clock_type=ClockType.STEADY_TIME)
         self._clock_sent = -1.0
         self._rebase()
+        self._publish_map()
         self.create_timer(TICK, self._tick, clock=self._steady)
         self.get_logger().info(
             f'sim_world: {len(self.sim.world.robot_names)} robots '
@@ -155,6 +158,15 @@ class SimWorldNode(Node):
             return Simulation(world, models, rates, step=p['step'])
         except (ValueError, RuntimeError) as error:
             raise ParameterError(f'sim_world: {error}') from error
+
+    def _publish_map(self) -> None:
+        """Publish the static obstacles once as the team's map (latched: late joiners get it)."""
+        bounds = self.sim.world.bounds
+        resolution = self.params['map_resolution']
+        occupied = self.sim.world.obstacles.occupancy(bounds, resolution)
+        msg = convert.grid_msg(Grid(*bounds, resolution), occupied.astype(np.int8) * 100, 'map',
+                               self.get_clock().now().to_msg())
+        self._pub_map.publish(msg)
 
     def _frame(self, robot: str, frame: str) -> str:
         return f'{robot}/{frame}' if self.params['frame_prefix'] else frame
