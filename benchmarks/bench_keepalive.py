@@ -1,0 +1,245 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+The RMP keep-alive under planning load: `robot --with-driver` on a 1 km x 1 km grid.
+
+The emulated RMP (tools/rmp_emulator.py's PtyEmulator, in this process) serves a pty; a
+reader thread timestamps every command frame (0x0413) the driver writes, the moment it can be
+read. A probe publishes the picture of a 50-robot team (49 teammates' team/pose and
+team/targets at 5 Hz, 500 static targets over 1 km x 1 km) and robot1's odometry/filtered.
+`robot --with-driver` (robot1, bounds 1 km, default config: plans at update_rate 2 Hz, each
+plan about 15-25 ms of CPU) drives the emulator. Over the window: the intervals between
+command frames against the keep-alive period (1 / keepalive_rate), p99 of |interval -
+period| and the longest gap. Twice in the same run: the driver on its own executor thread
+(default, driver_thread) and, as the baseline, every node on one executor.
+
+    python benchmarks/bench_keepalive.py
+"""
+
+import argparse
+import math
+import os
+import select
+import sys
+import threading
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, os.path.join(ROOT, 'test'))
+sys.path.insert(0, ROOT)
+
+WINDOW = 30.0          # s of command frames measured
+SIZE = 1000.0          # m, side of the grid
+TEAMMATES = 49
+TARGETS = 500
+KEEPALIVE_RATE = 20.0  # Hz, config/rmp_driver.yaml
+JITTER_GOAL_MS = 5.0
+GAP_GOAL_MS = 300.0
+
+
+def probe_team(size: float, teammates: int, targets: int) -> int:
+    """Run as a child: the team picture of robot1's teammates and robot1's own pose."""
+    from geometry_msgs.msg import Pose, PoseArray, PoseWithCovarianceStamped
+    from nav_msgs.msg import Odometry
+    import numpy as np
+    import rclpy
+    from region_tracking.nodes.common import RELIABLE_QOS
+
+    rclpy.init()
+    node = rclpy.create_node('team_probe', start_parameter_services=False)
+    rng = np.random.default_rng(11)
+    spots = rng.uniform(0.0, size, (targets, 2))
+    places = rng.uniform(0.0, size, (teammates, 2))
+    names = [f'robot{i}' for i in range(2, 2 + teammates)]
+    pubs = [(node.create_publisher(PoseWithCovarianceStamped, f'/{n}/team/pose', RELIABLE_QOS),
+             node.create_publisher(PoseArray, f'/{n}/team/targets', RELIABLE_QOS))
+            for n in names]
+    odom = node.create_publisher(Odometry, '/robot1/odometry/filtered', RELIABLE_QOS)
+    cov = [0.0] * 36
+    cov[0] = cov[7] = 0.09
+    cov[35] = 0.01
+
+    def team():
+        stamp = node.get_clock().now().to_msg()
+        for k, (pose_pub, targets_pub) in enumerate(pubs):
+            pose = PoseWithCovarianceStamped()
+            pose.header.stamp = stamp
+            pose.header.frame_id = 'map'
+            pose.pose.pose.position.x, pose.pose.pose.position.y = map(float, places[k])
+            pose.pose.pose.orientation.w = 1.0
+            pose.pose.covariance = cov
+            msg = PoseArray()
+            msg.header = pose.header
+            for x, y in spots[k::teammates]:
+                p = Pose()
+                p.position.x, p.position.y = float(x), float(y)
+                p.orientation.w = 1.0
+                msg.poses.append(p)
+            pose_pub.publish(pose)
+            targets_pub.publish(msg)
+
+    def own():
+        msg = Odometry()
+        msg.header.stamp = node.get_clock().now().to_msg()
+        msg.header.frame_id = 'map'
+        msg.child_frame_id = 'base_link'
+        msg.pose.pose.position.x = msg.pose.pose.position.y = size / 2.0
+        msg.pose.pose.orientation.w = 1.0
+        msg.pose.covariance = cov
+        odom.publish(msg)
+
+    node.create_timer(0.2, team)
+    node.create_timer(0.05, own)
+    try:
+        rclpy.spin(node)
+    except (KeyboardInterrupt, rclpy.executors.ExternalShutdownException):
+        pass
+    node.destroy_node()
+    rclpy.try_shutdown()
+    return 0
+
+
+def _timed_emulator():
+    """Return a started PtyEmulator whose command frames are timestamped on arrival."""
+    from region_tracking.core import rmp_protocol as rp
+    from region_tracking.sim.rmp_base_model import RmpEmulator
+    from region_tracking.tools.rmp_emulator import PtyEmulator
+
+    class TimedPty(PtyEmulator):
+        """A PtyEmulator fed by a thread that reads (and timestamps) the host's frames."""
+
+        def __init__(self, *args, **kwargs):
+            super().__init__(*args, **kwargs)
+            self.command_times: list[float] = []
+            self._pending: list = []
+            self._lock = threading.Lock()
+            self._frames = rp.FrameReader('from_host')
+            self._reader = threading.Thread(target=self._read_loop, daemon=True)
+            self._reader.start()
+
+        def _read_loop(self):
+            while not self._stop.is_set():
+                try:
+                    ready, _, _ = select.select([self.master], [], [], 0.05)
+                    if not ready:
+                        continue
+                    data = os.read(self.master, 4096)
+                except BlockingIOError:
+                    continue
+                except OSError:
+                    time.sleep(0.01)       # no process has the slave open yet
+                    continue
+                now = time.monotonic()
+                msgs = self._frames.feed(data)
+                with self._lock:
+                    self.command_times.extend(now for m in msgs if m.can_id == rp.CMD_ID)
+                    self._pending.extend(msgs)
+
+        def read_messages(self):
+            with self._lock:
+                msgs, self._pending = self._pending, []
+            return msgs
+
+    return TimedPty(RmpEmulator(rp.rmp_type('rmp200'))).start()
+
+
+def _percentile(values, q):
+    ordered = sorted(values)
+    if not ordered:
+        return math.nan
+    k = (len(ordered) - 1) * q
+    lo, hi = math.floor(k), math.ceil(k)
+    return ordered[lo] + (ordered[hi] - ordered[lo]) * (k - lo)
+
+
+def measure(driver_thread: bool, window: float = WINDOW) -> dict:
+    """Run robot --with-driver on the emulator under the 1 km team; return frame statistics."""
+    from bench_robot import cpu_seconds
+    from ros_harness import RosEnv
+    from region_tracking.tools.sim_team import robot_command
+    server = _timed_emulator()
+    env = RosEnv()
+    try:
+        env.start([os.path.abspath(__file__), '--team'], name='team')
+        args = robot_command('robot1', 'global_max', [
+            f'bounds:=[0.0, 0.0, {SIZE}, {SIZE}]', f'port:={server.path}',
+            f'driver_thread:={str(driver_thread).lower()}'], sim_time=False)
+        args.insert(args.index('--ros-args'), '--with-driver')
+        robot = env.start(args, name='robot1')
+        robot.wait_for(rf'{TEAMMATES + 1} robot\(s\)', timeout=180)
+        time.sleep(3.0)
+        pid = robot.popen.pid
+        first = len(server.command_times)
+        cpu0, start = cpu_seconds(pid), time.monotonic()
+        time.sleep(window)
+        cpu = 100.0 * (cpu_seconds(pid) - cpu0) / (time.monotonic() - start)
+        times = list(server.command_times[first:])
+        alive = robot.alive()
+        plans = sum(1 for ln in robot.lines if 'planning failed' in ln)
+    finally:
+        env.close()
+        server.stop()
+    period = 1.0 / KEEPALIVE_RATE
+    gaps = [b - a for a, b in zip(times, times[1:])]
+    jitter = [abs(g - period) for g in gaps]
+    return {'frames': len(times), 'rate': len(gaps) / max(times[-1] - times[0], 1e-9)
+            if len(times) > 1 else 0.0,
+            'p99_jitter_ms': 1e3 * _percentile(jitter, 0.99),
+            'max_gap_ms': 1e3 * max(gaps) if gaps else math.inf,
+            'cpu': cpu, 'alive': alive, 'failed_plans': plans,
+            'load': os.getloadavg()[0]}
+
+
+def run() -> list:
+    """Return the rows: own driver thread (the default) and one shared executor (baseline)."""
+    rows = []
+    for driver_thread in (True, False):
+        r = measure(driver_thread)
+        what = ('driver on its own executor thread' if driver_thread
+                else 'baseline: one executor for every node')
+        note = (f'{what}; {r["frames"]} frames in {WINDOW:g} s ({r["rate"]:.1f}/s, '
+                f'keepalive {KEEPALIVE_RATE:g} Hz); robot process CPU {r["cpu"]:.0f} % of a '
+                f'core; 1 km x 1 km, {TEAMMATES + 1} robots, {TARGETS} targets, update_rate '
+                f'2 Hz; {os.cpu_count()} CPUs, load average {r["load"]:.1f} (shared machine)')
+        met = r['p99_jitter_ms'] <= JITTER_GOAL_MS and r['max_gap_ms'] <= GAP_GOAL_MS
+        suffix = '' if driver_thread else ' (baseline, one executor)'
+        rows.append({'name': 'keep-alive p99 jitter under 1 km planning' + suffix,
+                     'value': r['p99_jitter_ms'], 'unit': 'ms',
+                     'goal': f'<= {JITTER_GOAL_MS:g} ms' if driver_thread else '',
+                     'met': bool(met) if driver_thread else None, 'note': note})
+        rows.append({'name': 'keep-alive longest gap under 1 km planning' + suffix,
+                     'value': r['max_gap_ms'], 'unit': 'ms',
+                     'goal': f'<= {GAP_GOAL_MS:g} ms' if driver_thread else '',
+                     'met': bool(r['max_gap_ms'] <= GAP_GOAL_MS) if driver_thread else None,
+                     'note': note})
+    return rows
+
+
+def main() -> int:
+    """Run the benchmark, or the team probe child."""
+    parser = argparse.ArgumentParser()
+    parser.add_argument('--team', action='store_true')
+    parser.add_argument('--shared', action='store_true', help='only the one-executor baseline')
+    parser.add_argument('--window', type=float, default=WINDOW)
+    args = parser.parse_args()
+    if args.team:
+        return probe_team(SIZE, TEAMMATES, TARGETS)
+    print(measure(not args.shared, args.window))
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
