@@ -22,7 +22,9 @@ Every node gets its defaults from <config_dir>/<executable>.yaml (the package's 
 unless the `config_dir` parameter says otherwise) as node-local arguments, then the command
 line's --ros-args on top, so `/**` keys of one node's file never leak into another node of
 the same process. A `-p name:=value` on the command line reaches every node that declares
-that parameter. All nodes share one executor (nodes/common.py spin_nodes).
+that parameter. The team nodes share one executor (nodes/common.py spin_nodes); the RMP
+driver, when there, spins on an executor of its own in a second thread (`driver_thread`),
+so a long plan never delays its keep-alive commands.
 """
 
 from __future__ import annotations
@@ -32,15 +34,18 @@ from dataclasses import dataclass
 import importlib
 import os
 import sys
+import threading
 from typing import Optional
 
 import rclpy
+from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 
 from region_tracking.core.params import param
 from region_tracking.nodes.common import (add_combination_check, declare_parameters,
                                           param_specs, ParameterError, spin_nodes,
                                           stopped_while_starting, validate_config)
+from region_tracking.nodes.lean_executor import LeanExecutor
 
 #: (executable = config file stem, module, class) of the nodes every robot runs, in order.
 TEAM_NODES = (
@@ -74,6 +79,9 @@ class RobotConfig:
                         'repeats of these.', read_only=True)
     config_dir: str = param('', "Directory of the per-node defaults <executable>.yaml; '' = "
                             "the package's config/ directory.", read_only=True)
+    driver_thread: bool = param(True, 'With the driver: spin it on its own executor thread, '
+                                'so planning never delays the RMP keep-alive (false: one '
+                                'executor for every node).', read_only=True)
 
     def validate(self) -> None:
         """Raise ValueError unless nodes is a non-empty subset of the team nodes."""
@@ -168,8 +176,49 @@ def main(args: Optional[list[str]] = None) -> int:
         return stopped_while_starting()
     robot.get_logger().info(
         f'robot {robot.get_namespace()} running ' + ', '.join(n.get_name() for n in nodes))
-    spin_nodes([robot] + nodes)
+    driver = None
+    if with_driver and robot.params['driver_thread']:
+        driver, nodes = nodes[0], nodes[1:]      # DRIVER_NODE is built first
+        executor, thread = spin_in_thread(driver)
+    try:
+        spin_nodes([robot] + nodes)
+    finally:
+        if driver is not None:
+            executor.shutdown(timeout_sec=2.0)
+            thread.join(timeout=5.0)
+            driver.destroy_node()
     return 0
+
+
+#: With the driver thread: the interpreter hands the GIL over at least this often (s; Python's
+#: default is 0.005), so a keep-alive due while a plan runs Python code waits at most that.
+SWITCH_INTERVAL = 0.001
+#: Nice value asked for the driver thread (refused without the privilege: then it stays 0).
+DRIVER_NICE = -10
+
+
+def spin_in_thread(node: Node) -> tuple:
+    """Spin node on its own LeanExecutor in a daemon thread; return (executor, thread)."""
+    executor = LeanExecutor()
+    executor.add_node(node)
+    sys.setswitchinterval(min(sys.getswitchinterval(), SWITCH_INTERVAL))
+
+    def run() -> None:
+        try:
+            os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), DRIVER_NICE)
+        except (AttributeError, OSError):
+            pass                 # not permitted (or not Linux): the default priority
+        try:
+            executor.spin()
+        except ExternalShutdownException:
+            pass
+        except RuntimeError:
+            if rclpy.ok():       # a context shut down by SIGINT/SIGTERM is a normal stop
+                raise
+
+    thread = threading.Thread(target=run, name=node.get_name(), daemon=True)
+    thread.start()
+    return executor, thread
 
 
 if __name__ == '__main__':
