@@ -165,3 +165,19 @@ def test_empty_team_still_draws_bounds():
     msg = decode_sdk_message(ls.scene_update(ls.TeamView(), 0))
     assert [e['id'] for e in msg['entities']] == ['world/bounds']
     assert decode_sdk_message(ls.frame_transforms(ls.TeamView(), 0))['transforms'] == []
+
+
+def test_sim_team_live_command_follows_the_sim_params():
+    from region_tracking.tools.sim_team import live_command
+    args = live_command(['robot1', 'robot2'], '0.0.0.0', 9000,
+                        ['world_bounds:=[-10.0, 0.0, 90.0, 60.0]', 'sensing_range:=12'])
+    assert args[:2] == ['-m', 'region_tracking.tools.live_view']
+    assert args[args.index('--namespaces') + 1:args.index('--host')] == ['robot1', 'robot2']
+    assert args[args.index('--bounds') + 1:args.index('--bounds') + 5] == \
+        ['-10.0', '0.0', '90.0', '60.0']
+    assert args[args.index('--sensing-range') + 1] == '12.0'
+    assert args[args.index('--host') + 1] == '0.0.0.0' and '9000' in args
+    assert args[-2:] == ['--time', 'stamps']
+    default = live_command(['robot1'], '127.0.0.1', 8765)
+    assert default[default.index('--bounds') + 1:default.index('--bounds') + 5] == \
+        ['0.0', '0.0', '50.0', '50.0']
