@@ -124,8 +124,13 @@
     # horizon_cover: unseen space reaches the full worth after this long. (s, range (0,
     #   3600])
     cover_explore_tau: 60.0
-    # Rate of planning and of goal_pose. (Hz, range [0.01, 100])
+    # Least rate of planning and of goal_pose (it also plans when new team information
+    #   arrives, up to max_replan_rate). (Hz, range [0.01, 100])
     update_rate: 2.0
+    # Most plans per second when new team information (a changed team/targets, a new
+    #   teammate) arrives; news sooner than 1/max_replan_rate after the last plan waits for
+    #   it. 0 = plan only at update_rate. (Hz, range [0, 1000])
+    max_replan_rate: 20.0
     # Rate of planner/urgency and planner/utility (0 = never). (Hz, range [0, 10])
     map_rate: 0.5
     # Period of the graph scan for teammates. (s, range [0.1, 60])

@@ -5,7 +5,8 @@
 # docs/parameters.md. Whole numbers are fine for float parameters.
 /**:
   ros__parameters:
-    # Rate of team/pose and team/targets. (Hz, range [0.1, 100])
+    # Rate of team/pose and team/targets while no detections arrive (each detections
+    #   message is broadcast at once). (Hz, range [0.1, 100])
     broadcast_rate: 5.0
     # Environment [xmin, ymin, xmax, ymax] in the map frame; targets outside are dropped
     #   (default: the sim world); xmin < xmax, ymin < ymax, each side at most 100000 m. (m,
