@@ -161,3 +161,51 @@ def test_array_values_from_the_parameter_service_are_lists(context):
         assert values['box'] == [0.0, 0.0, 2.0, 2.0]
     finally:
         node.destroy_node()
+
+
+def test_planner_node_refuses_a_range_not_a_type(context):
+    """`ros2 param set /robot1/planner grid_resolution -1` ended in rclpy's type error."""
+    from region_tracking.nodes.planner_node import PlannerNode
+    node = PlannerNode(context=context, namespace='/robot1',
+                       parameter_overrides=[Parameter('update_rate', value=2)])
+    try:
+        assert node.params['update_rate'] == 2.0
+        result = node.set_parameters([Parameter('grid_resolution', value=-1)])[0]
+        assert not result.successful
+        assert "parameter 'grid_resolution' must be in" in result.reason, result.reason
+        assert 'type' not in result.reason
+        assert node.set_parameters([Parameter('grid_resolution', value=2)])[0].successful
+        assert node.planner.config.grid_resolution == 2.0
+        for name, value in (('peer_timeout', 1e308), ('merge_radius', 1e308),
+                            ('cost_scale', 1e308), ('regularisation', 1e-300),
+                            ('region_sigma', 1e-9), ('comm_range', 1e-9)):
+            result = node.set_parameters([Parameter(name, value=value)])[0]
+            assert not result.successful and name in result.reason, (name, result.reason)
+        described = node.describe_parameter('grid_resolution')
+        assert described.floating_point_range[0].to_value == 100.0
+    finally:
+        node.destroy_node()
+
+
+@pytest.mark.parametrize('name', ['accel_stddev', 'slip_stddev'])
+def test_localizer_refuses_huge_noise_at_run_time(context, name):
+    """1e308 passed and overflowed in the EKF's process noise inside a timer."""
+    from region_tracking.nodes.localizer_node import LocalizerNode
+    node = LocalizerNode(context=context, namespace='/robot1')
+    try:
+        result = node.set_parameters([Parameter(name, value=1.0e308)])[0]
+        assert not result.successful and f"parameter '{name}' must be in" in result.reason
+    finally:
+        node.destroy_node()
+
+
+@pytest.mark.parametrize('module, args', [
+    ('localizer_node', ['-p', 'accel_stddev:=1.0e308']),
+    ('localizer_node', ['-p', 'slip_stddev:=1.0e308']),
+    ('planner_node', ['-p', 'grid_resolution:=-1']),
+    ('tracker_adapter_node', ['-p', 'bounds:=[0.0, 0.0, 1.0e6, 1.0e6]'])])
+def test_bad_start_up_value_exits_2_with_the_reason(ros_env, module, args):
+    proc = ros_env.start_module(f'region_tracking.nodes.{module}', '--ros-args', *args)
+    assert proc.wait_exit(timeout=60) == 2, proc.output
+    assert '[FATAL] parameter' in proc.output or '[FATAL] bounds' in proc.output, proc.output
+    assert 'Traceback' not in proc.output
