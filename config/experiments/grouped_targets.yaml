@@ -1,10 +1,10 @@
-# Beyond the paper (issue 9): a larger team and grouped targets. 100 x 100 m empty world,
+# Beyond the paper: a larger team and grouped targets. 100 x 100 m empty world,
 # 6 robots, 30 targets walking in groups of 5 (the 'groups' model of region_tracking.sim.world:
 # group centres walk to random waypoints, split at random, re-join other groups), perfect
 # omnidirectional 8 m sensor. Every strategy, including the sim-only oracle (upper bound) and
 # the Region Plus ablation variants (one idea each; region_plus = all three).
 name: grouped_targets
-description: "100 x 100 m, 6 robots, 30 targets in groups of 5 (issue 9)"
+description: "100 x 100 m, 6 robots, 30 targets in groups of 5"
 world:
   bounds: [0.0, 0.0, 100.0, 100.0]
   target_model: groups

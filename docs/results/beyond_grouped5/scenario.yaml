@@ -1,5 +1,5 @@
 name: grouped_targets
-description: 100 x 100 m, 6 robots, 30 targets in groups of 5 (issue 9)
+description: 100 x 100 m, 6 robots, 30 targets in groups of 5
 world:
   bounds:
   - 0.0
