@@ -1,12 +1,13 @@
 # region_tracking: the two commands of the README, plus benchmarks.
 #   make sim    run the simulated team (3 robots, 12 targets) and print the Observation
 #   make test   run the whole test suite (what CI runs)
+#   make test-fast  the tests that start no ROS processes (pytest -m "not ros"): a quick loop
 #   make bench  run every benchmark under benchmarks/, results in benchmarks/results.{json,md}
 PY := .venv/bin/python
 SIM_ARGS ?=
 TEST_ARGS ?=
 
-.PHONY: venv sim test bench lint clean
+.PHONY: venv sim test test-fast bench lint clean
 
 venv:
 	@bash scripts/setup_venv.sh
@@ -16,6 +17,9 @@ sim: venv
 
 test: venv
 	$(PY) -m pytest $(TEST_ARGS)
+
+test-fast: venv
+	$(PY) -m pytest -m "not ros" $(TEST_ARGS)
 
 bench: venv
 	$(PY) benchmarks/run_all.py

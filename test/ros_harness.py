@@ -27,6 +27,7 @@ import fcntl
 import os
 import queue
 import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -158,6 +159,7 @@ class RosEnv:
             proc.stop()
 
     def close(self) -> None:
-        """Stop everything and release the domain id."""
+        """Stop everything, release the domain id and remove the temporary ROS_HOME."""
         self.stop_all()
         os.close(self._lock_fd)
+        shutil.rmtree(self.home, ignore_errors=True)

@@ -31,6 +31,7 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass
 import math
+from typing import Any
 
 from region_tracking.core import rmp_protocol as rp
 from region_tracking.core.ekf import EkfConfig
@@ -153,8 +154,8 @@ class LocalizerConfig:
     @classmethod
     def ekf_values(cls, values: dict) -> dict:
         """Return the EkfConfig fields among values (a {name: value} dict), converted."""
-        out = {n: float(v) for n, v in values.items()
-               if n in cls.EKF_FIELDS and n != 'gps_antenna'}
+        out: dict[str, Any] = {n: float(v) for n, v in values.items()
+                               if n in cls.EKF_FIELDS and n != 'gps_antenna'}
         if 'gps_antenna' in values:
             out['gps_antenna'] = tuple(float(v) for v in values['gps_antenna'])
         return out

@@ -122,7 +122,7 @@ def specs(config: Any) -> list[ParamSpec]:
         elif f.default is not MISSING:
             default = f.default
         else:
-            default = f.default_factory()  # type: ignore[misc]
+            default = f.default_factory()  # type: ignore[misc,operator]
         if isinstance(default, tuple):
             default = list(default)
         result.append(ParamSpec(name=f.name, default=default, **meta))

@@ -499,7 +499,7 @@ def encode_status_cycle(s: RmpStatus, rmp: RmpType, include_cu: bool = True,
 
 
 # --- 18-byte USB/serial frames -------------------------------------------------------------
-def checksum(frame17: bytes) -> int:
+def checksum(frame17: bytes | bytearray) -> int:
     """Checksum of the first 17 bytes of a frame (16-bit sum folded twice, negated)."""
     s = sum(frame17[:17]) & 0xFFFF
     s = (s & 0xFF) + (s >> 8)

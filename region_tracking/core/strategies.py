@@ -115,7 +115,7 @@ def patrol_tour(grid: Grid, spacing: float) -> np.ndarray:
     rows += rows % 2
     xs = grid.xmin + (np.arange(cols) + 0.5) * width / cols
     ys = grid.ymin + (np.arange(rows) + 0.5) * height / rows
-    tour = []
+    tour: list[tuple[float, float]] = []
     for k, row in enumerate(range(rows - 1, -1, -1)):
         columns = range(1, cols) if k % 2 == 0 else range(cols - 1, 0, -1)
         tour.extend((xs[c], ys[row]) for c in columns)

@@ -275,10 +275,14 @@ class TeamState:
         names = self.in_range(self_name, now)
         if not names:
             raise LookupError(f'no fresh pose of {self_name!r}: cannot plan')
+        # in_range() returns only names with a pose: mypy cannot see that (union-attr)
         names = sorted(n for n in names
-                       if n == self_name or self._inside(self.entries[n].pose.x,
-                                                         self.entries[n].pose.y))
-        positions = np.array([[self.entries[n].pose.x, self.entries[n].pose.y] for n in names])
+                       if n == self_name or self._inside(
+                           self.entries[n].pose.x,  # type: ignore[union-attr]
+                           self.entries[n].pose.y))  # type: ignore[union-attr]
+        positions = np.array([[self.entries[n].pose.x,  # type: ignore[union-attr]
+                               self.entries[n].pose.y]  # type: ignore[union-attr]
+                              for n in names])
         covariances = [self.entries[n].covariance_xy for n in names]
         targets = merge_targets([self._in_bounds(self.targets_of(n, now)) for n in names],
                                 self.merge_radius)
