@@ -76,8 +76,10 @@ def test_yaw_converges_from_wrong_guess_without_imu_orientation(offset):
         errors.append((m.t, abs(wrap_angle(ekf.x[2] - truth(m.t)[2]))))
     assert errors[0][1] > 1.0
     late = [e for t, e in errors if t >= 30.0]
-    assert max(late) < 0.15
-    assert ekf.P[2, 2] < 0.05 ** 2
+    # (the process noise admits the navigator's stepped turn rates: a gyro-only heading
+    # is held by GPS motion alone and wanders a little more than with a smooth-motion model)
+    assert max(late) < 0.2
+    assert ekf.P[2, 2] < 0.1 ** 2
 
 
 def test_yaw_from_imu_orientation_at_once():
@@ -372,7 +374,7 @@ def test_imu_yaw_disturbance_rejected():
         if 25.0 <= m.t <= 40.0:
             worst = max(worst, abs(wrap_angle(ekf.x[2] - truth(m.t)[2])))
     assert outcomes == {core.REJECTED: 150}
-    assert worst < 0.05
+    assert worst < 0.07
 
 
 def test_persistent_imu_yaw_offset_is_taken_after_the_timeout():

@@ -19,7 +19,8 @@ One robot drives in the sim (its GPS, IMU and odometry as the sim_world node mak
 with the navigator's steering law; region_tracking.sim.ekf_consistency feeds the readings to
 the core EKF and compares with the ground truth. The filter's defaults were tuned on seeds
 0-1; this checks seed 5. With the former process model (0.5 rad/s^2 yaw acceleration in a
-per-step Q) the 99.9 % IMU yaw gate rejected 1.2 % and the (x, y, yaw) NEES was 13.
+per-step Q) the 99.9 % IMU yaw gate rejected 1.4 % here and the (x, y, yaw) NEES was 16
+(and over DDS, with the real navigator's sharper turns, 7 %: 243 of 3216 in 90 s).
 """
 
 import numpy as np
@@ -35,9 +36,11 @@ def test_gates_reject_about_their_tail_and_nis_nees_match_their_dof():
     assert summary['reject_imu'] < 0.004, summary
     assert summary['reject_gps'] < 0.004, summary
     assert summary['count_imu'] > 5000 and summary['count_gps'] > 1000
-    # NIS mean at its degrees of freedom for GPS (2); IMU yaw (1 dof) at or below
+    # NIS mean at its degrees of freedom for GPS (2); IMU yaw (1 dof) below it: the turn
+    # rate changes in rare large steps, so a Gaussian model that covers the steps' tail is
+    # cautious on the many steps without a change
     assert 1.6 < summary['nis_gps'] < 2.4, summary
-    assert 0.3 < summary['nis_imu_yaw'] < 1.3, summary
+    assert 0.1 < summary['nis_imu_yaw'] < 1.3, summary
     # NEES of (x, y, yaw), 3 dof: not over-confident (the slip term keeps it cautious)
     assert 1.0 < summary['nees'] < 4.0, summary
 

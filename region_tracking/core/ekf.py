@@ -82,13 +82,15 @@ class EkfConfig:
     #: Density of the white forward acceleration (m/s^2/sqrt(Hz)): the speed random-walks by
     #: accel_stddev * sqrt(dt) (continuous white-noise acceleration, see process_noise).
     accel_stddev: float = 0.25
-    #: Density of the white yaw acceleration (rad/s^2/sqrt(Hz)). 2.0 matches a base that
-    #: changes its turn rate in steps (the navigator at 10 Hz, the sim's instant turn rate):
-    #: NIS/NEES at or below their degrees of freedom and ~0.15 % of IMU yaw gated on the
-    #: sim's ground truth (region_tracking.sim.ekf_consistency); the former 0.5 in a
-    #: per-step model made the filter over-confident in yaw (NEES 13 for 3 dof) and its
-    #: 99.9 % IMU gate reject 1-7 % of the yaw measurements.
-    yaw_accel_stddev: float = 2.0
+    #: Density of the white yaw acceleration (rad/s^2/sqrt(Hz)). 6.0 matches a base that
+    #: changes its turn rate in steps (the navigator's bang-bang turns at 10 Hz, -1.2 to
+    #: +1.2 rad/s in one command; the sim applies them at once): ~0.1 % of IMU yaw gated,
+    #: NIS and NEES at or below their degrees of freedom on the sim's ground truth
+    #: (region_tracking.sim.ekf_consistency). The former 0.5 in a per-step model made the
+    #: filter over-confident in yaw (NEES 13-16 for 3 dof) and its 99.9 % IMU gate reject
+    #: 1-7 % of the yaw measurements. The IMU yaw (0.01 rad) still dominates the heading;
+    #: the gate still refuses magnetic disturbances beyond ~0.15 rad.
+    yaw_accel_stddev: float = 6.0
     #: Random walk of the position not explained by the unicycle (slip), m/sqrt(s).
     slip_stddev: float = 0.05
     #: Random walk of the gyro bias, rad/s/sqrt(s), and its initial stddev (rad/s).

@@ -18,8 +18,8 @@ Is the localizer's EKF consistent with the simulated world? NIS and NEES on grou
     python -m region_tracking.sim.ekf_consistency [--duration 600] [--seed 0]
 
 One robot drives in the simulated world (:class:`~region_tracking.sim.simulation.Simulation`,
-the sensors and rates the sim_world node uses) from goal to random goal with the
-navigator's steering law (turn rate ``heading_gain`` x heading error, capped at
+the sensors and rates the sim_world node uses) from goal to random goal (re-planned like
+the planner's) with the navigator's steering law (turn rate ``heading_gain`` x heading error, capped at
 ``max_turn_rate``, new command at ``control_rate`` Hz, turn in place beyond
 ``turn_in_place_angle``); its GPS, IMU and wheel-odometry readings go, converted as the
 localizer node converts them, into :class:`~region_tracking.core.ekf.UnicycleEkf`. Before
@@ -62,12 +62,23 @@ class Driver:
     heading_gain: float = 2.5
     turn_in_place_angle: float = 1.0
     goal_tolerance: float = 1.0
+    #: Every replan_every commands the goal moves elsewhere with switch_prob (the planner
+    #: re-plans at 1 Hz and Global Max's peak jumps): this gives the navigator's bang-bang
+    #: turn-rate flips (-1.2 -> +1.2 rad/s in one command in ~1 % of commands, as measured
+    #: on cmd_vel of a sim_team robot).
+    replan_every: int = 10
+    switch_prob: float = 0.6
     goal: Optional[tuple] = None
+    commands: int = 0
 
     def command(self, x: float, y: float, yaw: float,
                 rng: np.random.Generator) -> tuple[float, float]:
-        """Return (v, w) towards the current goal; pick a new one when it is reached."""
+        """Return (v, w) towards the current goal; pick a new one when reached or re-planned."""
         x0, y0, x1, y1 = self.bounds
+        self.commands += 1
+        if self.replan_every and self.commands % self.replan_every == 0 \
+                and rng.random() < self.switch_prob:
+            self.goal = None
         if self.goal is None or math.hypot(self.goal[0] - x, self.goal[1] - y) \
                 < self.goal_tolerance:
             self.goal = (float(rng.uniform(x0, x1)), float(rng.uniform(y0, y1)))
