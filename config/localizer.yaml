@@ -7,8 +7,6 @@
   ros__parameters:
     # Rate of odometry/filtered. (Hz, range [0.1, 1000])
     publish_rate: 20.0
-    # child_frame_id of odometry/filtered (not map).
-    base_frame: base_link
     # true: the map frame is ENU at `datum` (a team must share one datum); false: at the
     #   first good GPS fix. (read-only)
     use_fixed_datum: true
@@ -56,9 +54,9 @@
     #   [0.0001, 10])
     odom_speed_stddev: 0.05
     # Process noise: white forward acceleration. (m/s^2, range [0.0001, 100])
-    accel_stddev: 0.25
+    accel_stddev: 0.5
     # Process noise: white yaw acceleration. (rad/s^2, range [0.0001, 100])
-    yaw_accel_stddev: 6.0
+    yaw_accel_stddev: 0.5
     # Process noise: position random walk not explained by the unicycle. (m/sqrt(s), range
     #   [0, 10])
     slip_stddev: 0.05
@@ -81,3 +79,11 @@
     # A measurement this long after the previous one restarts the filter. (s, range [0.01,
     #   3600])
     max_gap: 10.0
+    # The team's shared world frame (REP 105 map): goals, team topics, odometry/filtered.
+    #   Never prefixed.
+    map_frame: map
+    # The robot's continuous odometry frame (REP 105 odom); prefixed with the namespace
+    #   ('robot1/odom') unless it holds a '/'.
+    odom_frame: odom
+    # The robot's body frame (REP 105 base_link); prefixed like odom_frame.
+    base_frame: base_link

@@ -66,10 +66,6 @@
     reconnect_max: 5.0
     # Accept cmd_vel from start (else call ~/enable first). (read-only)
     start_enabled: true
-    # Frame of the odometry pose. (read-only)
-    odom_frame: odom
-    # Child frame of odom, frame of rmp/imu. (read-only)
-    base_frame: base_link
     # odom and rmp/imu publish rate (the RMP streams 100 Hz). (Hz, range [1, 100], read-
     #   only)
     publish_rate: 50.0
@@ -79,3 +75,11 @@
     battery_empty_voltage: 60.0
     # Powerbase voltage reported as 100 % charge. (V, range [0, 200])
     battery_full_voltage: 80.0
+    # The team's shared world frame (REP 105 map): goals, team topics, odometry/filtered.
+    #   Never prefixed.
+    map_frame: map
+    # The robot's continuous odometry frame (REP 105 odom); prefixed with the namespace
+    #   ('robot1/odom') unless it holds a '/'.
+    odom_frame: odom
+    # The robot's body frame (REP 105 base_link); prefixed like odom_frame.
+    base_frame: base_link

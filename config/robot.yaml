@@ -15,3 +15,6 @@
     # Directory of the per-node defaults <executable>.yaml; '' = the package's config/
     #   directory. (read-only)
     config_dir: ''
+    # With the driver: spin it on its own executor thread, so planning never delays the RMP
+    #   keep-alive (false: one executor for every node). (read-only)
+    driver_thread: true

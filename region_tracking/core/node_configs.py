@@ -38,7 +38,6 @@ from region_tracking.core.ekf import EkfConfig
 from region_tracking.core.geodesy import Datum
 from region_tracking.core.params import param, validate as validate_params
 
-MAP_FRAME = 'map'
 _EKF = EkfConfig()
 #: Largest environment side of the tracker_adapter's bounds (the planner's grid limit).
 MAX_BOUNDS_SIDE = 1e5
@@ -68,12 +67,14 @@ class PlannerNodeConfig:
 # -- localizer ----------------------------------------------------------------------------
 @dataclass
 class LocalizerConfig:
-    """The localizer node's parameters; the EKF's are taken to :class:`EkfConfig` by ekf()."""
+    """
+    The localizer node's parameters; the EKF's are taken to :class:`EkfConfig` by ekf().
+
+    Its frames (map_frame, odom_frame, base_frame) are core/frames.py's FrameConfig.
+    """
 
     publish_rate: float = param(20.0, 'Rate of odometry/filtered.', unit='Hz', low=0.1,
                                 high=1000.0)
-    base_frame: str = param('base_link', 'child_frame_id of odometry/filtered (not map).',
-                            non_empty=True, excluded=(MAP_FRAME,))
     use_fixed_datum: bool = param(True, 'true: the map frame is ENU at `datum` (a team must '
                                   'share one datum); false: at the first good GPS fix.',
                                   read_only=True)
@@ -234,7 +235,7 @@ class TrackerAdapterConfig:
 # -- rmp_driver ---------------------------------------------------------------------------
 @dataclass
 class RmpDriverConfig:
-    """The Segway RMP driver node's parameters."""
+    """The Segway RMP driver node's parameters (its frames: core/frames.py's FrameConfig)."""
 
     interface: str = param('serial', 'Transport to the base: serial (RS-232 or FTDI USB) or '
                            'can.', choices=('serial', 'can'), read_only=True)
@@ -294,10 +295,6 @@ class RmpDriverConfig:
                                  high=300.0, read_only=True)
     start_enabled: bool = param(True, 'Accept cmd_vel from start (else call ~/enable first).',
                                 read_only=True)
-    odom_frame: str = param('odom', 'Frame of the odometry pose.', read_only=True,
-                            non_empty=True)
-    base_frame: str = param('base_link', 'Child frame of odom, frame of rmp/imu.',
-                            read_only=True, non_empty=True)
     publish_rate: float = param(50.0, 'odom and rmp/imu publish rate (the RMP streams 100 Hz).',
                                 unit='Hz', low=1.0, high=100.0, read_only=True)
     diagnostics_period: float = param(1.0, 'Period of /diagnostics and battery.', unit='s',

@@ -67,8 +67,8 @@ PLANAR_VARIANCE = 1e-6
 WARN_PERIOD = 5.0
 
 
-#: The parameters (declared once in region_tracking.core.node_configs).
-PARAMS = param_specs(LocalizerConfig)
+#: The parameters (declared once: region_tracking.core.node_configs and core/frames.py).
+PARAMS = param_specs(LocalizerConfig, FrameConfig)
 
 
 class LocalizerNode(Node):
@@ -77,7 +77,7 @@ class LocalizerNode(Node):
     def __init__(self, **kwargs):
         super().__init__('localizer', **kwargs)
         self._warn = ThrottledWarnings(self.get_logger(), WARN_PERIOD)
-        self.params = declare_parameters(self, PARAMS, FrameConfig, on_change=self._on_params)
+        self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
         add_combination_check(self, self.params, validate_config(LocalizerConfig))
         add_combination_check(self, self.params, validate_config(FrameConfig))
         self.frames = Frames.of(config_from(FrameConfig, self.params), self.get_namespace())

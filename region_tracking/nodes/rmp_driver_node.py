@@ -60,8 +60,8 @@ CONFIG_PARAMS = ('velocity_scale', 'acceleration_scale', 'turn_rate_scale', 'gai
 SHAPER_PARAMS = ('max_linear_velocity', 'max_angular_velocity', 'max_linear_acceleration',
                  'max_angular_acceleration', 'motor_timeout')
 
-#: The parameters (declared once in region_tracking.core.node_configs).
-PARAMS = param_specs(RmpDriverConfig)
+#: The parameters (declared once: region_tracking.core.node_configs and core/frames.py).
+PARAMS = param_specs(RmpDriverConfig, FrameConfig)
 
 
 def _finite_status(s: rp.RmpStatus) -> bool:
@@ -76,7 +76,7 @@ class RmpDriverNode(Node):
     def __init__(self, **kwargs):
         """Declare parameters, open the link in the background, start the timers."""
         super().__init__('rmp_driver', **kwargs)
-        self.params = declare_parameters(self, PARAMS, FrameConfig, on_change=self._on_params)
+        self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
         add_combination_check(self, self.params, validate_config(RmpDriverConfig))
         add_combination_check(self, self.params, validate_config(FrameConfig))
         p = self.params
