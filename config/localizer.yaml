@@ -54,9 +54,9 @@
     #   [0.0001, 10])
     odom_speed_stddev: 0.05
     # Process noise: white forward acceleration. (m/s^2, range [0.0001, 100])
-    accel_stddev: 0.5
+    accel_stddev: 0.25
     # Process noise: white yaw acceleration. (rad/s^2, range [0.0001, 100])
-    yaw_accel_stddev: 0.5
+    yaw_accel_stddev: 6.0
     # Process noise: position random walk not explained by the unicycle. (m/sqrt(s), range
     #   [0, 10])
     slip_stddev: 0.05
