@@ -56,11 +56,22 @@ class HorizonConfig:
     grid_step: float = 5.0
     rounds: int = 2
     switch_margin: float = 0.05
+    tail: float = 0.0          # s beyond the horizon, in steps of tail_step (far targets)
+    tail_step: float = 5.0
 
     def times(self) -> np.ndarray:
-        """Return the prediction instants (s from now), step .. horizon."""
+        """Return the prediction instants (s from now): step .. horizon, then the tail."""
         count = max(1, int(round(self.horizon / self.step)))
-        return self.step * np.arange(1, count + 1)
+        near = self.step * np.arange(1, count + 1)
+        if self.tail <= 0.0:
+            return near
+        far = near[-1] + self.tail_step * np.arange(1, int(round(self.tail / self.tail_step)) + 1)
+        return np.concatenate([near, far])
+
+    def durations(self) -> np.ndarray:
+        """Return the time each prediction instant stands for (s)."""
+        times = self.times()
+        return np.diff(np.concatenate([[0.0], times]))
 
 
 def predict(targets_xy: np.ndarray, targets_v: np.ndarray, times: np.ndarray,
@@ -127,7 +138,8 @@ def plan_team(robots_xy: np.ndarray, speeds: np.ndarray, targets_xy: np.ndarray,
     previous (M, 2) are last goals (NaN rows: none); weights (N,) the worth of each target
     (e.g. lower for a stale one); bonus(cand) -> (K,) an extra worth per candidate; active
     (M,) False for robots whose goal is fixed to their previous goal (they are only
-    predicted, e.g. teammates heard of long ago). Robots with nothing to gain stay on their
+    predicted, e.g. teammates heard of long ago); bonus may also return (M, K), a worth per
+    robot and candidate. Robots with nothing to gain stay on their
     previous goal (or where they are) unless the bonus moves them.
     """
     robots = np.asarray(robots_xy, dtype=float).reshape(-1, 2)
@@ -146,9 +158,11 @@ def plan_team(robots_xy: np.ndarray, speeds: np.ndarray, targets_xy: np.ndarray,
         return goals, np.zeros(0)
     pred = predict(xy, vel, times, bounds)
     w_t = np.ones(len(xy)) if weights is None else np.asarray(weights, dtype=float)
-    worth = (config.discount ** times)[:, None] * w_t[None, :]    # (H, N)
+    worth = (config.durations() * config.discount ** times)[:, None] * w_t[None, :]
     cov = coverage(robots, speeds, cand, pred, times, config.cover_radius)
-    extra_worth = np.zeros(k_count) if bonus is None else np.asarray(bonus(cand), dtype=float)
+    extra_worth = np.zeros((m_count, k_count))
+    if bonus is not None:
+        extra_worth = np.broadcast_to(np.asarray(bonus(cand), dtype=float), (m_count, k_count))
     # index of each robot's previous goal (and own position) among the candidates
     keep = np.arange(m_count)                                     # own position: stay
     if prev is not None:
@@ -158,9 +172,14 @@ def plan_team(robots_xy: np.ndarray, speeds: np.ndarray, targets_xy: np.ndarray,
     choice = keep.copy()
     total = float(worth.sum()) or 1.0
 
+    flat = cov.reshape(m_count, k_count, -1).astype(np.float64)  # (M, K, H*N)
+    worth_flat = worth.ravel()
+
     def score_with(m: int, others: np.ndarray) -> np.ndarray:
-        union = cov[m] | others[None]                             # (K, H, N)
-        return (union * worth[None]).sum(axis=(1, 2)) + extra_worth
+        # worth of the union = worth of the others + worth of what only m would add
+        seen = others.ravel()
+        base = float(worth_flat[seen].sum())
+        return base + flat[m] @ np.where(seen, 0.0, worth_flat) + extra_worth[m]
 
     def others_of(m: int, picks: np.ndarray, placed: np.ndarray) -> np.ndarray:
         seen = np.zeros((len(times), len(xy)), dtype=bool)
@@ -183,11 +202,15 @@ def plan_team(robots_xy: np.ndarray, speeds: np.ndarray, targets_xy: np.ndarray,
         placed[m] = True
     everyone = np.ones(m_count, dtype=bool)
     scores = np.zeros(m_count)
+    has_previous = np.zeros(m_count, dtype=bool)
+    if prev is not None:
+        has_previous = np.isfinite(prev).all(axis=1)
     for _ in range(max(1, int(config.rounds))):
         for m in np.flatnonzero(movable):
             values = score_with(m, others_of(m, choice, everyone))
             k = int(np.argmax(values))
-            committed = values[k] <= values[keep[m]] + config.switch_margin * total
+            margin = config.switch_margin * total if has_previous[m] else 0.0
+            committed = values[k] <= values[keep[m]] + margin
             choice[m] = keep[m] if committed else k
             scores[m] = values[choice[m]]
     goals = cand[choice]

@@ -61,6 +61,9 @@ class RunResult:
     exploring: float       # fraction of plans with nothing to track
     isolated: float        # fraction of (robot, plan period) with no teammate in comm range
     overlap: float         # mean fraction of targets seen by two robots or more
+    #: m, largest distance between two robots at a plan period: the run at any comm range
+    #: >= this is the same run (every teammate was in range at every plan)
+    max_separation: float = 0.0
 
     def as_row(self) -> dict:
         """Return the result as a flat dict."""
@@ -116,6 +119,7 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
     plans = exploring = 0
     isolated = overlap = 0.0
     periods = 0
+    separation = 0.0
     sensing = sensor.max_range
     occluded = bool(sensor.occlusion and cluttered)
     memory = float(scenario.track_memory)
@@ -143,6 +147,7 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
                     team.update_targets(other, seen, now)
             periods += 1
             isolated += _isolated(poses[:, :2], comm_range)
+            separation = max(separation, _max_separation(poses[:, :2]))
             overlap += _overlap(poses[:, :2], targets, sensing)
             if central is not None:
                 velocity = (targets - before) / dt if before.shape == targets.shape else \
@@ -182,7 +187,7 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
                      time.perf_counter() - start, plans,
                      exploring / plans if plans else 0.0,
                      isolated / periods if periods else 0.0,
-                     overlap / periods if periods else 0.0)
+                     overlap / periods if periods else 0.0, separation)
 
 
 def _isolated(robots_xy: np.ndarray, comm_range: float) -> float:
@@ -192,6 +197,14 @@ def _isolated(robots_xy: np.ndarray, comm_range: float) -> float:
     d = np.hypot(*(robots_xy[:, None, :] - robots_xy[None, :, :]).transpose(2, 0, 1))
     np.fill_diagonal(d, np.inf)
     return float(np.mean(d.min(axis=1) > comm_range))
+
+
+def _max_separation(robots_xy: np.ndarray) -> float:
+    """Return the largest distance between two robots (0 for fewer than two)."""
+    if len(robots_xy) < 2:
+        return 0.0
+    d = robots_xy[:, None, :] - robots_xy[None, :, :]
+    return float(np.sqrt((d ** 2).sum(axis=2).max()))
 
 
 def _overlap(robots_xy: np.ndarray, targets_xy: np.ndarray, sensing: float) -> float:

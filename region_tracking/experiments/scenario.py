@@ -36,6 +36,7 @@ A scenario file (config/experiments/<name>.yaml) looks like::
     workers: 2
     track_memory: 0.0   # s a robot keeps reporting a target it lost (0 = only what it sees)
     reuse_range_free: true  # COG Following / oracle: run once per seed, reuse for every range
+    reuse_identical_ranges: true  # reuse a run where every teammate stayed in range
     navigation: direct  # or vfh: drive with the VFH+ navigator core on simulated scans
     planner_map: false  # true: planners know the obstacles (map-aware utility)
 
@@ -106,6 +107,10 @@ class Scenario:
     #: Run strategies that ignore the comm range (COG Following, oracle) once per seed, at
     #: the first range, and reuse that run for the others (their results are identical).
     reuse_range_free: bool = True
+    #: Run the other strategies one job per seed over every range, largest first, and reuse
+    #: a run in which no two robots were ever farther apart than a smaller range for it
+    #: (exact: the planner kept every teammate; see sweep.run_sweep).
+    reuse_identical_ranges: bool = True
     #: label -> {'strategy': a planner strategy, 'planner': {PlannerConfig fields}}.
     variants: dict = field(default_factory=dict)
     #: How robots drive to their goals: 'direct' (go-to-goal, fast; fine in open worlds) or
@@ -127,6 +132,9 @@ class Scenario:
                              f'got {self.navigation!r}')
         if not isinstance(self.planner_map, bool):
             raise ValueError(f'planner_map must be true or false, got {self.planner_map!r}')
+        if not isinstance(self.reuse_identical_ranges, bool):
+            raise ValueError(f'reuse_identical_ranges must be true or false, '
+                             f'got {self.reuse_identical_ranges!r}')
         if not isinstance(self.reuse_range_free, bool):
             raise ValueError(f'reuse_range_free must be true or false, '
                              f'got {self.reuse_range_free!r}')

@@ -45,7 +45,8 @@ LABELS = {'global_max': 'Global Max', 'local_gradient': 'Local Gradient',
           'cog_following': 'COG Following', 'upper_bound': 'Upper bound',
           'horizon_cover': 'Horizon Cover'}
 CSV_FIELDS = ['scenario', 'strategy', 'comm_range', 'run', 'seed', 'observation', 'sim_time',
-              'wall_time', 'plans', 'exploring', 'isolated', 'overlap', 'reused_from']
+              'wall_time', 'plans', 'exploring', 'isolated', 'overlap', 'max_separation',
+              'reused_from']
 #: Strategies whose runs do not depend on the comm range: COG Following uses no
 #: communication (paper Sec. 4.1) and the oracle knows every target. With reuse_range_free
 #: they run once per seed, at the first range, and that run stands for every range.
@@ -61,44 +62,70 @@ def jobs(scenario: Scenario) -> list[tuple]:
 
 
 def run_sweep(scenario: Scenario, workers: Optional[int] = None, progress: bool = True,
-              on_row: Optional[Callable[[dict], None]] = None) -> tuple[list[dict], float]:
+              on_row: Optional[Callable[[dict], None]] = None,
+              scheduler: Optional[str] = None) -> tuple[list[dict], float]:
     """
     Run every job (on workers processes; 1 = in this process); return (rows, wall s).
 
     With scenario.reuse_range_free, a RANGE_FREE strategy runs at the first range only and
     its rows are copied to the other ranges (reused_from names the range run; the
-    isolated diagnostic, which depends on the range, is left empty in the copies).
+    isolated diagnostic, which depends on the range, is left empty in the copies). With
+    scenario.reuse_identical_ranges the ranges run in waves, largest first: a (strategy,
+    seed) whose last simulated run never had two robots farther apart than the next range r
+    (max_separation <= r) is exactly that run at r (the planner kept every teammate), so its
+    row is copied instead of simulated again.
     """
     todo = jobs(scenario)
     first = scenario.comm_ranges[0]
     if scenario.reuse_range_free:
         todo = [j for j in todo if j[1] not in RANGE_FREE or j[2] == first]
+    waves = [todo]
+    if scenario.reuse_identical_ranges:
+        order = sorted({j[2] for j in todo}, reverse=True)
+        waves = [[j for j in todo if j[2] == comm] for comm in order]
     workers = max(1, min(workers or scenario.workers, len(todo)))
     start = time.perf_counter()
     rows: list[dict] = []
+    last: dict = {}          # (strategy, seed) -> row of its last simulated run
     bar = None
     if progress:
         from tqdm import tqdm
         bar = tqdm(total=len(todo), desc=scenario.name, unit='run', smoothing=0.1)
+    pool = None
     try:
-        if workers == 1:
-            results = map(run_job, todo)
-            pool = None
-        else:
+        if scheduler:       # a dask.distributed cluster (experiments/cluster.py)
+            from region_tracking.experiments.cluster import DaskPool
+            pool = DaskPool(scheduler, workers)
+        elif workers > 1:
             pool = multiprocessing.get_context('fork').Pool(workers)
-            # long jobs first keeps the two workers busy to the end
-            results = pool.imap_unordered(run_job, sorted(todo, key=_cost, reverse=True))
-        for row in results:
-            row['reused_from'] = ''
-            rows.append(row)
-            if scenario.reuse_range_free and row['strategy'] in RANGE_FREE:
-                for comm in scenario.comm_ranges[1:]:
-                    rows.append({**row, 'comm_range': range_label(comm), 'wall_time': 0.0,
-                                 'isolated': '', 'reused_from': range_label(first)})
-            if on_row is not None:
-                on_row(row)
-            if bar is not None:
-                bar.update(1)
+        for wave in waves:
+            run_now = []
+            for job in wave:
+                done = last.get((job[1], job[4]))
+                if done is not None and done['max_separation'] <= job[2]:
+                    rows.append({**done, 'comm_range': range_label(job[2]), 'wall_time': 0.0,
+                                 'isolated': '', 'reused_from': done['comm_range']})
+                    if bar is not None:
+                        bar.update(1)
+                else:
+                    run_now.append(job)
+            if pool is None:
+                results = map(run_job, run_now)
+            else:
+                # long jobs first keeps the two workers busy to the end
+                results = pool.imap_unordered(run_job, sorted(run_now, key=_cost, reverse=True))
+            for row in results:
+                row['reused_from'] = ''
+                rows.append(row)
+                last[(row['strategy'], row['seed'])] = row
+                if scenario.reuse_range_free and row['strategy'] in RANGE_FREE:
+                    for comm in scenario.comm_ranges[1:]:
+                        rows.append({**row, 'comm_range': range_label(comm), 'wall_time': 0.0,
+                                     'isolated': '', 'reused_from': range_label(first)})
+                if on_row is not None:
+                    on_row(row)
+                if bar is not None:
+                    bar.update(1)
         if pool is not None:
             pool.close()
             pool.join()
@@ -189,6 +216,7 @@ def read_rows(path: str) -> list[dict]:
                 'exploring': float(row['exploring']),
                 'isolated': float(row['isolated']) if row.get('isolated') else '',
                 'overlap': float(row.get('overlap') or 'nan'),
+                'max_separation': float(row.get('max_separation') or 'nan'),
                 'reused_from': row.get('reused_from', '')})
     return rows
 

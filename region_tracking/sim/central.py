@@ -83,6 +83,7 @@ class BoundSettings:
     discount: float = 0.92       # per s
     grid_step: float = 4.0       # m
     switch_margin: float = 0.0   # fraction of the horizon total worth (0: keep on ties)
+    tail: float = 0.0            # s beyond the horizon, every 5 s
 
 
 class UpperBound(CentralPlanner):
@@ -98,7 +99,8 @@ class UpperBound(CentralPlanner):
         self.config = HorizonConfig(cover_radius=self.sensing_range - s.margin,
                                     horizon=s.horizon, step=s.step, discount=s.discount,
                                     lead_times=(0.0, 0.5 * s.horizon, s.horizon),
-                                    grid_step=s.grid_step, switch_margin=s.switch_margin)
+                                    grid_step=s.grid_step, switch_margin=s.switch_margin,
+                                    tail=s.tail)
         self.previous: Optional[np.ndarray] = None
         self.last_now: Optional[float] = None
 

@@ -70,6 +70,9 @@ class HorizonCoverConfig:
     sensing_range: float = field(default=_SENSING.default, metadata=_SENSING.metadata)
     horizon: float = param(10.0, 'horizon_cover: prediction horizon of the team plan.',
                            unit='s', low=1.0, high=120.0)
+    tail: float = param(0.0, 'horizon_cover: beyond the horizon, targets count every 5 s '
+                        'for this long more (reach for far targets; 0 = off).', unit='s',
+                        low=0.0, high=600.0)
     discount: float = param(0.9, 'horizon_cover: worth of a target seen t s ahead is '
                             'discount^t.', low=0.0, high=1.0, low_open=True)
     margin: float = param(0.5, 'horizon_cover: cover radius = sensing_range - margin.',
@@ -90,7 +93,7 @@ class HorizonCoverConfig:
     teammate_memory: float = param(60.0, 'horizon_cover: how long an out-of-range teammate '
                                    'is kept.', unit='s', low=0.0, high=3600.0)
     explore: bool = param(True, 'horizon_cover: worth of space not seen lately.')
-    explore_weight: float = param(0.5, 'horizon_cover: worth of a long-unseen candidate, '
+    explore_weight: float = param(5.0, 'horizon_cover: worth of a long-unseen candidate, '
                                   'target-seconds.', low=0.0, high=100.0)
     explore_tau: float = param(60.0, 'horizon_cover: unseen space reaches the full worth '
                                'after this long.', unit='s', low=0.0, low_open=True,
@@ -102,7 +105,7 @@ class HorizonCoverConfig:
                              horizon=self.horizon, step=1.0, discount=self.discount,
                              lead_times=(0.0, 0.5 * self.horizon, self.horizon),
                              grid_step=self.grid_step, rounds=2,
-                             switch_margin=self.commitment)
+                             switch_margin=self.commitment, tail=self.tail)
 
 
 #: Largest speed a track may have (m/s); faster = a wrong association.
@@ -186,7 +189,8 @@ class HorizonCover(Strategy):
         return xy, v, weights
 
     # exploration ----------------------------------------------------------------------------
-    def _bonus(self, mem: Memory, grid, robots_xy: np.ndarray, now: float):
+    def _bonus(self, mem: Memory, grid, robots_xy: np.ndarray, now: float,
+               plan_xy: np.ndarray):
         s = self.settings
         cell = max(2.0, s.sensing_range / 2.0)
         xmin, ymin, xmax, ymax = grid.bounds
@@ -201,9 +205,12 @@ class HorizonCover(Strategy):
         worth = s.explore_weight * np.clip((now - mem.seen) / s.explore_tau, 0.0, 1.0)
 
         def bonus(cand: np.ndarray) -> np.ndarray:
+            """Worth (M, K) of each candidate's cell, discounted by each robot's travel."""
             col = np.clip(((cand[:, 0] - xmin) / cell).astype(int), 0, nx - 1)
             row = np.clip(((cand[:, 1] - ymin) / cell).astype(int), 0, ny - 1)
-            return worth[row, col]
+            travel = np.hypot(cand[None, :, 0] - plan_xy[:, None, 0],
+                              cand[None, :, 1] - plan_xy[:, None, 1]) / s.robot_speed
+            return worth[row, col][None, :] * s.discount ** travel
 
         return bonus
 
@@ -249,7 +256,7 @@ class HorizonCover(Strategy):
             for m in range(len(previous)):
                 if np.isfinite(previous[m]).all() and near[m].any():
                     previous[m] = previous[m] + v[near[m]].mean(axis=0)
-        bonus = self._bonus(mem, planner.grid, positions, now) if s.explore else None
+        bonus = self._bonus(mem, planner.grid, positions, now, robots_xy) if s.explore else None
         live = weights > 0.0
         plan = Plan(goal=me, strategy=self.name, reason='', robots=len(names),
                     targets=int(live.sum()))
