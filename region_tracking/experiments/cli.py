@@ -50,7 +50,8 @@ def _overrides(args) -> dict:
 def _sweep(name: str, args) -> int:
     scenario = scen.load(name, _overrides(args))
     out = args.out or os.path.join('output', scenario.name)
-    rows, wall = run_sweep(scenario, scenario.workers, progress=not args.quiet)
+    rows, wall = run_sweep(scenario, scenario.workers, progress=not args.quiet,
+                           scheduler=args.scheduler)
     result = write_outputs(rows, scenario, out, wall, scenario.workers)
     print(markdown(result['summary'], scenario))
     sim = result['meta']['sim_time_s']
@@ -119,6 +120,9 @@ def main(argv: Optional[list] = None) -> int:
         p.add_argument('--comm-ranges', nargs='+', help="ranges in m ('inf' = unlimited)")
         p.add_argument('--out', help='output directory (default output/<name>)')
         p.add_argument('--quiet', action='store_true', help='no progress bar')
+        p.add_argument('--scheduler', metavar='ADDRESS',
+                       help="run on the dask.distributed scheduler at ADDRESS ('local': a "
+                            'LocalCluster of --workers processes); see experiments/cluster.py')
 
     p_fig3 = sub.add_parser('fig3', help="the paper's Section 4.1 study (Figure 3)")
     sweep_options(p_fig3)
