@@ -20,9 +20,10 @@ Test probe for the planner: play teammates, own odometry, or set the planner's p
 
 SPEC_JSON: {"rate": 5, "robots": [{"name": "/r1", "pose": [x, y], "cov": 0.25,
 "frame": "map", "targets": [[x, y], ...], "targets_frame": "map", "odometry": false,
-"start": 0.0, "stop": null}, ...]}. Each robot's publishers are created at `start` s and
-destroyed at `stop` s after the probe starts (so they join and leave the ROS graph); with
-"odometry": true the robot publishes <name>/odometry/filtered instead of its team topics.
+"start": 0.0, "stop": null, "clock_offset": 0.0}, ...]}. Each robot's publishers are created
+at `start` s and destroyed at `stop` s after the probe starts (so they join and leave the ROS
+graph); with "odometry": true the robot publishes <name>/odometry/filtered instead of its team
+topics; clock_offset (s) shifts the robot's stamps (its clock ahead > 0, behind < 0).
 NaN is written as NaN in the JSON. `team` prints 'probe: start NAME' / 'probe: stop NAME'.
 
 `set` sets parameters on NODE (e.g. /r3/planner) and prints 'set NAME ok' or
@@ -40,6 +41,7 @@ import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.parameter import Parameter
 from rclpy.qos import QoSProfile, QoSReliabilityPolicy
+from rclpy.time import Time
 
 RELIABLE = QoSProfile(depth=10, reliability=QoSReliabilityPolicy.RELIABLE)
 
@@ -71,7 +73,10 @@ class Robot:
 
     def publish(self, node) -> None:
         """Publish one pose (and target list) message."""
-        spec, stamp = self.spec, node.get_clock().now().to_msg()
+        spec = self.spec
+        # "clock_offset": s this robot's clock is ahead (> 0) or behind (< 0) the others'
+        offset_ns = int(float(spec.get('clock_offset', 0.0)) * 1e9)
+        stamp = Time(nanoseconds=max(0, node.get_clock().now().nanoseconds + offset_ns)).to_msg()
         x, y = spec['pose']
         cov = [0.0] * 36
         cov[0] = cov[7] = float(spec.get('cov', 0.25))
