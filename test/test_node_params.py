@@ -209,3 +209,18 @@ def test_bad_start_up_value_exits_2_with_the_reason(ros_env, module, args):
     assert proc.wait_exit(timeout=60) == 2, proc.output
     assert '[FATAL] parameter' in proc.output or '[FATAL] bounds' in proc.output, proc.output
     assert 'Traceback' not in proc.output
+
+
+def test_whole_number_in_a_params_file(context, tmp_path):
+    """A YAML `2` for a float parameter (config files, launch params_file)."""
+    path = tmp_path / 'demo.yaml'
+    path.write_text('/**:\n  ros__parameters:\n    rate: 2\n    box: [0, 0, 3, 3]\n',
+                    encoding='utf-8')
+    node = Node('demo', context=context, cli_args=['--ros-args', '--params-file', str(path)])
+    try:
+        values = declare_parameters(node, DemoConfig)
+        assert values['rate'] == 2.0 and isinstance(values['rate'], float)
+        assert values['box'] == [0.0, 0.0, 3.0, 3.0]
+        assert node.get_parameter('rate').type_ == Parameter.Type.DOUBLE
+    finally:
+        node.destroy_node()
