@@ -1,0 +1,26 @@
+# Beyond the paper, own scenario 2 (faster targets, more robots): the fig3 world with 5 robots
+# and 20 targets at 0.8 m/s (robots 1.0 m/s), new heading every 5 s on average.
+# Report seeds 5000..5005 (6 runs x 300 s), never used while tuning.
+name: beyond_fast_report
+description: "fig3 world, 5 robots, 20 targets at 0.8 m/s"
+world:
+  bounds: [0.0, 0.0, 50.0, 50.0]
+  target_model: random
+  target_speed: 0.8
+  heading_change_rate: 0.2
+  robot_max_speed: 1.0
+  robot_max_turn_rate: 1.5
+obstacles: {}
+robots: 5
+targets: 20
+sensor: {max_range: 8.0, noise_std: 0.0, miss_prob: 0.0, false_alarm_rate: 0.0}
+planner: {grid_resolution: 1.0}
+strategies: [upper_bound, oracle, horizon_cover, region_plus, global_max, acmommt,
+             cog_following]
+comm_ranges: [inf, 24, 8]
+runs: 6
+duration: 300.0
+dt: 0.1
+plan_rate: 1.0
+seed: 5000
+workers: 2

@@ -1,0 +1,32 @@
+# Beyond the paper, report sweep of the grouped scenario (as grouped_targets.yaml: 100 x 100 m,
+# 6 robots, 30 targets walking in groups of 5 that split and re-join, perfect 8 m sensor) on
+# report seeds 5000..5004 (5 runs x 600 s), never used while tuning.
+name: beyond_grouped_report
+description: "grouped targets, report seeds 5000-5004: upper bound, Horizon Cover, baselines"
+world:
+  bounds: [0.0, 0.0, 100.0, 100.0]
+  target_model: groups
+  target_speed: 0.5
+  group_size: 5
+  group_spread: 2.0
+  group_split_rate: 0.0083     # a split per group every 2 min on average
+  group_join_prob: 0.3
+  group_merge_radius: 2.0
+  robot_max_speed: 1.0
+  robot_max_turn_rate: 1.5
+obstacles: {}
+robots: 6
+targets: 30
+sensor: {max_range: 8.0, noise_std: 0.0, miss_prob: 0.0, false_alarm_rate: 0.0}
+planner:
+  grid_resolution: 1.0
+  bounds: [0.0, 0.0, 100.0, 100.0]
+strategies: [upper_bound, oracle, horizon_cover, region_plus, global_max, acmommt,
+             cog_following]
+comm_ranges: [inf, 16, 8]
+runs: 5
+duration: 600.0
+dt: 0.1
+plan_rate: 1.0
+seed: 5000
+workers: 2
