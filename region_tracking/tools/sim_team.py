@@ -187,6 +187,44 @@ class Child:
             return ''.join(handle.readlines()[-lines:])
 
 
+class RunningObservation:
+    """
+    Eq. 1 accumulated sample by sample, in constant memory.
+
+    A sample (t, n(t), N(t)) weighs its fraction n/N by the time to the next sample; samples
+    before ``since`` (or with N = 0) do not count. (The launcher used to keep every sample in
+    a list and re-read it every 10 s: ~6 MB and growing CPU per hour of run.)
+    """
+
+    def __init__(self) -> None:
+        self.since: Optional[float] = None
+        self.begin(None)
+
+    def begin(self, since: Optional[float]) -> None:
+        """Start counting from sim time since (None: from the first sample)."""
+        self.since = since
+        self._prev: Optional[tuple[float, float]] = None
+        self._weighted = self._duration = 0.0
+        self.rows = 0
+
+    def add(self, t: float, n: int, total: int) -> None:
+        """Add the sample n(t) of total targets at sim time t."""
+        if total <= 0 or (self.since is not None and t < self.since):
+            return
+        if self._prev is not None and t >= self._prev[0]:
+            self._weighted += self._prev[1] * (t - self._prev[0])
+            self._duration += t - self._prev[0]
+        self._prev = (t, n / total)
+        self.rows += 1
+
+    def value(self) -> Optional[float]:
+        """Return the Observation (percent) so far, None before two samples."""
+        if self.rows < 2:
+            return None
+        return observation([self._weighted / self._duration], [self._duration]) \
+            if self._duration > 0.0 else 0.0
+
+
 class Monitor(Node):
     """Watch /clock, the sim's Observation, the true target count and every robot's pose."""
 
@@ -195,7 +233,7 @@ class Monitor(Node):
         self.clock: Optional[float] = None
         self.sim_observation: Optional[float] = None
         self.num_targets: Optional[int] = None
-        self.samples: list[tuple[float, int, int]] = []   # (sim t, n(t), N(t))
+        self.running = RunningObservation()
         self.seen: set[str] = set()
         self.create_subscription(Clock, '/clock', self._on_clock, 10)
         self.create_subscription(Float64, '/sim/observation', self._on_obs, RELIABLE_QOS)
@@ -217,17 +255,17 @@ class Monitor(Node):
 
     def _on_count(self, msg: Int32) -> None:
         if self.clock is not None and self.num_targets is not None:
-            self.samples.append((self.clock, int(msg.data), self.num_targets))
+            self.running.add(self.clock, int(msg.data), self.num_targets)
+
+    def begin(self, start: float) -> None:
+        """Count the Observation from sim time start on (forget what came before)."""
+        self.running.begin(start)
 
     def observation_since(self, start: float) -> Optional[float]:
         """Return Eq. 1 (percent) over the samples from sim time start on."""
-        rows = [(t, n, total) for t, n, total in self.samples if t >= start and total > 0]
-        if len(rows) < 2:
-            return None
-        times = [t for t, _, _ in rows]
-        durations = [b - a for a, b in zip(times[:-1], times[1:])]
-        fractions = [n / total for _, n, total in rows[:-1]]
-        return observation(fractions, durations)
+        if self.running.since != start:
+            self.running.begin(start)
+        return self.running.value()
 
 
 def parse_args(argv: list[str]) -> argparse.Namespace:
@@ -329,6 +367,7 @@ def run(args: argparse.Namespace) -> dict:
                                    ''.join(f'--- {c.name}\n{c.tail()}' for c in children
                                            if c.name in dead or c.name in missing))
         start = monitor.clock
+        monitor.begin(start)
         print(f'sim_team: all {len(names)} robots up at sim t = {start:.1f} s', flush=True)
         last_print = start
         while rclpy.ok() and monitor.clock < start + args.duration:
