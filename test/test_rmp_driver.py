@@ -133,7 +133,7 @@ def test_serial_motion_timeout_garbage_and_bad_input(ros_env, tmp_path):
     cmd = ros_env.start_module(TOOL, 'pub', f'{NS}/cmd_vel', 'geometry_msgs/msg/Twist',
                                '{"linear": {"x": 0.5}}', '--rate', '10', name='cmd_vel')
     moving = wait_message(odom, lambda m: m['twist']['twist']['linear']['x'] > 0.49)
-    assert moving['header']['frame_id'] == 'odom'
+    assert moving['header']['frame_id'] == 'robot1/odom'
     assert moving['child_frame_id'] == 'robot1/base_link'  # the namespace as frame prefix
     later = wait_message(odom, lambda m: m['pose']['pose']['position']['x']
                          > moving['pose']['pose']['position']['x'] + 0.2)
@@ -266,7 +266,7 @@ def test_can_udp_multicast_motion_with_stalled_sim_clock(ros_env):
                                name='cmd_vel')
     m = wait_message(odom, lambda m: m['twist']['twist']['linear']['x'] > 0.49
                      and m['twist']['twist']['angular']['z'] > 0.29)
-    assert m['header']['frame_id'] == 'odom'
+    assert m['header']['frame_id'] == 'robot1/odom'
     wait_message(odom, lambda m: m['pose']['pose']['position']['y'] > 0.05)   # CCW: left
     cmd.stop()
     seen = len(json_lines(odom))

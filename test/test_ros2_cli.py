@@ -398,11 +398,18 @@ def test_team_record_line_from_readme(team):
 
 
 def test_teammate_joins_the_launched_team(team):
-    """robot.launch.py for robot3 plus a /sim/spawn: both sides see each other, it plans."""
+    """
+    robot.launch.py for robot3 plus a /sim/spawn: both sides see each other, it plans.
+
+    Its params file sets the strategy and no strategy argument is given: the file's holds.
+    """
     ros2 = team.ros2
+    params = os.path.join(ros2.home, 'robot3.yaml')
+    with open(params, 'w', encoding='utf-8') as handle:
+        handle.write('/**/planner:\n  ros__parameters:\n    strategy: cog_following\n')
     team.joined = ros2.start('ros2', 'launch', 'region_tracking', 'robot.launch.py',
                              'namespace:=robot3', 'with_driver:=false', 'use_sim_time:=true',
-                             'strategy:=cog_following', name='robot3')
+                             f'params_file:={params}', name='robot3')
     ros2.run('ros2', 'topic', 'pub', '--once', '-w', '1', '/sim/spawn', 'std_msgs/msg/String',
              '{data: robot3}', timeout=60)
     team.joined.wait_for(r'\[robot3\.planner\]: goal \(', timeout=150)
