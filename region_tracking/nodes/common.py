@@ -332,8 +332,9 @@ def spin_nodes(nodes: Sequence[Node]) -> None:
     # waited on only every so often (nodes/lean_executor.py).
     executor = LeanExecutor()
     try:
+        if nodes:
+            watch_clock(nodes[0])  # one voice per process: its nodes share the /clock topic
         for node in nodes:
-            watch_clock(node)
             executor.add_node(node)
         executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
