@@ -298,6 +298,7 @@ class PlannerNode(Node):
             self.plan_timer.reset()         # update_rate is the least rate, counted from here
         for name in self.team.expire(now):
             self.heard.discard(name)
+            self._known_targets.pop(name, None)     # no per-peer state outlives the peer
             self.get_logger().info(f'forgot {name}: silent for more than '
                                    f'{self.planner.config.peer_timeout} s')
         try:
