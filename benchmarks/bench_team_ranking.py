@@ -1,0 +1,135 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+
+"""
+Does the batch ranking hold on the real nodes? The team over DDS next to the batch runs.
+
+For each seed and each of Global Max, Horizon Cover and COG Following, the whole team runs
+over DDS (tools/sim_team: the sim world plus one robot process per robot, with localizer,
+navigator and planner, on sim time, unlimited radio range) for --duration simulated seconds,
+and the batch experiment runs the fig3 world for the same seed and duration. Not the same
+trajectories (the DDS team starts on the southern edge and drives with VFH+; the batch robots
+start at random and drive straight), so compare the ranking and the means, not seed by seed.
+
+    python benchmarks/bench_team_ranking.py [--seeds 3] [--duration 300] [--rtf 1.0]
+
+It takes about seeds x 3 x duration / rtf seconds (15 min for 3 seeds x 300 s at 1x). Not part
+of `make bench` (run_all skips it unless asked: RUN_TEAM_RANKING=1).
+"""
+
+import argparse
+import fcntl
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, ROOT)
+
+STRATEGIES = ('global_max', 'horizon_cover', 'cog_following')
+_LOCK_DIR = os.path.join(tempfile.gettempdir(), 'region_tracking_domains')
+
+
+def _claim_domain() -> tuple:
+    """Lock a ROS_DOMAIN_ID no test run holds (the test harness's lock files)."""
+    os.makedirs(_LOCK_DIR, exist_ok=True)
+    for domain in range(100, 20, -1):
+        fd = os.open(os.path.join(_LOCK_DIR, f'{domain}.lock'), os.O_CREAT | os.O_RDWR)
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+            return domain, fd
+        except OSError:
+            os.close(fd)
+    raise RuntimeError('no free ROS_DOMAIN_ID')
+
+
+def dds_run(strategy: str, seed: int, duration: float, rtf: float, domain: int) -> float:
+    """Run the team over DDS once; return its Observation (%)."""
+    home = tempfile.mkdtemp(prefix='rt_rank_')
+    env = {**os.environ, 'ROS_DOMAIN_ID': str(domain), 'ROS_HOME': home,
+           'ROS_LOG_DIR': os.path.join(home, 'log'), 'ROS_AUTOMATIC_DISCOVERY_RANGE':
+           'LOCALHOST', 'PYTHONUNBUFFERED': '1', 'PYTHONPATH': ROOT}
+    cmd = [sys.executable, '-m', 'region_tracking.tools.sim_team', '--strategy', strategy,
+           '--seed', str(seed), '--duration', str(duration), '--real-time-factor', str(rtf),
+           '--no-record', '--no-report', '--output', os.path.join(home, 'out')]
+    done = subprocess.run(cmd, env=env, capture_output=True, text=True,
+                          timeout=duration / rtf * 4 + 300)
+    match = re.search(r'Observation: ([0-9.]+) %', done.stdout)
+    if not match:
+        raise RuntimeError(f'sim_team {strategy} seed {seed} failed: {done.stdout[-800:]}'
+                           f'{done.stderr[-800:]}')
+    return float(match.group(1))
+
+
+def batch_run(strategy: str, seed: int, duration: float) -> float:
+    """Run the batch fig3 world for the same seed and duration; return its Observation."""
+    import math
+    from region_tracking.experiments.runner import run_once
+    from region_tracking.experiments.scenario import load
+    return run_once(load('fig3', {'duration': duration}), strategy, math.inf, seed).observation
+
+
+def run(seeds: int = 3, duration: float = 300.0, rtf: float = 1.0, first_seed: int = 5000,
+        force: bool = False) -> list[dict]:
+    """Return one row per strategy: DDS mean, batch mean, per seed (see the module)."""
+    import numpy as np
+    if not (force or os.environ.get('RUN_TEAM_RANKING')):
+        return [{'name': 'team ranking over DDS', 'value': 'skipped', 'unit': '', 'goal': '',
+                 'met': None, 'note': 'long (seeds x 3 x duration): set RUN_TEAM_RANKING=1 or '
+                                      'run benchmarks/bench_team_ranking.py'}]
+    domain, lock = _claim_domain()
+    results = {s: {'dds': [], 'batch': []} for s in STRATEGIES}
+    try:
+        for seed in range(first_seed, first_seed + seeds):
+            for strategy in STRATEGIES:
+                start = time.perf_counter()
+                results[strategy]['dds'].append(dds_run(strategy, seed, duration, rtf, domain))
+                results[strategy]['batch'].append(batch_run(strategy, seed, duration))
+                print(f'seed {seed} {strategy}: DDS {results[strategy]["dds"][-1]:.1f} %, '
+                      f'batch {results[strategy]["batch"][-1]:.1f} % '
+                      f'({time.perf_counter() - start:.0f} s)', file=sys.stderr, flush=True)
+    finally:
+        os.close(lock)
+    rows = []
+    dds_means = {s: float(np.mean(v['dds'])) for s, v in results.items()}
+    batch_means = {s: float(np.mean(v['batch'])) for s, v in results.items()}
+    same = sorted(dds_means, key=dds_means.get) == sorted(batch_means, key=batch_means.get)
+    for strategy, v in results.items():
+        rows.append({'name': f'Observation over DDS, {strategy}', 'value':
+                     round(dds_means[strategy], 1), 'unit': '%', 'goal': '', 'met': None,
+                     'note': f"sd {np.std(v['dds']):.1f}; batch (fig3 world, same seeds) "
+                             f"{batch_means[strategy]:.1f} ± {np.std(v['batch']):.1f}; per seed "
+                             f"DDS {json.dumps([round(x, 1) for x in v['dds']])}, batch "
+                             f"{json.dumps([round(x, 1) for x in v['batch']])}"})
+    rows.append({'name': 'ranking over DDS = batch ranking', 'value': same, 'unit': '',
+                 'goal': 'same order', 'met': same,
+                 'note': f'{seeds} seeds from {first_seed} x {duration:g} s, '
+                         f'real-time factor {rtf:g}'})
+    return rows
+
+
+if __name__ == '__main__':
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[1])
+    parser.add_argument('--seeds', type=int, default=3)
+    parser.add_argument('--first-seed', type=int, default=5000)
+    parser.add_argument('--duration', type=float, default=300.0)
+    parser.add_argument('--rtf', type=float, default=1.0)
+    args = parser.parse_args()
+    for row in run(args.seeds, args.duration, args.rtf, args.first_seed, force=True):
+        print(row)
