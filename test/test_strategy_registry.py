@@ -125,3 +125,12 @@ def test_reusing_identical_ranges_changes_no_number():
     slow, _ = run_sweep(scen.Scenario(**base, reuse_identical_ranges=False), progress=False)
     assert [r['observation'] for r in fast] == [r['observation'] for r in slow]
     assert any(r['reused_from'] for r in fast)       # 60 m reused the unlimited run
+
+
+def test_docs_name_every_registered_strategy():
+    import os
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    with open(os.path.join(root, 'docs', 'planner.md'), encoding='utf-8') as handle:
+        text = handle.read()
+    for name in STRATEGIES:
+        assert f'| `{name}` |' in text, name
