@@ -80,7 +80,7 @@ def build_world(scenario: Scenario, seed: int) -> World:
 
 
 def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
-             run: int = 0, trace: Optional[list] = None) -> RunResult:
+             run: int = 0, trace: Optional[list] = None, radio=None) -> RunResult:
     """
     Simulate one run of scenario with one strategy and one comm range (m, inf = unlimited).
 
@@ -89,7 +89,9 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
     the comm range does not apply to it.
 
     trace, when given, receives one dict per plan period (time, robot poses, goals, targets,
-    n(t)) for plots and replays.
+    n(t)) for plots and replays. radio, a :class:`region_tracking.sim.radio.Radio`, carries
+    the team reports between robots (loss, delay, partitions; a report counts from its
+    arrival, as the planner node stamps reports on receipt); None = every report at once.
     """
     start = time.perf_counter()
     world = build_world(scenario, seed)
@@ -143,8 +145,15 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
             for name in names:
                 team = teams[name]
                 for other, pose, seen in reports:
-                    team.update_pose(other, pose, None, now)
-                    team.update_targets(other, seen, now)
+                    if radio is None or other == name:
+                        team.update_pose(other, pose, None, now)
+                        team.update_targets(other, seen, now)
+                    else:
+                        radio.send(other, name, now, (pose, seen))
+                for arrival, other, (pose, seen) in (radio.receive(name, now) if radio
+                                                     else ()):
+                    team.update_pose(other, pose, None, arrival)
+                    team.update_targets(other, seen, arrival)
             periods += 1
             isolated += _isolated(poses[:, :2], comm_range)
             separation = max(separation, _max_separation(poses[:, :2]))
