@@ -216,6 +216,12 @@ class CertaintyGrid:
         ok = (i >= 0) & (i < self.size) & (j >= 0) & (j < self.size)
         return i, j, ok
 
+    def _cells(self, flat: np.ndarray) -> np.ndarray:
+        """Return the distinct flat cell indices, sorted (np.unique by a mask: no sort)."""
+        mask = np.zeros(self.size * self.size, dtype=bool)
+        mask[flat] = True
+        return np.flatnonzero(mask)
+
     def add_scan(self, sensor: Pose2D, angles: np.ndarray, ranges: np.ndarray,
                  range_min: float, range_max: float) -> int:
         """
@@ -253,7 +259,7 @@ class CertaintyGrid:
             pts = np.column_stack([px[along], py[along]])
             if len(pts):
                 i, j, ok = self._index(pts)
-                flat = np.unique(i[ok] * self.size + j[ok])
+                flat = self._cells(i[ok] * self.size + j[ok])
                 view = self.values.reshape(-1)
                 view[flat] = np.maximum(view[flat] - p.miss_decrement, 0)
         hits = hit[used]
@@ -261,7 +267,7 @@ class CertaintyGrid:
             r = ranges[used][hits]
             end = np.column_stack([sensor.x + ux[hits] * r, sensor.y + uy[hits] * r])
             i, j, ok = self._index(end)
-            flat = np.unique(i[ok] * self.size + j[ok])
+            flat = self._cells(i[ok] * self.size + j[ok])
             view = self.values.reshape(-1)
             view[flat] = np.minimum(view[flat] + p.hit_increment, p.certainty_max)
         return int(np.count_nonzero(used))

@@ -48,6 +48,7 @@ from region_tracking.nodes import convert
 from region_tracking.nodes.common import (add_combination_check, declare_parameters, MAP_QOS,
                                           param_specs, ParameterError, RELIABLE_QOS, run_node,
                                           SENSOR_QOS, ThrottledWarnings)
+from region_tracking.sim.radio import parse_radio, Radio, RadioParams
 
 POSE_TYPE = 'geometry_msgs/msg/PoseWithCovarianceStamped'
 TARGETS_TYPE = 'geometry_msgs/msg/PoseArray'
@@ -59,7 +60,7 @@ _TEAM_TOPIC = re.compile(r'^(.*)/team/(pose|targets)$')
 
 
 #: The parameters: the algorithm's (PlannerConfig, with every strategy's) and the node's own.
-PARAMS = param_specs(PlannerConfig, PlannerNodeConfig)
+PARAMS = param_specs(PlannerConfig, PlannerNodeConfig, RadioParams)
 
 _CONFIG_FIELDS = {f.name for f in dataclasses.fields(PlannerConfig)}
 
@@ -94,13 +95,14 @@ class PlannerNode(Node):
         self._warn = ThrottledWarnings(self.get_logger(), WARN_PERIOD)
         self.last_plan = None
         self.last_reason = None
-        #: Each robot's last target set (a changed one is news), and the replan token bucket.
-        self._known_targets: dict[str, bytes] = {}
+        #: Each robot's last target set that was news, and the replan token bucket.
+        self._known_targets: dict[str, np.ndarray] = {}
         self._tokens, self._tokens_at = float(REPLAN_BURST), -math.inf
         self.plan_timer = self.map_timer = self.replan_timer = None
         self._start_timers()
         self.discovery_timer = self.create_timer(self.params['discovery_period'],
                                                  self._discover)
+        self.radio = self._radio(self.params['radio'])
         self.get_logger().info(
             f'planner of {self.self_name}: strategy {config.strategy}, models '
             f'{config.robot_model}/{config.target_model}/{config.region_model}, bounds '
@@ -199,12 +201,43 @@ class PlannerNode(Node):
         self._pose_in(self.self_name, msg.header.frame_id, msg.pose.pose, msg.pose.covariance,
                       'odometry/filtered')
 
-    def _on_team_pose(self, name: str, msg: PoseWithCovarianceStamped) -> None:
+    # Simulation-only radio (sim/radio.py): teammates' messages wait, get lost or cut off ---
+    def _radio(self, text: str):
+        if not text.strip():
+            return None
+        try:
+            config = parse_radio(text)
+        except ValueError as error:
+            raise ParameterError(f"parameter 'radio' {error}") from error
+        self._radio_start = self._now()
+        self.create_timer(0.05, self._radio_deliver)
+        self.get_logger().warning(f'simulated radio on team messages: {config}')
+        return Radio(config, seed=sum(self.self_name.encode()))
+
+    def _radio_holds(self, name: str, handler, msg) -> bool:
+        """Pass a teammate's message through the radio; True if it is not handled now."""
+        if self.radio is None or name == self.self_name:
+            return False
+        self.radio.send(name.strip('/'), self.self_name.strip('/'),
+                        self._now() - self._radio_start, (name, handler, msg))
+        return True
+
+    def _radio_deliver(self) -> None:
+        for _, _, (name, handler, msg) in self.radio.receive(
+                self.self_name.strip('/'), self._now() - self._radio_start):
+            handler(name, msg, delivered=True)
+
+    def _on_team_pose(self, name: str, msg: PoseWithCovarianceStamped,
+                      delivered: bool = False) -> None:
+        if not delivered and self._radio_holds(name, self._on_team_pose, msg):
+            return
         self._note_teammate(name)
         self._pose_in(name, msg.header.frame_id, msg.pose.pose, msg.pose.covariance,
                       'team/pose')
 
-    def _on_team_targets(self, name: str, msg: PoseArray) -> None:
+    def _on_team_targets(self, name: str, msg: PoseArray, delivered: bool = False) -> None:
+        if not delivered and self._radio_holds(name, self._on_team_targets, msg):
+            return
         self._note_teammate(name)
         if msg.header.frame_id != self.frame:
             self._warn(f'dropped team/targets of {name}: frame {msg.header.frame_id!r}, '
@@ -217,10 +250,24 @@ class PlannerNode(Node):
         if self.team.last_dropped:
             self._warn(f'dropped {self.team.last_dropped} target(s) of {name} outside bounds',
                        key=f'targets {name} bounds')
-        key = xy.tobytes()
-        if self._known_targets.get(name) != key:
-            self._known_targets[name] = key
+        if self._is_news(name, xy.reshape(-1, 2)):
             self._on_news()
+
+    def _is_news(self, name: str, xy: np.ndarray) -> bool:
+        """
+        Return True when name's targets differ from the last set that was news for it.
+
+        A different count, or any target half a grid cell or more from where it was: a
+        smaller shift (a moving target between two reports, localisation noise) cannot
+        move the goal by a cell, and update_rate replans anyway.
+        """
+        known = self._known_targets.get(name)
+        if known is not None and known.shape == xy.shape and (
+                xy.size == 0 or np.abs(xy - known).max()
+                < 0.5 * self.planner.config.grid_resolution):
+            return False
+        self._known_targets[name] = xy.copy()
+        return True
 
     def _take_token(self) -> bool:
         """Refill the bucket (max_replan_rate per s, up to REPLAN_BURST); take one if there."""
