@@ -152,7 +152,9 @@ def test_malformed_messages_dropped_and_parameters(ros_env):
                      timeout=60)
     planner.wait_for(r'dropped team/pose of /r10: xy covariance is not symmetric positive',
                      timeout=60)
-    planner.wait_for(r'discovered teammate /r3: subscribed to /r3/team/pose', timeout=60)
+    # its own broadcast is subscribed to (a fallback for its own pose), not a 'teammate'
+    planner.wait_for(r'subscribed to our own /r3/team/pose', timeout=60)
+    assert 'discovered teammate /r3' not in planner.output
     # Only the sound reports count: self (once, though heard on odometry and on its own team
     # topics), /r1 and /r7, /r8 (valid poses); one target, at (60, 60).
     planner.wait_for(r'goal \(59.50, 60.50\) \[global_max: peak of utility; 4 robot\(s\), '

@@ -181,6 +181,18 @@ def test_ros2_run_every_node_with_params_file_and_overrides(ros2, emulator):
                                        param] for _, ns, name, param, _ in gets])
         for (exe, ns, name, param, pattern), (_, out) in zip(gets, results):
             assert re.search(pattern, out.strip(), re.M), f'{exe} {param}: {out}'
+        # the driver's topics reach a default-QoS subscriber (REP 2003), and its TF
+        driver_topics = [('/cli_rmp/odom', 'nav_msgs/msg/Odometry'),
+                         ('/cli_rmp/rmp/imu', 'sensor_msgs/msg/Imu'),
+                         ('/cli_rmp/battery', 'sensor_msgs/msg/BatteryState'),
+                         ('/diagnostics', 'diagnostic_msgs/msg/DiagnosticArray')]
+        echoes = run_parallel(ros2, [['ros2', 'topic', 'echo', '--once', '--timeout', '40',
+                                      '--no-arr', *DEFAULT_QOS, topic, kind]
+                                     for topic, kind in driver_topics], timeout=120)
+        for (topic, _), (_, out) in zip(driver_topics, echoes):
+            assert '---' in out, f'{topic}: nothing with the default QoS: {out[-500:]}'
+        transforms = _echo_transforms(ros2, '/tf', 5.0, [])
+        assert ('cli_rmp/odom', 'cli_rmp/base_link') in transforms, transforms
         for exe, proc in procs.items():
             assert proc.alive(), f'{exe} exited:\n{proc.output[-4000:]}'
         planner = f'{runs["planner"][0]}/planner'
