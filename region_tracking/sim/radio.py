@@ -42,6 +42,7 @@ import re
 from typing import Any, Optional, Sequence
 
 import numpy as np
+from region_tracking.core.params import param
 
 
 @dataclass(frozen=True)
@@ -122,6 +123,18 @@ def parse_radio(text: str) -> RadioConfig:
         else:
             raise ValueError(f'radio: unknown item {key!r} (loss, delay, jitter, partition)')
     return RadioConfig(partitions=tuple(partitions), **values)
+
+
+@dataclass(frozen=True)
+class RadioParams:
+    """The planner node's simulation-only radio parameter (declared once, here)."""
+
+    radio: str = param('', 'Simulation only: a radio model for the team/pose and '
+                       'team/targets this planner receives, e.g. "loss=0.3 delay=0.5 '
+                       'jitter=0.1 partition=60:120:robot1|robot2,robot3" (loss probability, '
+                       'delay and jitter in s, partitions from..to s after the planner '
+                       'started, groups of robot names); empty = none (a real radio).',
+                       read_only=True)
 
 
 @dataclass(order=True)
