@@ -96,6 +96,9 @@
     prior_tau: 30.0
     # horizon_cover: prediction horizon of the team plan. (s, range [1, 120])
     cover_horizon: 10.0
+    # horizon_cover: beyond the horizon, targets count every 5 s for this long more (reach
+    #   for far targets; 0 = off). (s, range [0, 600])
+    cover_tail: 0.0
     # horizon_cover: worth of a target seen t s ahead is discount^t. (range (0, 1])
     cover_discount: 0.9
     # horizon_cover: cover radius = sensing_range - margin. (m, range [0, 10])
@@ -137,3 +140,9 @@
     discovery_period: 1.0
     # Frame of goals, team topics and own odometry. (read-only)
     map_frame: map
+    # Simulation only: a radio model for the team/pose and team/targets this planner
+    #   receives, e.g. "loss=0.3 delay=0.5 jitter=0.1
+    #   partition=60:120:robot1|robot2,robot3" (loss probability, delay and jitter in s,
+    #   partitions from..to s after the planner started, groups of robot names); empty =
+    #   none (a real radio). (read-only)
+    radio: ''
