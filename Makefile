@@ -3,11 +3,13 @@
 #   make test   run the whole test suite (what CI runs)
 #   make test-fast  the tests that start no ROS processes (pytest -m "not ros"): a quick loop
 #   make bench  run every benchmark under benchmarks/, results in benchmarks/results.{json,md}
+#   make soak   the team over DDS with peer churn, 180 sim s (SOAK_ARGS=--long: 30 sim min)
 PY := .venv/bin/python
 SIM_ARGS ?=
 TEST_ARGS ?=
+SOAK_ARGS ?=
 
-.PHONY: venv sim test test-fast bench lint clean
+.PHONY: venv sim test test-fast bench soak lint clean
 
 venv:
 	@bash scripts/setup_venv.sh
@@ -23,6 +25,9 @@ test-fast: venv
 
 bench: venv
 	$(PY) benchmarks/run_all.py
+
+soak: venv
+	$(PY) benchmarks/bench_soak.py $(SOAK_ARGS)
 
 lint: venv
 	$(PY) -m pytest test/test_flake8.py test/test_pep257.py test/test_copyright.py

@@ -115,7 +115,7 @@ def markdown(result: dict, runs: int, duration: float, seconds: float) -> str:
     return '\n'.join(lines)
 
 
-def run(runs: int = 2, duration: float = 300.0) -> list:
+def run(runs: int = 1, duration: float = 300.0) -> list:
     """Return benchmark rows (short by default: make bench)."""
     start = time.process_time()
     result = table(runs, duration)
