@@ -110,10 +110,14 @@ def run_parallel(ros2, commands: list, timeout: float = 90.0) -> list:
 
 def param_cli(ros2, *args: str) -> str:
     """Return `ros2 param ...` output (no daemon; again if the node was not discovered yet)."""
-    deadline = time.monotonic() + 60.0
-    while True:  # `ros2 param` has no discovery wait of its own
-        out = ros2.run('ros2', 'param', *args[:1], '--no-daemon', *args[1:]).stdout.strip()
-        if 'Node not found' not in out or time.monotonic() > deadline:
+    deadline = time.monotonic() + 120.0
+    while True:  # `ros2 param` has no discovery wait of its own; a loaded machine is slow
+        try:
+            out = ros2.run('ros2', 'param', *args[:1], '--no-daemon', *args[1:],
+                           timeout=60).stdout.strip()
+        except subprocess.TimeoutExpired:
+            out = 'timed out'
+        if out not in ('Node not found', 'timed out') or time.monotonic() > deadline:
             return out
         time.sleep(1.0)
 
@@ -180,6 +184,8 @@ def test_ros2_run_every_node_with_params_file_and_overrides(ros2, emulator):
         results = run_parallel(ros2, [['ros2', 'param', 'get', '--no-daemon', f'{ns}/{name}',
                                        param] for _, ns, name, param, _ in gets])
         for (exe, ns, name, param, pattern), (_, out) in zip(gets, results):
+            if 'Node not found' in out:  # not discovered yet by that one: again, alone
+                out = param_get(ros2, f'{ns}/{name}', param)
             assert re.search(pattern, out.strip(), re.M), f'{exe} {param}: {out}'
         # the driver's topics reach a default-QoS subscriber (REP 2003), and its TF
         driver_topics = [('/cli_rmp/odom', 'nav_msgs/msg/Odometry'),
