@@ -20,8 +20,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 import numpy as np
 import pytest
-from region_tracking.core.geodesy import Datum, enu_from_geodetic, geodetic_from_enu
 from region_tracking.core.frames import FrameConfig, Frames, prefixed
+from region_tracking.core.geodesy import Datum, enu_from_geodetic, geodetic_from_enu
 from region_tracking.core.geometry import (compose, inverse, parent_of_odometry, Pose2D,
                                            quaternion_from_rpy, quaternion_from_yaw, to_global,
                                            to_local, wrap_angle, yaw_from_quaternion)
