@@ -38,7 +38,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SOURCES = {'robot': 'robot.py', 'localizer': 'localizer_node.py',
            'tracker_adapter': 'tracker_adapter_node.py', 'planner': 'planner_node.py',
            'navigator': 'navigator_node.py', 'rmp_driver': 'rmp_driver_node.py'}
-INTROSPECT = '''
+INTROSPECT = """
 import json, sys, time
 import rclpy
 rclpy.init()
@@ -54,7 +54,7 @@ for name, ns in node.get_node_names_and_namespaces():
             'subscribe': [t for t, _ in node.get_subscriber_names_and_types_by_node(name, ns)],
             'reply': [t for t, _ in node.get_service_names_and_types_by_node(name, ns)]}
 print('GRAPH ' + json.dumps(out), flush=True)
-'''
+"""
 
 
 def _allowed(tree):
