@@ -24,8 +24,9 @@ per-step Q) the 99.9 % IMU yaw gate rejected 1.4 % here and the (x, y, yaw) NEES
 """
 
 import numpy as np
-from region_tracking.core.ekf import (EkfConfig, GpsMeasurement, ImuMeasurement, sensor_of,
-                                      UnicycleEkf)
+import pytest
+from region_tracking.core.ekf import (EkfConfig, GpsMeasurement, ImuMeasurement, MAX_NOISE,
+                                      process_noise, sensor_of, UnicycleEkf)
 from region_tracking.sim.ekf_consistency import run
 
 
@@ -55,3 +56,13 @@ def test_rejections_are_counted_per_sensor():
     assert ekf.rejected('imu') == 1 and ekf.rejected('gps') == 0
     assert sum(ekf.sensor_counts['gps'].values()) == 2
     assert sensor_of(ImuMeasurement(0.0, 0.0, 1.0, None, 1.0)) == 'imu'
+
+
+def test_huge_noise_is_refused_and_the_largest_allowed_never_overflows():
+    for name in ('accel_stddev', 'yaw_accel_stddev', 'slip_stddev', 'gyro_bias_walk'):
+        with pytest.raises(ValueError):
+            EkfConfig(**{name: 1e308})
+    config = EkfConfig(accel_stddev=MAX_NOISE, yaw_accel_stddev=MAX_NOISE,
+                       slip_stddev=MAX_NOISE, gyro_bias_walk=MAX_NOISE)
+    q = process_noise(np.zeros(6), 10.0, config)
+    assert np.isfinite(q).all()

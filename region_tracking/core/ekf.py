@@ -75,6 +75,10 @@ RESTARTED = 'restarted'        # after a gap longer than max_gap the filter star
 DIVERGED = 'diverged'          # the update would have made the state non-finite: undone
 
 
+#: Largest process-noise setting EkfConfig accepts (its square must stay finite).
+MAX_NOISE = 1e6
+
+
 @dataclass(frozen=True)
 class EkfConfig:
     """Noise model and robustness settings of :class:`UnicycleEkf` (SI units)."""
@@ -142,6 +146,11 @@ class EkfConfig:
             value = getattr(self, name)
             if not math.isfinite(value) or (name != 'initial_yaw' and value < 0.0):
                 raise ValueError(f'{name} must be finite and >= 0, got {value!r}')
+        # a noise density this large is no model of a robot, and its square (1e308 ** 2)
+        # overflows inside the filter's prediction
+        for name in ('accel_stddev', 'yaw_accel_stddev', 'slip_stddev', 'gyro_bias_walk'):
+            if getattr(self, name) > MAX_NOISE:
+                raise ValueError(f'{name} must be <= {MAX_NOISE:g}, got {getattr(self, name)!r}')
         for name in ('gps_reset_timeout', 'imu_reset_timeout', 'initial_yaw_stddev',
                      'initial_speed_stddev', 'initial_yaw_rate_stddev',
                      'initial_gyro_bias_stddev', 'max_step', 'min_variance', 'max_speed',
