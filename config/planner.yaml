@@ -123,7 +123,7 @@
     # horizon_cover: worth of space not seen lately.
     cover_explore: true
     # horizon_cover: worth of a long-unseen candidate, target-seconds. (range [0, 100])
-    cover_explore_weight: 0.5
+    cover_explore_weight: 5.0
     # horizon_cover: unseen space reaches the full worth after this long. (s, range (0,
     #   3600])
     cover_explore_tau: 60.0
