@@ -74,7 +74,8 @@ def slope(xs, ys) -> float:
 
 
 def soak(sim_seconds: float, rtf: float, churn: float, peer_life: float,
-         warmup: float = 30.0, robots: int = 3, seed: int = 5) -> dict:
+         warmup: float = 30.0, robots: int = 3, seed: int = 5,
+         wall_budget: float = 0.0) -> dict:
     """Run the soak; return the measurements."""
     from geometry_msgs.msg import Pose, PoseArray, PoseWithCovarianceStamped
     from nav_msgs.msg import Odometry
@@ -141,7 +142,7 @@ def soak(sim_seconds: float, rtf: float, churn: float, peer_life: float,
         start_wall, start_sim = time.monotonic(), state['clock']
         state['stamps'].clear()
         next_sample = next_churn = time.monotonic()
-        budget = 4.0 * sim_seconds / max(rtf, 0.1) + 600.0
+        budget = wall_budget or 4.0 * sim_seconds / max(rtf, 0.1) + 600.0
         while state['clock'] < start_sim + sim_seconds:
             now = time.monotonic()
             if now - start_wall > budget:
@@ -240,8 +241,9 @@ def rows(result: dict) -> list:
     out.append({'name': 'soak Observation', 'value': result.get('observation'), 'unit': '%',
                 'goal': '-', 'met': all(result.get('alive', {}).values()) and
                 bool(result.get('alive')),
-                'note': f"{result.get('sim_s', 0):.0f} sim s in {result.get('wall_s', 0):.0f} "
-                        f"wall s; all alive: {result.get('alive')}"})
+                'note': f"{result.get('sim_s', 0):.0f} of {result['sim_seconds']:.0f} sim s in "
+                        f"{result.get('wall_s', 0):.0f} wall s; all alive: "
+                        f"{result.get('alive')}; {result.get('note', '')}"})
     return out
 
 
@@ -259,9 +261,13 @@ def main() -> int:
     parser.add_argument('--churn', type=float, default=10.0, help='wall s between peers')
     parser.add_argument('--peer-life', type=float, default=6.0)
     parser.add_argument('--out', default=None, help='write JSON + markdown here (stem)')
+    parser.add_argument('--wall-budget', type=float, default=0.0,
+                        help='stop after this many wall s even if the sim time is not reached '
+                             '(0: 4 x sim s / rtf + 600)')
     options = parser.parse_args()
     seconds = options.sim_seconds or (1800.0 if options.long else 180.0)
-    result = soak(seconds, options.rtf, options.churn, options.peer_life)
+    result = soak(seconds, options.rtf, options.churn, options.peer_life,
+                  wall_budget=options.wall_budget)
     table = rows(result)
     lines = ['| measurement | value | unit | goal | met | note |', '|---|---|---|---|---|---|']
     lines += [f"| {r['name']} | {r['value']} | {r['unit']} | {r['goal']} | {r['met']} | "
