@@ -19,9 +19,9 @@ Is the localizer's EKF consistent with the simulated world? NIS and NEES on grou
 
 One robot drives in the simulated world (:class:`~region_tracking.sim.simulation.Simulation`,
 the sensors and rates the sim_world node uses) from goal to random goal (re-planned like
-the planner's) with the navigator's steering law (turn rate ``heading_gain`` x heading error, capped at
-``max_turn_rate``, new command at ``control_rate`` Hz, turn in place beyond
-``turn_in_place_angle``); its GPS, IMU and wheel-odometry readings go, converted as the
+the planner's) with the navigator's steering law (turn rate ``heading_gain`` x heading
+error, capped at ``max_turn_rate``, new command at ``control_rate`` Hz, turn in place
+beyond ``turn_in_place_angle``); its GPS, IMU and wheel-odometry readings go, converted as the
 localizer node converts them, into :class:`~region_tracking.core.ekf.UnicycleEkf`. Before
 each measurement the script computes, from the filter's prediction to the measurement's
 stamp, the normalised innovation squared (NIS) of each sensor channel; after it, the
