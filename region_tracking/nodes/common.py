@@ -326,11 +326,11 @@ def watch_clock(node: Node, period: float = CLOCK_WARN_PERIOD) -> None:
     node.create_timer(period, check, clock=steady)
 
 
-def spin_nodes(nodes: Sequence[Node]) -> None:
+def spin_nodes(nodes: Sequence[Node], executor: Optional[LeanExecutor] = None) -> None:
     """Spin nodes on one executor until shutdown (SIGINT or SIGTERM), then destroy them."""
     # A failing callback is logged and skipped (nodes/guard.py); QoS events and services are
     # waited on only every so often (nodes/lean_executor.py).
-    executor = LeanExecutor()
+    executor = LeanExecutor() if executor is None else executor
     try:
         if nodes:
             watch_clock(nodes[0])  # one voice per process: its nodes share the /clock topic
@@ -373,6 +373,9 @@ def run_node(factory: Callable[[], Node], args: Optional[list] = None) -> int:
     """
     rclpy.init(args=args)
     try:
+        # made before the node: a Ctrl-C that lands while rclpy builds an executor leaves a
+        # half-built one whose __del__ prints a traceback; at this point none comes yet
+        executor = LeanExecutor()
         node = factory()
     except ParameterError as error:
         print(f'[FATAL] {error}', file=sys.stderr)
@@ -385,7 +388,7 @@ def run_node(factory: Callable[[], Node], args: Optional[list] = None) -> int:
             raise
         return stopped_while_starting()
     try:
-        spin_nodes([node])
+        spin_nodes([node], executor)
     except (KeyboardInterrupt, ExternalShutdownException):  # before it could spin
         _ignore_stop_signals()
         node.destroy_node()
