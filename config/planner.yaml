@@ -130,9 +130,10 @@
     # Least rate of planning and of goal_pose (it also plans when new team information
     #   arrives, up to max_replan_rate). (Hz, range [0.01, 100])
     update_rate: 2.0
-    # Most plans per second when new team information (a changed team/targets, a new
-    #   teammate) arrives; news sooner than 1/max_replan_rate after the last plan waits for
-    #   it. 0 = plan only at update_rate. (Hz, range [0, 1000])
+    # Most plans per second started by new team information (a team/targets whose count
+    #   changed or whose targets moved half a grid cell or more, own included): a token
+    #   bucket with bursts of 2; news over it waits. 0 = plan only at update_rate. (Hz,
+    #   range [0, 1000])
     max_replan_rate: 20.0
     # Rate of planner/urgency and planner/utility (0 = never). (Hz, range [0, 10])
     map_rate: 0.5

@@ -51,11 +51,12 @@ class PlannerNodeConfig:
     update_rate: float = param(2.0, 'Least rate of planning and of goal_pose (it also plans '
                                'when new team information arrives, up to max_replan_rate).',
                                unit='Hz', low=0.01, high=100.0)
-    max_replan_rate: float = param(20.0, 'Most plans per second when new team information '
-                                   '(a changed team/targets, a new teammate) arrives; news '
-                                   'sooner than 1/max_replan_rate after the last plan waits '
-                                   'for it. 0 = plan only at update_rate.', unit='Hz',
-                                   low=0.0, high=1000.0)
+    max_replan_rate: float = param(20.0, 'Most plans per second started by new team '
+                                   'information (a team/targets whose count changed or whose '
+                                   'targets moved half a grid cell or more, own included): a '
+                                   'token bucket with bursts of 2; news over it waits. 0 = '
+                                   'plan only at update_rate.', unit='Hz', low=0.0,
+                                   high=1000.0)
     map_rate: float = param(0.5, 'Rate of planner/urgency and planner/utility (0 = never).',
                             unit='Hz', low=0.0, high=10.0)
     discovery_period: float = param(1.0, 'Period of the graph scan for teammates.', unit='s',
