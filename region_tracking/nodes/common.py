@@ -90,6 +90,8 @@ class ThrottledWarnings:
         now = time.monotonic()
         if now - self._last.get(kind, -math.inf) < self.period:
             return False
+        if len(self._last) >= 1000:     # kinds named after peers: keep only the live ones
+            self._last = {k: t for k, t in self._last.items() if now - t < self.period}
         self._last[kind] = now
         self.logger.warning(text)
         return True
