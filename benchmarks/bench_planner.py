@@ -18,10 +18,11 @@ Planner update time: densities, urgency, utility and strategy, in one RegionPlan
 Two scenarios, each with the Gaussian models (Eqs. 3, 5, 7) and the delta/binary models
 (Eqs. 2, 4, 6): the paper's 50 x 50 m at 1 m with 3 robots and 12 targets (goal < 0.2 ms),
 and 1 km x 1 km at 1 m with 50 robots and 500 targets (goal < 20 ms). Wall time is the best
-of the repeats, CPU time the mean (the steadier of the two on a loaded machine). Next to each, the same
-update with the densities from the direct-convolution baseline (rasterise the point models,
-then a plain 2-D convolution with the sampled region kernel, scipy.signal.convolve2d), and the
-largest difference between the two density fields relative to their peak.
+of the repeats, CPU time the mean (the steadier of the two on a loaded machine). Next to
+each, the same update with the densities from the direct-convolution baseline (rasterise
+the point models, then a plain 2-D convolution with the sampled region kernel,
+scipy.signal.convolve2d), and the largest difference between the two density fields
+relative to their peak.
 
     python benchmarks/run_all.py --only planner
 """
