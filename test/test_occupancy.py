@@ -152,3 +152,5 @@ def test_planner_with_a_map_plans_around_walls_and_never_into_them():
     assert not occupied[grid.cell_of(inside.x, inside.y)]
     planner.set_map(None)
     assert planner.free_space is None
+    planner.set_map(OccupancyMap(grid, np.zeros(grid.shape, dtype=bool)))
+    assert planner.free_space is None           # nothing to plan around: the paper's planner

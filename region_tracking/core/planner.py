@@ -176,16 +176,17 @@ class RegionPlanner:
     # The map -------------------------------------------------------------------------------
     def set_map(self, occupancy: Optional[OccupancyMap]) -> None:
         """
-        Plan on a known map from now on (None: open space, as the paper).
+        Plan on a known map from now on (None, or a map without obstacles: open space).
 
         With a map, goals lie only in free cells a path reaches, the travel cost of Eq. 11
         uses the path length around occupied cells, and with line_of_sight the regions are
         cut by the walls.
         """
-        if occupancy is None:
-            self.free_space = None
+        occupied = None if occupancy is None else occupancy.on_grid(self.grid)
+        if occupied is None or not occupied.any():
+            self.free_space = None        # an empty map is open space: plan as the paper
             return
-        self.free_space = FreeSpace(self.grid, occupancy.on_grid(self.grid))
+        self.free_space = FreeSpace(self.grid, occupied)
 
     def _region_reach(self) -> float:
         """Return how far a line-of-sight region reaches (m): the disk, or 3 Gaussian sigmas."""
