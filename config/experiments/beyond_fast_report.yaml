@@ -1,6 +1,6 @@
 # Beyond the paper, own scenario 2 (faster targets, more robots): the fig3 world with 5 robots
 # and 20 targets at 0.8 m/s (robots 1.0 m/s), new heading every 5 s on average.
-# Report seeds 5000..5005 (6 runs x 300 s), never used while tuning.
+# Report seeds 5000..5004 (5 runs x 300 s), never used while tuning.
 name: beyond_fast_report
 description: "fig3 world, 5 robots, 20 targets at 0.8 m/s"
 world:
@@ -15,10 +15,9 @@ robots: 5
 targets: 20
 sensor: {max_range: 8.0, noise_std: 0.0, miss_prob: 0.0, false_alarm_rate: 0.0}
 planner: {grid_resolution: 1.0}
-strategies: [upper_bound, oracle, horizon_cover, region_plus, global_max, acmommt,
-             cog_following]
+strategies: [upper_bound, horizon_cover, global_max, acmommt]
 comm_ranges: [inf, 24, 8]
-runs: 6
+runs: 5
 duration: 300.0
 dt: 0.1
 plan_rate: 1.0

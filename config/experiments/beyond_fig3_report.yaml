@@ -16,8 +16,7 @@ robots: 3
 targets: 12
 sensor: {max_range: 8.0, noise_std: 0.0, miss_prob: 0.0, false_alarm_rate: 0.0}
 planner: {grid_resolution: 1.0}
-strategies: [upper_bound, oracle, horizon_cover, region_plus, global_max, acmommt,
-             cog_following]
+strategies: [upper_bound, oracle, horizon_cover, global_max, acmommt, cog_following]
 comm_ranges: [inf, 48, 40, 32, 24, 16, 8]
 runs: 10
 duration: 600.0

@@ -1,8 +1,8 @@
 # Beyond the paper, report sweep of the grouped scenario (as grouped_targets.yaml: 100 x 100 m,
 # 6 robots, 30 targets walking in groups of 5 that split and re-join, perfect 8 m sensor) on
-# report seeds 5000..5004 (5 runs x 600 s), never used while tuning.
+# report seeds 5000..5002 (3 runs x 300 s: CPU budget), never used while tuning.
 name: beyond_grouped_report
-description: "grouped targets, report seeds 5000-5004: upper bound, Horizon Cover, baselines"
+description: "grouped targets, report seeds 5000-5002: upper bound, Horizon Cover, baselines"
 world:
   bounds: [0.0, 0.0, 100.0, 100.0]
   target_model: groups
@@ -21,11 +21,10 @@ sensor: {max_range: 8.0, noise_std: 0.0, miss_prob: 0.0, false_alarm_rate: 0.0}
 planner:
   grid_resolution: 1.0
   bounds: [0.0, 0.0, 100.0, 100.0]
-strategies: [upper_bound, oracle, horizon_cover, region_plus, global_max, acmommt,
-             cog_following]
+strategies: [upper_bound, horizon_cover, global_max, acmommt]
 comm_ranges: [inf, 16, 8]
-runs: 5
-duration: 600.0
+runs: 3
+duration: 300.0
 dt: 0.1
 plan_rate: 1.0
 seed: 5000

@@ -1,6 +1,6 @@
 # Beyond the paper, own scenario 1 (imperfect sensor): the fig3 world with 4 robots and a
 # sensor with 0.3 m noise per axis, 10 % missed detections and 0.2 false alarms per scan.
-# Report seeds 5000..5005 (6 runs x 300 s), never used while tuning.
+# Report seeds 5000..5004 (5 runs x 300 s), never used while tuning.
 name: beyond_noisy_report
 description: "fig3 world, 4 robots, noisy sensor (0.3 m, 10 % misses, clutter)"
 world:
@@ -15,10 +15,9 @@ robots: 4
 targets: 12
 sensor: {max_range: 8.0, noise_std: 0.3, miss_prob: 0.1, false_alarm_rate: 0.2}
 planner: {grid_resolution: 1.0}
-strategies: [upper_bound, oracle, horizon_cover, region_plus, global_max, acmommt,
-             cog_following]
+strategies: [upper_bound, horizon_cover, global_max, acmommt]
 comm_ranges: [inf, 24, 12, 8]
-runs: 6
+runs: 5
 duration: 300.0
 dt: 0.1
 plan_rate: 1.0
