@@ -61,10 +61,10 @@ def observe(strategy: str, config: RadioConfig, runs: int, duration: float) -> l
     return out
 
 
-def table(runs: int = 5, duration: float = 600.0) -> dict:
+def table(runs: int = 5, duration: float = 600.0, strategies=STRATEGIES) -> dict:
     """Return {strategy: {(loss, delay) or 'partition': [observations]}}."""
     result = {}
-    for strategy in STRATEGIES:
+    for strategy in strategies:
         cells = {}
         for loss, delay in itertools.product(LOSSES, DELAYS):
             cells[(loss, delay)] = observe(strategy, RadioConfig(loss, delay, delay / 4.0),
@@ -141,11 +141,12 @@ def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
     parser.add_argument('--runs', type=int, default=5)
     parser.add_argument('--duration', type=float, default=600.0)
+    parser.add_argument('--strategies', nargs='+', default=list(STRATEGIES))
     parser.add_argument('--out', default=os.path.join(os.path.dirname(HERE), 'docs',
                                                       'results', 'radio.md'))
     options = parser.parse_args()
     start = time.process_time()
-    result = table(options.runs, options.duration)
+    result = table(options.runs, options.duration, options.strategies)
     page = markdown(result, options.runs, options.duration, time.process_time() - start)
     with open(options.out, 'w', encoding='utf-8') as out:
         out.write(page + '\n')
