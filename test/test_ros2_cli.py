@@ -343,9 +343,6 @@ def test_team_follows_the_launch_arguments(team):
 def test_team_topics_reach_a_default_qos_subscriber(team):
     """`ros2 topic echo` with the default QoS gets a message on every published topic."""
     ros2 = team.ros2
-    listing = ros2.run('ros2', 'topic', 'list', '-v', '--no-daemon', '--spin-time', '3').stdout
-    published = listing.split('Subscribed topics:')[0]
-    topics = dict(re.findall(r'\* (\S+) \[(\S+)\] \d+ publisher', published))
     expected = {'/clock', '/tf', '/tf_static', '/sim/targets', '/sim/robots', '/sim/markers',
                 '/sim/observation', '/sim/observed_count'}
     for robot in ('robot1', 'robot2'):
@@ -353,6 +350,14 @@ def test_team_topics_reach_a_default_qos_subscriber(team):
             'gps/fix', 'imu/data', 'odom', 'scan', 'detections', 'sim/ground_truth',
             'odometry/filtered', 'team/pose', 'team/targets', 'goal_pose', 'planner/urgency',
             'planner/utility', 'cmd_vel', 'navigator/status')}
+    deadline = time.monotonic() + 90.0
+    while True:  # one listing can miss a publisher on a loaded machine: list again
+        listing = ros2.run('ros2', 'topic', 'list', '-v', '--no-daemon', '--spin-time',
+                           '3').stdout
+        published = listing.split('Subscribed topics:')[0]
+        topics = dict(re.findall(r'\* (\S+) \[(\S+)\] \d+ publisher', published))
+        if expected <= set(topics) or time.monotonic() > deadline:
+            break
     assert expected <= set(topics), sorted(expected - set(topics))
     # latched topics (transient local) publish on change: a late volatile subscriber gets
     # their history only by asking for it; /parameter_events only on a change

@@ -351,9 +351,11 @@ def spin_nodes(nodes: Sequence[Node], executor: Optional[LeanExecutor] = None) -
         # Ctrl-C reaches every process of the terminal's group and `ros2 launch` forwards
         # another SIGINT while the nodes clean up: a second one must not interrupt clean-up.
         _ignore_stop_signals()
+        # The executor first: a spin cut short by KeyboardInterrupt keeps its wait-set
+        # generator, which holds the nodes' handles; destroy_node() would wait on them forever.
+        executor.shutdown()
         for node in nodes:
             node.destroy_node()
-        executor.shutdown()
         rclpy.try_shutdown()
         _ignore_stop_signals()  # try_shutdown puts back Python's handlers
 
