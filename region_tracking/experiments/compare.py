@@ -72,6 +72,9 @@ def tables(rows: list[dict], scenario: scen.Scenario, ours: str, bound: str) -> 
         cells = []
         for lab in labels:
             ratio = mean(ours, lab) / mean(other, lab)
+            if not math.isfinite(ratio):
+                cells.append('not run')
+                continue
             cells.append(f'{ratio:.3f}' + (' ✓' if ratio >= goal else ' ✗'))
         out.append(f'| {name} / {LABELS.get(other, other)} (goal >= {goal}) | '
                    + ' | '.join(cells) + ' |')
@@ -94,7 +97,9 @@ def tables(rows: list[dict], scenario: scen.Scenario, ours: str, bound: str) -> 
                 '|---' * (len(labels) + 1) + '|']
         cells = []
         for lab in labels:
-            best = max((mean(s, lab), s) for s in scenario.strategies if s != bound)
+            runs = [(mean(s, lab), s) for s in scenario.strategies
+                    if s != bound and math.isfinite(mean(s, lab))]
+            best = max(runs) if runs else (math.nan, '')
             ok = mean(bound, lab) >= best[0]
             cells.append(('yes' if ok else f'**no** ({LABELS.get(best[1], best[1])})')
                          + f' {mean(bound, lab):.1f} vs {best[0]:.1f}')
