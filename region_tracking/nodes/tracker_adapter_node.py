@@ -23,7 +23,8 @@ in a `history_duration` s pose history (older detections are dropped with a warn
 Non-finite targets and targets outside `bounds` are dropped; at most `max_targets` (the
 nearest to the robot) are kept. Each message is the tracker's whole current set.
 
-Publishes at `broadcast_rate` (RELIABLE_QOS, frame `map`, stamped now): `team/pose`
+Publishes on every accepted detections message, and at `broadcast_rate` while none arrives
+(RELIABLE_QOS, frame `map`, stamped now): `team/pose`
 (geometry_msgs/PoseWithCovarianceStamped, from the latest odometry/filtered, only while it
 is younger than `pose_timeout`) and `team/targets` (geometry_msgs/PoseArray; empty when the
 latest set is older than `detection_timeout` or there is none, so teammates know).
@@ -151,8 +152,13 @@ class TrackerAdapterNode(Node):
                 self._warn(f'detections: {result.over_cap} targets over max_targets dropped')
             if not self.targets.update(t, result.targets):
                 self._warn('detections older than the current set: dropped')
+                return
         except Exception as error:  # noqa: B902 - a callback must never die on input
             self._warn(f'detections: could not use the message ({error!r}): dropped')
+            return
+        # The team hears of a new set at once; the timer (broadcast_rate) covers the silences.
+        self._broadcast()
+        self._timer.reset()
 
     def _lookup_failure(self, reason: str, t: float, frame: str) -> str:
         if reason == ph.EMPTY:
