@@ -80,10 +80,10 @@
     #   3600])
     max_gap: 10.0
     # The team's shared world frame (REP 105 map): goals, team topics, odometry/filtered.
-    #   Never prefixed.
+    #   Never prefixed. (read-only)
     map_frame: map
     # The robot's continuous odometry frame (REP 105 odom); prefixed with the namespace
-    #   ('robot1/odom') unless it holds a '/'.
+    #   ('robot1/odom') unless it holds a '/'. (read-only)
     odom_frame: odom
-    # The robot's body frame (REP 105 base_link); prefixed like odom_frame.
+    # The robot's body frame (REP 105 base_link); prefixed like odom_frame. (read-only)
     base_frame: base_link

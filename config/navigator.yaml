@@ -15,13 +15,9 @@
     # Publish geometry_msgs/TwistStamped instead of Twist (as Nav2 on Jazzy allows). (read-
     #   only)
     use_stamped: false
-    # Frame of goal_pose and odometry/filtered; others are dropped. (read-only)
-    global_frame: map
     # Required frame_id of scan; '' = any frame but the global and odom frames (robot
     #   frames such as base_link, robot1/base_link).
     scan_frame: ''
-    # frame_id of TwistStamped commands.
-    base_frame: base_link
     # Laser position ahead of the robot centre (no tf here). (m, range [-5, 5])
     laser_x: 0.0
     # Laser position left of the robot centre. (m, range [-5, 5])
@@ -85,3 +81,11 @@
     # VFH+: a new goal this close to the current one is a refresh: the stuck timer keeps
     #   running (m). (range [0, 100])
     goal_refresh_distance: 1.0
+    # The team's shared world frame (REP 105 map): goals, team topics, odometry/filtered.
+    #   Never prefixed. (read-only)
+    map_frame: map
+    # The robot's continuous odometry frame (REP 105 odom); prefixed with the namespace
+    #   ('robot1/odom') unless it holds a '/'. (read-only)
+    odom_frame: odom
+    # The robot's body frame (REP 105 base_link); prefixed like odom_frame. (read-only)
+    base_frame: base_link

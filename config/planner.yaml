@@ -139,11 +139,17 @@
     map_rate: 0.5
     # Period of the graph scan for teammates. (s, range [0.1, 60])
     discovery_period: 1.0
-    # Frame of goals, team topics and own odometry. (read-only)
-    map_frame: map
     # Simulation only: a radio model for the team/pose and team/targets this planner
     #   receives, e.g. "loss=0.3 delay=0.5 jitter=0.1
     #   partition=60:120:robot1|robot2,robot3" (loss probability, delay and jitter in s,
     #   partitions from..to s after the planner started, groups of robot names); empty =
     #   none (a real radio). (read-only)
     radio: ''
+    # The team's shared world frame (REP 105 map): goals, team topics, odometry/filtered.
+    #   Never prefixed. (read-only)
+    map_frame: map
+    # The robot's continuous odometry frame (REP 105 odom); prefixed with the namespace
+    #   ('robot1/odom') unless it holds a '/'. (read-only)
+    odom_frame: odom
+    # The robot's body frame (REP 105 base_link); prefixed like odom_frame. (read-only)
+    base_frame: base_link

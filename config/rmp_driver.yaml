@@ -76,10 +76,10 @@
     # Powerbase voltage reported as 100 % charge. (V, range [0, 200])
     battery_full_voltage: 80.0
     # The team's shared world frame (REP 105 map): goals, team topics, odometry/filtered.
-    #   Never prefixed.
+    #   Never prefixed. (read-only)
     map_frame: map
     # The robot's continuous odometry frame (REP 105 odom); prefixed with the namespace
-    #   ('robot1/odom') unless it holds a '/'.
+    #   ('robot1/odom') unless it holds a '/'. (read-only)
     odom_frame: odom
-    # The robot's body frame (REP 105 base_link); prefixed like odom_frame.
+    # The robot's body frame (REP 105 base_link); prefixed like odom_frame. (read-only)
     base_frame: base_link

@@ -29,3 +29,11 @@
     # team/pose is not broadcast while odometry/filtered is older than this. (s, range
     #   [0.01, 3600])
     pose_timeout: 1.0
+    # The team's shared world frame (REP 105 map): goals, team topics, odometry/filtered.
+    #   Never prefixed. (read-only)
+    map_frame: map
+    # The robot's continuous odometry frame (REP 105 odom); prefixed with the namespace
+    #   ('robot1/odom') unless it holds a '/'. (read-only)
+    odom_frame: odom
+    # The robot's body frame (REP 105 base_link); prefixed like odom_frame. (read-only)
+    base_frame: base_link

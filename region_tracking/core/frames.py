@@ -34,12 +34,12 @@ class FrameConfig:
     """The frame parameters every node declares (REP 105 names)."""
 
     map_frame: str = param('map', "The team's shared world frame (REP 105 map): goals, team "
-                           'topics, odometry/filtered. Never prefixed.')
+                           'topics, odometry/filtered. Never prefixed.', read_only=True)
     odom_frame: str = param('odom', "The robot's continuous odometry frame (REP 105 odom); "
                             "prefixed with the namespace ('robot1/odom') unless it holds a "
-                            "'/'.")
+                            "'/'.", read_only=True)
     base_frame: str = param('base_link', "The robot's body frame (REP 105 base_link); "
-                            'prefixed like odom_frame.')
+                            'prefixed like odom_frame.', read_only=True)
 
     def validate(self) -> None:
         """Raise ValueError for an empty frame name or robot frames equal to map."""

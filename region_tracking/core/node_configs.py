@@ -61,8 +61,6 @@ class PlannerNodeConfig:
                             unit='Hz', low=0.0, high=10.0)
     discovery_period: float = param(1.0, 'Period of the graph scan for teammates.', unit='s',
                                     low=0.1, high=60.0)
-    map_frame: str = param('map', 'Frame of goals, team topics and own odometry.',
-                           read_only=True, non_empty=True)
 
 
 # -- localizer ----------------------------------------------------------------------------
@@ -180,11 +178,8 @@ class NavigatorNodeConfig:
                                 low=0.01, high=60.0)
     use_stamped: bool = param(False, 'Publish geometry_msgs/TwistStamped instead of Twist (as '
                               'Nav2 on Jazzy allows).', read_only=True)
-    global_frame: str = param('map', 'Frame of goal_pose and odometry/filtered; others are '
-                              'dropped.', read_only=True)
     scan_frame: str = param('', "Required frame_id of scan; '' = any frame but the global and "
                             'odom frames (robot frames such as base_link, robot1/base_link).')
-    base_frame: str = param('base_link', 'frame_id of TwistStamped commands.')
     laser_x: float = param(0.0, 'Laser position ahead of the robot centre (no tf here).',
                            unit='m', low=-5.0, high=5.0)
     laser_y: float = param(0.0, 'Laser position left of the robot centre.', unit='m', low=-5.0,

@@ -58,7 +58,6 @@ from region_tracking.nodes.common import (add_combination_check, config_from,
 from region_tracking.nodes.tf import TfBroadcaster, transform as tf_transform
 from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 
-MAP_FRAME = 'map'
 #: How long the first GPS fix waits for an IMU heading before the filter starts without, s.
 IMU_START_WAIT = 2.0
 #: Variance put on the states a planar filter does not estimate (z, roll, pitch, vy, ...).

@@ -39,13 +39,15 @@ from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from nav_msgs.msg import Odometry
 import numpy as np
 from rclpy.node import Node
+from region_tracking.core.frames import FrameConfig, Frames
 from region_tracking.core.geometry import compose, Pose2D
 from region_tracking.core.node_configs import NavigatorNodeConfig
 from region_tracking.core.vfh import VfhParams, VfhPlus
 from region_tracking.nodes import convert
-from region_tracking.nodes.common import (add_combination_check, declare_parameters,
-                                          LATCHED_QOS, param_specs, ParameterError,
-                                          RELIABLE_QOS, run_node, SENSOR_QOS, ThrottledWarnings)
+from region_tracking.nodes.common import (add_combination_check, config_from,
+                                          declare_parameters, LATCHED_QOS, param_specs,
+                                          ParameterError, RELIABLE_QOS, run_node, SENSOR_QOS,
+                                          ThrottledWarnings, validate_config)
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
 
@@ -58,7 +60,7 @@ _THROTTLE = 5.0
 
 
 #: The parameters: the node's own, then VFH+'s (one per VfhParams field).
-PARAMS = param_specs(NavigatorNodeConfig, VfhParams)
+PARAMS = param_specs(NavigatorNodeConfig, VfhParams, FrameConfig)
 VFH_NAMES = [f.name for f in dataclasses.fields(VfhParams)]
 
 
@@ -75,6 +77,8 @@ class NavigatorNode(Node):
         except ValueError as error:
             raise ParameterError(f'VFH+ parameters are inconsistent: {error}') from error
         add_combination_check(self, self.params, self._vfh_params)
+        add_combination_check(self, self.params, validate_config(FrameConfig))
+        self.frames = Frames.of(config_from(FrameConfig, self.params), self.get_namespace())
         self.vfh = VfhPlus(vfh_params)
         self._pose: Optional[Pose2D] = None
         self._speed = 0.0
@@ -112,7 +116,7 @@ class NavigatorNode(Node):
         return convert.clock_seconds(self.get_clock())
 
     def _on_goal(self, msg: PoseStamped) -> None:
-        frame = self.params['global_frame']
+        frame = self.frames.world
         if msg.header.frame_id != frame:
             self._warn(f"goal_pose in frame '{msg.header.frame_id}', expected '{frame}': "
                        'dropped')
@@ -128,7 +132,7 @@ class NavigatorNode(Node):
         log(f'new goal ({x:.2f}, {y:.2f})')
 
     def _on_odom(self, msg: Odometry) -> None:
-        frame = self.params['global_frame']
+        frame = self.frames.world
         if msg.header.frame_id != frame:
             self._warn(f"odometry/filtered in frame '{msg.header.frame_id}', expected "
                        f"'{frame}': dropped")
@@ -150,9 +154,9 @@ class NavigatorNode(Node):
     def _on_scan(self, msg: LaserScan) -> None:
         frame = msg.header.frame_id
         wanted = self.params['scan_frame']
-        global_frame = self.params['global_frame']
+        world = self.frames.world
         if (wanted and frame != wanted) or (not wanted and (
-                frame.split('/')[-1] in (global_frame, 'odom') or frame == '')):
+                frame.split('/')[-1] in (world, 'odom') or frame == '')):
             self._warn(f"scan in frame '{frame}' is not a robot frame"
                        f"{' ' + repr(wanted) if wanted else ''}: dropped")
             return
@@ -217,7 +221,7 @@ class NavigatorNode(Node):
             return
         msg = TwistStamped()
         msg.header.stamp = self.get_clock().now().to_msg()
-        msg.header.frame_id = self.params['base_frame']
+        msg.header.frame_id = self.frames.base
         msg.twist = twist
         self._cmd_pub.publish(msg)
 

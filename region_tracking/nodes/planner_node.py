@@ -41,6 +41,7 @@ from geometry_msgs.msg import PoseArray, PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import OccupancyGrid, Odometry
 import numpy as np
 from rclpy.node import Node
+from region_tracking.core.frames import FrameConfig
 from region_tracking.core.node_configs import PlannerNodeConfig
 from region_tracking.core.planner import PlannerConfig, RegionPlanner
 from region_tracking.core.team import TeamState, valid_covariance
@@ -60,7 +61,7 @@ _TEAM_TOPIC = re.compile(r'^(.*)/team/(pose|targets)$')
 
 
 #: The parameters: the algorithm's (PlannerConfig, with every strategy's) and the node's own.
-PARAMS = param_specs(PlannerConfig, PlannerNodeConfig, RadioParams)
+PARAMS = param_specs(PlannerConfig, PlannerNodeConfig, RadioParams, FrameConfig)
 
 _CONFIG_FIELDS = {f.name for f in dataclasses.fields(PlannerConfig)}
 

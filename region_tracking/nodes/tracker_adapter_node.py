@@ -43,6 +43,7 @@ from rclpy.node import Node
 
 from region_tracking.core import pose_history as ph
 from region_tracking.core.detections import detections_to_targets, TargetSet
+from region_tracking.core.frames import FrameConfig
 from region_tracking.core.geometry import Pose2D
 from region_tracking.core.node_configs import TrackerAdapterConfig
 from region_tracking.core.pose_history import PoseHistory
@@ -51,13 +52,12 @@ from region_tracking.nodes.common import (add_combination_check, declare_paramet
                                           param_specs, RELIABLE_QOS, run_node, SENSOR_QOS,
                                           ThrottledWarnings, validate_config)
 
-MAP_FRAME = 'map'
 #: Repeats of one kind of warning are logged at most this often, s (steady time).
 WARN_PERIOD = 5.0
 
 
 #: The parameters (declared once in region_tracking.core.node_configs).
-PARAMS = param_specs(TrackerAdapterConfig)
+PARAMS = param_specs(TrackerAdapterConfig, FrameConfig)
 
 
 class TrackerAdapterNode(Node):
@@ -67,6 +67,7 @@ class TrackerAdapterNode(Node):
         super().__init__('tracker_adapter', **kwargs)
         self._warn = ThrottledWarnings(self.get_logger(), WARN_PERIOD)
         self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
+        self.frame = self.params['map_frame']
         add_combination_check(self, self.params, validate_config(TrackerAdapterConfig))
         self.history = PoseHistory(self.params['history_duration'],
                                    self.params['max_pose_extrapolation'])
@@ -103,9 +104,9 @@ class TrackerAdapterNode(Node):
     # ------------------------------------------------------------------ callbacks
     def _on_odometry(self, msg: Odometry) -> None:
         try:
-            if msg.header.frame_id != MAP_FRAME:
+            if msg.header.frame_id != self.frame:
                 self._warn(f'odometry/filtered in frame {msg.header.frame_id!r}, not '
-                           f'{MAP_FRAME!r}: dropped')
+                           f'{self.frame!r}: dropped')
                 return
             p = msg.pose.pose.position
             yaw = convert.checked_yaw(msg.pose.pose)
@@ -132,7 +133,7 @@ class TrackerAdapterNode(Node):
         try:
             t = self._stamp(msg.header)
             robot = None
-            if msg.header.frame_id != MAP_FRAME:
+            if msg.header.frame_id != self.frame:
                 robot, reason = self.history.lookup(t)
                 if robot is None:
                     self._warn(self._lookup_failure(reason, t, msg.header.frame_id))
@@ -187,7 +188,7 @@ class TrackerAdapterNode(Node):
         if odometry is not None and now_s - self._odometry_t <= self.params['pose_timeout']:
             msg = PoseWithCovarianceStamped()
             msg.header.stamp = stamp
-            msg.header.frame_id = MAP_FRAME
+            msg.header.frame_id = self.frame
             msg.pose.pose = odometry.pose.pose
             msg.pose.covariance = odometry.pose.covariance
             self._pub_pose.publish(msg)
@@ -196,7 +197,7 @@ class TrackerAdapterNode(Node):
                        'team/pose not broadcast')
         targets = PoseArray()
         targets.header.stamp = stamp
-        targets.header.frame_id = MAP_FRAME
+        targets.header.frame_id = self.frame
         for x, y, yaw in self.targets.current(now_s):
             targets.poses.append(convert.pose_msg(x, y, yaw))
         self._pub_targets.publish(targets)
