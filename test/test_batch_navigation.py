@@ -78,8 +78,10 @@ def test_a_cluttered_scenario_runs_with_vfh_the_map_and_an_occluding_sensor():
                                   'robots': 2, 'targets': 6})
     result = run_once(scenario, 'global_max', 16.0, scenario.seed)
     assert 0.0 <= result.observation <= 100.0 and result.plans == 2 * 20
-    direct = load('buildings', {'duration': 20.0, 'robots': 2, 'targets': 6})
-    assert direct.navigation == 'direct' and not direct.planner_map
+    assert load('buildings').navigation == 'vfh' and load('buildings').planner_map
+    open_world = load('buildings_open')
+    assert open_world.navigation == 'direct' and not open_world.planner_map
+    assert not open_world.obstacle_map().segments.size
 
 
 def test_observation_of_an_occluding_sensor_is_cut_by_walls():

@@ -36,7 +36,9 @@ sensor:
 planner:
   grid_resolution: 1.0
   bounds: [0.0, 0.0, 78.0, 78.0]
-strategies: [global_max, acmommt, cog_following]
+strategies: [global_max, region_plus, horizon_cover, acmommt, cog_following]
+navigation: vfh          # the VFH+ navigator core on simulated scans, as over DDS
+planner_map: true        # planners know the buildings (map-aware utility)
 comm_ranges: [inf, 32, 16, 8]
 runs: 10
 duration: 600.0
