@@ -52,12 +52,12 @@ def run(runs: int = 10) -> list[dict]:
     cpu0, wall0 = _cpu(), time.perf_counter()
     rows, _ = run_sweep(scenario, workers=2, progress=False)
     wall, cpu = time.perf_counter() - wall0, _cpu() - cpu0
-    load = os.getloadavg()[0]
+    load_avg = os.getloadavg()[0]
     executed = sum(1 for r in rows if not r.get('reused_from'))
     out = [
         {'name': 'fig3 sweep wall time (2 workers)', 'value': round(wall * scale, 1),
          'unit': 's', 'goal': f'< {GOAL:g} s', 'met': wall * scale < GOAL,
-         'note': f'{len(rows)} results x 600 s, {executed} simulated; load average {load:.1f}'
+         'note': f'{len(rows)} results x 600 s, {executed} simulated; load average {load_avg:.1f}'
                  + ('' if runs == 10 else f' ({runs} runs per cell, scaled to 10)')},
         {'name': 'fig3 sweep CPU time / 2 cores', 'value': round(cpu * scale / 2.0, 1),
          'unit': 's', 'goal': f'< {GOAL:g} s', 'met': cpu * scale / 2.0 < GOAL,
@@ -66,6 +66,8 @@ def run(runs: int = 10) -> list[dict]:
          'met': None, 'note': f'of {len(rows)} results (range-free and identical-range runs '
                               'reused, exactly)'},
     ]
+    for row in out:
+        print(row, flush=True)
     for rate, what in ((1.0, 'whole run'), (0.01, 'world loop only (1 plan per 100 s)')):
         single = load('fig3', {'plan_rate': rate})
         start = time.process_time()
@@ -80,5 +82,5 @@ def run(runs: int = 10) -> list[dict]:
 if __name__ == '__main__':
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[1])
     parser.add_argument('--runs', type=int, default=10)
-    for row in run(parser.parse_args().runs):
+    for row in run(parser.parse_args().runs)[3:]:     # the sweep rows are printed by run()
         print(row)
