@@ -105,6 +105,31 @@ def cpu_seconds(pid: int) -> float:
     return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
 
 
+def sample_cpu(pid: int, window: float, profile: bool = False,
+               prefix: str = 'profile_') -> dict:
+    """
+    Return {'cpu': % of a core, 'load': load averages, 'profile': top entries or None}.
+
+    Measured over window s from /proc; with profile, py-spy samples the process meanwhile.
+    """
+    spy = raw = None
+    if profile:
+        raw = tempfile.mktemp(suffix='.txt', prefix=prefix)
+        spy = subprocess.Popen(
+            [os.path.join(os.path.dirname(sys.executable), 'py-spy'), 'record', '-p',
+             str(pid), '-d', str(int(window)), '-r', '100', '-f', 'raw', '-o', raw,
+             '--nonblocking'], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    before, start = cpu_seconds(pid), time.monotonic()
+    time.sleep(window)
+    after, wall = cpu_seconds(pid), time.monotonic() - start
+    result = {'cpu': 100.0 * (after - before) / wall, 'load': os.getloadavg(),
+              'profile': None}
+    if spy is not None:
+        spy.wait(timeout=window + 30)
+        result['profile'] = top_functions(raw) if os.path.exists(raw) else None
+    return result
+
+
 def _wait_line() -> str:
     """Return 'executors.py:N)', the frame of rclpy's blocking wait_set.wait() call."""
     import inspect
@@ -173,22 +198,7 @@ def measure(window: float = WINDOW, profile: bool = False, extra: tuple = (),
         robot.wait_for(r'goal \(', timeout=120)
         robot.wait_for(r'teammate /robot4 heard', timeout=60)
         time.sleep(WARMUP)
-        pid = robot.popen.pid
-        spy = raw = None
-        if profile:
-            raw = tempfile.mktemp(suffix='.txt', prefix='robot_profile_')
-            spy = subprocess.Popen(
-                [os.path.join(os.path.dirname(sys.executable), 'py-spy'), 'record', '-p',
-                 str(pid), '-d', str(int(window)), '-r', '100', '-f', 'raw', '-o', raw,
-                 '--nonblocking'], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        before, start = cpu_seconds(pid), time.monotonic()
-        time.sleep(window)
-        after, wall = cpu_seconds(pid), time.monotonic() - start
-        result['cpu'] = 100.0 * (after - before) / wall
-        result['load'] = os.getloadavg()
-        if spy is not None:
-            spy.wait(timeout=window + 30)
-            result['profile'] = top_functions(raw) if os.path.exists(raw) else None
+        result.update(sample_cpu(robot.popen.pid, window, profile, 'robot_profile_'))
     finally:
         env.close()
     return result

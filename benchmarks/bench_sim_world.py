@@ -30,9 +30,7 @@ With --profile, py-spy samples the sim over the window and the top functions are
 
 import argparse
 import os
-import subprocess
 import sys
-import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -84,7 +82,7 @@ def probe_listen(robots: int) -> int:
 
 def measure(window: float = WINDOW, profile: bool = False) -> dict:
     """Run the sim world; return {'cpu', 'load', 'profile'}."""
-    from bench_robot import cpu_seconds, top_functions
+    from bench_robot import sample_cpu
     from ros_harness import RosEnv
     from region_tracking.tools.sim_team import robot_names, sim_command
     env = RosEnv()
@@ -94,24 +92,10 @@ def measure(window: float = WINDOW, profile: bool = False) -> dict:
         sim.wait_for(r'sim_world: ', timeout=120)
         listen = env.start([os.path.abspath(__file__), '--listen', str(ROBOTS)], name='listen')
         time.sleep(WARMUP)
-        pid = sim.popen.pid
-        spy = raw = None
-        if profile:
-            raw = tempfile.mktemp(suffix='.txt', prefix='sim_profile_')
-            spy = subprocess.Popen(
-                [os.path.join(os.path.dirname(sys.executable), 'py-spy'), 'record', '-p',
-                 str(pid), '-d', str(int(window)), '-r', '100', '-f', 'raw', '-o', raw,
-                 '--nonblocking'], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        before, start = cpu_seconds(pid), time.monotonic()
-        time.sleep(window)
-        result['cpu'] = 100.0 * (cpu_seconds(pid) - before) / (time.monotonic() - start)
-        result['load'] = os.getloadavg()
+        result.update(sample_cpu(sim.popen.pid, window, profile, 'sim_profile_'))
         result['alive'] = sim.alive()
         rates = [float(ln.split()[1]) for ln in listen.lines if ln.startswith('RTF ')]
         result['rtf'] = min(rates[1:]) if len(rates) > 1 else float('nan')
-        if spy is not None:
-            spy.wait(timeout=window + 30)
-            result['profile'] = top_functions(raw) if os.path.exists(raw) else None
     finally:
         env.close()
     return result
