@@ -46,6 +46,11 @@ TF_STATIC_QOS = QoSProfile(history=QoSHistoryPolicy.KEEP_LAST, depth=1,
                            reliability=QoSReliabilityPolicy.RELIABLE,
                            durability=QoSDurabilityPolicy.TRANSIENT_LOCAL)
 
+#: tf2_ros StaticTransformListener's QoS: latched, deep enough for every robot's mounts.
+TF_STATIC_LISTENER_QOS = QoSProfile(history=QoSHistoryPolicy.KEEP_LAST, depth=100,
+                                    reliability=QoSReliabilityPolicy.RELIABLE,
+                                    durability=QoSDurabilityPolicy.TRANSIENT_LOCAL)
+
 _told = False
 
 

@@ -60,19 +60,13 @@ from nav_msgs.msg import OccupancyGrid
 import rclpy
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
-from rclpy.qos import QoSDurabilityPolicy, QoSHistoryPolicy, QoSProfile, QoSReliabilityPolicy
 from region_tracking.nodes.common import RELIABLE_QOS, SENSOR_QOS, spin_nodes
 from region_tracking.nodes.convert import checked_yaw, pose_2d
+from region_tracking.nodes.tf import TF_QOS, TF_STATIC_LISTENER_QOS
 from region_tracking.tools import live_scene as ls
 from sensor_msgs.msg import LaserScan, NavSatFix
 from std_msgs.msg import Float64, Int32
 
-TF_QOS = QoSProfile(history=QoSHistoryPolicy.KEEP_LAST, depth=100,
-                    reliability=QoSReliabilityPolicy.RELIABLE,
-                    durability=QoSDurabilityPolicy.VOLATILE)
-TF_STATIC_QOS = QoSProfile(history=QoSHistoryPolicy.KEEP_LAST, depth=100,
-                           reliability=QoSReliabilityPolicy.RELIABLE,
-                           durability=QoSDurabilityPolicy.TRANSIENT_LOCAL)
 DEFAULT_HOST = '127.0.0.1'
 DEFAULT_PORT = 8765
 SCENE_TOPIC = '/live/scene'
@@ -141,7 +135,8 @@ class LiveView(Node):
                                    '(map -> <ns>/base_link)')
         else:
             self.create_subscription(TFMessage, '/tf', self._on_tf, TF_QOS)
-            self.create_subscription(TFMessage, '/tf_static', self._on_tf, TF_STATIC_QOS)
+            self.create_subscription(TFMessage, '/tf_static', self._on_tf,
+                                     TF_STATIC_LISTENER_QOS)
         for ns in self.fixed:
             self._add_robot(ns)
         steady = Clock(clock_type=ClockType.STEADY_TIME)
