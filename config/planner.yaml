@@ -120,6 +120,9 @@
     cover_teammates: true
     # horizon_cover: how long an out-of-range teammate is kept. (s, range [0, 3600])
     cover_teammate_memory: 60.0
+    # horizon_cover: with a map, a target behind a wall does not count as seen from a
+    #   position (no effect without a map).
+    cover_line_of_sight: true
     # horizon_cover: worth of space not seen lately.
     cover_explore: true
     # horizon_cover: worth of a long-unseen candidate, target-seconds. (range [0, 100])

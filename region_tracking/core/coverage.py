@@ -23,11 +23,12 @@ reports, targets tracked from consecutive reports) and takes only its own goal.
 
 :func:`plan_team` predicts every target at constant velocity for ``horizon`` seconds (steps
 of ``step``), drives every robot in a straight line at its top speed towards a candidate goal
-(and stops there), and scores a joint choice of goals by the weighted count of (target, time
-step) pairs within ``cover_radius`` of some robot, later steps discounted by ``discount``
-per second. Candidates: the targets predicted at each of ``lead_times``, midpoints of close
-pairs, a lattice of ``grid_step`` m, the robots' own positions and their previous goals moved
-with the targets they covered. The choice: greedy (largest gain first, over every robot and
+(and stops there; with a map, along its shortest free-space path, see ``travel``), and
+scores a joint choice of goals by the weighted count of (target, time step) pairs within
+``cover_radius`` of some robot, later steps discounted by ``discount`` per second.
+Candidates: the targets predicted at each of ``lead_times``, midpoints of close pairs, a
+lattice of ``grid_step`` m, the robots' own positions and their previous goals moved with the
+targets they covered. The choice: greedy (largest gain first, over every robot and
 candidate), then ``rounds`` of coordinate ascent (each robot in turn takes its best candidate
 given the others). Commitment: a robot keeps its previous goal unless another candidate is
 better by ``switch_margin`` (fraction of the best score). An optional ``bonus`` per candidate
@@ -116,8 +117,25 @@ def candidates(robots_xy: np.ndarray, targets_xy: np.ndarray, targets_v: np.ndar
 
 
 def coverage(robots_xy: np.ndarray, speeds: np.ndarray, cand: np.ndarray, pred: np.ndarray,
-             times: np.ndarray, radius: float) -> np.ndarray:
-    """Return cov (M, K, H, N): robot m driving to candidate k sees target n at step h."""
+             times: np.ndarray, radius: float, travel=None) -> np.ndarray:
+    """
+    Return cov (M, K, H, N): robot m driving to candidate k sees target n at step h.
+
+    Without travel, robots drive in a straight line; travel (e.g. a
+    :class:`~region_tracking.core.occupancy.PathTravel` from these robots) gives their
+    positions on the way instead: ``travel.positions(cand, reach (M, H))`` -> (M, K, H, 2),
+    and when its ``sees(a, b)`` is not None a target counts only if the line to it is clear.
+    """
+    if travel is not None:
+        reach = np.asarray(speeds, dtype=float).reshape(-1, 1) * times[None, :]
+        pos = travel.positions(cand, reach)
+        d2 = ((pos[:, :, :, None, :] - pred[None, None, :, :, :]) ** 2).sum(axis=-1)
+        cov = d2 <= radius * radius
+        sees = getattr(travel, 'sees', None)
+        if sees is not None:                  # walls hide targets: keep the pairs in sight
+            m, k, h, n = np.nonzero(cov)
+            cov[m, k, h, n] = sees(pos[m, k, h], pred[h, n])
+        return cov
     robots = np.asarray(robots_xy, dtype=float).reshape(-1, 1, 1, 2)
     delta = cand[None, :, None, :] - robots                       # (M, K, 1, 2)
     dist = np.hypot(delta[..., 0], delta[..., 1])[..., None]      # (M, K, 1, 1)
@@ -131,9 +149,15 @@ def coverage(robots_xy: np.ndarray, speeds: np.ndarray, cand: np.ndarray, pred: 
 def plan_team(robots_xy: np.ndarray, speeds: np.ndarray, targets_xy: np.ndarray,
               targets_v: np.ndarray, bounds: Sequence[float], config: HorizonConfig,
               previous: Optional[np.ndarray] = None, weights: Optional[np.ndarray] = None,
-              bonus=None, active: Optional[np.ndarray] = None) -> tuple[np.ndarray, np.ndarray]:
+              bonus=None, active: Optional[np.ndarray] = None,
+              travel=None) -> tuple[np.ndarray, np.ndarray]:
     """
     Return (goals (M, 2), score (M,)) of the team (see the module).
+
+    travel (optional, e.g. :class:`~region_tracking.core.occupancy.PathTravel` built from
+    robots_xy on a map): robots drive along its paths instead of straight lines
+    (``travel.positions``), and a robot never picks a candidate ``travel.distance`` gives as
+    unreachable (inf: in a wall, or no path), so no goal falls inside a building.
 
     previous (M, 2) are last goals (NaN rows: none); weights (N,) the worth of each target
     (e.g. lower for a stale one); bonus(cand) -> (K,) an extra worth per candidate; active
@@ -159,10 +183,14 @@ def plan_team(robots_xy: np.ndarray, speeds: np.ndarray, targets_xy: np.ndarray,
     pred = predict(xy, vel, times, bounds)
     w_t = np.ones(len(xy)) if weights is None else np.asarray(weights, dtype=float)
     worth = (config.durations() * config.discount ** times)[:, None] * w_t[None, :]
-    cov = coverage(robots, speeds, cand, pred, times, config.cover_radius)
+    cov = coverage(robots, speeds, cand, pred, times, config.cover_radius, travel)
     extra_worth = np.zeros((m_count, k_count))
     if bonus is not None:
         extra_worth = np.broadcast_to(np.asarray(bonus(cand), dtype=float), (m_count, k_count))
+    if travel is not None:
+        # a candidate a robot cannot reach is never its choice (staying is always reachable)
+        blocked = ~np.isfinite(travel.distance(cand))
+        extra_worth = np.where(blocked, -math.inf, extra_worth)
     # index of each robot's previous goal (and own position) among the candidates
     keep = np.arange(m_count)                                     # own position: stay
     if prev is not None:

@@ -22,6 +22,8 @@ from map_server carries, thresholded). On the planner's grid it gives
   robot to every cell around the occupied ones (Dijkstra from ``scipy.sparse.csgraph``; the
   graph is built once per map), ``inf`` where no path exists. The travel cost of Eq. 11 then
   uses this path length instead of the straight line;
+- :class:`PathTravel`: robots driving along those shortest paths (the travel times and the
+  positions on the way that Horizon Cover's team plan needs, one Dijkstra per robot);
 - :meth:`~FreeSpace.visible`: the cells a sensor at a point sees within a range, its rays cut
   by occupied cells (the line-of-sight region).
 """
@@ -135,17 +137,28 @@ class FreeSpace:
         The path starts at the free cell nearest (x, y) (plus the straight step to it); cells
         that no free path reaches, occupied ones included, are ``inf``.
         """
+        return self.shortest_paths(x, y)[0]
+
+    def shortest_paths(self, x: float, y: float) -> tuple[np.ndarray, np.ndarray]:
+        """
+        Return (distance, predecessor) of the shortest free-space paths from (x, y).
+
+        distance is :meth:`geodesic_distance` (shape grid.shape); predecessor (shape
+        grid.shape, flat cell indices) is the previous cell on the path to each cell, -9999
+        at the start cell and where no path exists (scipy's convention). One Dijkstra.
+        """
         start = self.nearest_free(x, y)
         out = np.full(self.grid.shape, math.inf)
         if start is None:
-            return out
+            return out, np.full(self.grid.shape, -9999, dtype=np.int32)
         row, col = start
         cx, cy = self.grid.centre(row, col)
         source = row * self.grid.nx + col
-        dist = dijkstra(self._graph, directed=False, indices=source)
+        dist, pred = dijkstra(self._graph, directed=False, indices=source,
+                              return_predecessors=True)
         out = dist.reshape(self.grid.shape) + math.hypot(cx - x, cy - y)
         out[self.occupied] = math.inf
-        return out
+        return out, pred.reshape(self.grid.shape)
 
     def visible(self, x: float, y: float, radius: float) -> np.ndarray:
         """
@@ -158,6 +171,27 @@ class FreeSpace:
         rows, cols, seen = self._visible_window(x, y, radius)
         out[np.ix_(rows, cols)] = seen
         return out
+
+    def clear(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """
+        Return whether each straight line a[i] -> b[i] crosses no occupied cell ((P,) bool).
+
+        Sampled every 2/3 cell of the longest line, both ends included (an end in an occupied
+        cell is not clear).
+        """
+        a = np.asarray(a, dtype=float).reshape(-1, 2)
+        b = np.asarray(b, dtype=float).reshape(-1, 2)
+        if len(a) == 0:
+            return np.zeros(0, dtype=bool)
+        g = self.grid
+        longest = float(np.max(np.hypot(*(b - a).T)))
+        steps = max(2, int(math.ceil(1.5 * longest / g.resolution)) + 1)
+        t = np.linspace(0.0, 1.0, steps)[:, None]
+        pc = np.clip(np.floor((a[:, 0] + t * (b[:, 0] - a[:, 0]) - g.xmin) / g.resolution)
+                     .astype(int), 0, g.nx - 1)
+        pr = np.clip(np.floor((a[:, 1] + t * (b[:, 1] - a[:, 1]) - g.ymin) / g.resolution)
+                     .astype(int), 0, g.ny - 1)
+        return ~self.occupied[pr, pc].any(axis=0)
 
     def line_of_sight_density(self, points: np.ndarray, region: Region,
                               reach: float) -> np.ndarray:
@@ -201,6 +235,101 @@ class FreeSpace:
                      0, g.ny - 1)
         seen[seen] = ~self.occupied[pr, pc].any(axis=0)
         return rows, cols, seen
+
+
+class PathTravel:
+    """
+    Robots driving along their shortest free-space paths: path lengths and positions on the way.
+
+    One Dijkstra per robot (:meth:`FreeSpace.shortest_paths`) when built; then, for any points
+    (candidate goals), :meth:`distance` gives each robot's path length to each point (``inf``
+    where the point's cell is occupied or no path reaches it) and :meth:`positions` where each
+    robot is after driving a given length towards each point. A point at the robot itself
+    (within 1 mm) is at distance 0: staying is always possible.
+
+    line_of_sight: the sensors do not see through walls; :attr:`sees` (``FreeSpace.clear``)
+    then tells which (robot position, target) pairs a wall hides (the team planner uses it);
+    otherwise it is None and a robot is taken to see every target within range.
+    """
+
+    def __init__(self, space: FreeSpace, robots_xy: np.ndarray,
+                 line_of_sight: bool = False) -> None:
+        """Compute the shortest paths from every robot (robots_xy (M, 2))."""
+        self.space = space
+        self.sees = space.clear if line_of_sight else None
+        self.robots = np.asarray(robots_xy, dtype=float).reshape(-1, 2)
+        grid = space.grid
+        trees = [space.shortest_paths(float(x), float(y)) for x, y in self.robots]
+        self._dist = [d.ravel() for d, _ in trees]
+        self._pred = [p.ravel() for _, p in trees]
+        self._cx = np.tile(grid.xs(), grid.ny)
+        self._cy = np.repeat(grid.ys(), grid.nx)
+
+    def _cells(self, points: np.ndarray) -> np.ndarray:
+        g = self.space.grid
+        cols = np.clip(np.floor((points[:, 0] - g.xmin) / g.resolution).astype(int), 0,
+                       g.nx - 1)
+        rows = np.clip(np.floor((points[:, 1] - g.ymin) / g.resolution).astype(int), 0,
+                       g.ny - 1)
+        return rows * g.nx + cols
+
+    def _at_robot(self, points: np.ndarray) -> np.ndarray:
+        """Return (M, K): point k is robot m's own position."""
+        return np.hypot(points[None, :, 0] - self.robots[:, None, 0],
+                        points[None, :, 1] - self.robots[:, None, 1]) <= 1e-3
+
+    def distance(self, points: np.ndarray) -> np.ndarray:
+        """Return (M, K) path lengths from each robot to each point (inf: unreachable)."""
+        pts = np.asarray(points, dtype=float).reshape(-1, 2)
+        cells = self._cells(pts)
+        last = np.hypot(pts[:, 0] - self._cx[cells], pts[:, 1] - self._cy[cells])
+        out = np.array([d[cells] + last for d in self._dist]).reshape(len(self.robots), -1)
+        out[self._at_robot(pts)] = 0.0
+        return out
+
+    def positions(self, points: np.ndarray, reach: np.ndarray) -> np.ndarray:
+        """
+        Return (M, K, H, 2): robot m after driving reach[m, h] metres along its path to point k.
+
+        The path runs robot -> its start cell -> cell centres -> the point's cell -> the point,
+        straight between them; a robot that arrives stops at the point, one that cannot reach
+        the point stays where it is.
+        """
+        pts = np.asarray(points, dtype=float).reshape(-1, 2)
+        reach = np.asarray(reach, dtype=float).reshape(len(self.robots), -1)
+        cells = self._cells(pts)
+        total = self.distance(pts)
+        size = len(self._cx)                    # the sentinel index: the robot itself
+        k = np.arange(len(pts))[:, None]
+        out = np.empty((len(self.robots), len(pts), reach.shape[1], 2))
+        for m, (dist, pred) in enumerate(zip(self._dist, self._pred)):
+            rx, ry = self.robots[m]
+            up = np.append(np.where(pred >= 0, pred, size), size)       # sentinel -> itself
+            ok = np.isfinite(total[m]) & (total[m] > 0.0)
+            node = np.where(ok, cells, size)
+            # the path backwards as cell indices: the point's cell, ..., the start cell
+            chain = []
+            while not (node == size).all() and len(chain) <= size:
+                chain.append(node)
+                node = up[node]
+            chain.append(node)
+            nodes = np.array(chain)                                           # (L, K)
+            cx = np.vstack([pts[:, 0], np.append(self._cx, rx)[nodes]])       # (L + 1, K)
+            cy = np.vstack([pts[:, 1], np.append(self._cy, ry)[nodes]])
+            cd = np.vstack([np.where(ok, total[m], 0.0), np.append(dist, 0.0)[nodes]])
+            # first chain point (from the far end) no farther than the reach, and the one before
+            r = reach[m][None, None, :]                                          # (1, 1, H)
+            idx = np.argmax(cd[:, :, None] <= r + 1e-12, axis=0)                 # (K, H)
+            before = np.maximum(idx - 1, 0)
+            d0, d1 = cd[idx, k], cd[before, k]
+            span = d1 - d0
+            wide = span > 1e-12
+            frac = np.clip(np.where(wide, (r[0] - d0) / np.where(wide, span, 1.0), 0.0),
+                           0.0, 1.0)
+            out[m, :, :, 0] = cx[idx, k] + frac * (cx[before, k] - cx[idx, k])
+            out[m, :, :, 1] = cy[idx, k] + frac * (cy[before, k] - cy[idx, k])
+            out[m, ~ok] = self.robots[m]
+        return out
 
 
 def _grid_graph(free: np.ndarray, resolution: float) -> coo_matrix:

@@ -63,7 +63,7 @@ from region_tracking.core.density import density, Region
 from region_tracking.core.grid import Grid
 from region_tracking.core.params import param
 from region_tracking.core.team import TeamView
-from region_tracking.core.urgency import urgency, utility
+from region_tracking.core.urgency import travel_cost, urgency, utility
 
 
 @dataclass(frozen=True)
@@ -187,12 +187,16 @@ def prior_density(memory: PlusMemory, grid: Grid, region: Region, robots_xy: np.
 
 def place_team(grid: Grid, target_field: np.ndarray, robot_fields: list, goal_fields,
                positions: np.ndarray, self_index: int, region_peak: float,
-               regularisation: float, cost_scale: float):
+               regularisation: float, cost_scale: float,
+               distances: Optional[list] = None):
     """
     Re-enact the team's placement (see ``goals``); return (goal, u, U) of robot self_index.
 
     robot_fields[k] is robot k's density at its position; goal_fields(k, xy) returns its
     density at xy. Ties between robots go to the lower index (the names are sorted).
+    distances (optional, with a map): distances[k] is robot k's free-space path length to
+    every cell (FreeSpace.geodesic_distance, inf where unreachable); its travel cost then uses
+    it and unreachable cells have utility 0. Without: the straight line (Eq. 11).
     """
     placed = grid.zeros()
     unplaced = list(range(len(positions)))
@@ -201,7 +205,11 @@ def place_team(grid: Grid, target_field: np.ndarray, robot_fields: list, goal_fi
         best = None
         u = urgency(target_field, base + placed, region_peak, regularisation)
         for k in unplaced:
-            big_u = utility(u, grid, positions[k, 0], positions[k, 1], cost_scale)
+            if distances is None:
+                big_u = utility(u, grid, positions[k, 0], positions[k, 1], cost_scale)
+            else:
+                big_u = np.divide(u, travel_cost(distances[k], cost_scale))
+                big_u[~np.isfinite(distances[k])] = 0.0
             cell = strategies.global_max(big_u)
             value = float(big_u[cell])
             if best is None or value > best[2]:

@@ -43,6 +43,12 @@ The paper's urgency (Dt / Dr of two convolutions with the same region) peaks pas
 target, away from the robots; this strategy does not use it: its candidates are predicted
 target positions, midpoints of close targets and a lattice, scored by the targets actually
 seen on the way, so goals stay on the targets (docs/beyond_the_paper.md shows the field).
+
+With a map (``RegionPlanner.set_map``), every robot of the plan drives along its shortest
+free-space path (:class:`~region_tracking.core.occupancy.PathTravel`, one Dijkstra per robot
+per plan): travel times, the positions on the way and the exploration discount use the path
+length, and candidates in a wall or out of reach are never chosen; with ``cover_line_of_sight``
+a target behind a wall does not count as seen. Without a map, straight lines, as before.
 """
 
 from __future__ import annotations
@@ -54,6 +60,7 @@ from typing import Optional
 import numpy as np
 
 from region_tracking.core.coverage import HorizonConfig, plan_team
+from region_tracking.core.occupancy import PathTravel
 from region_tracking.core.params import param
 from region_tracking.core.strategies_plus import PlusConfig
 from region_tracking.core.strategy.base import Context, Plan, Strategy
@@ -92,6 +99,9 @@ class HorizonCoverConfig:
                             'their last report, with their targets.')
     teammate_memory: float = param(60.0, 'horizon_cover: how long an out-of-range teammate '
                                    'is kept.', unit='s', low=0.0, high=3600.0)
+    line_of_sight: bool = param(True, 'horizon_cover: with a map, a target behind a wall '
+                                'does not count as seen from a position (no effect without '
+                                'a map).')
     explore: bool = param(True, 'horizon_cover: worth of space not seen lately.')
     explore_weight: float = param(5.0, 'horizon_cover: worth of a long-unseen candidate, '
                                   'target-seconds.', low=0.0, high=100.0)
@@ -190,7 +200,7 @@ class HorizonCover(Strategy):
 
     # exploration ----------------------------------------------------------------------------
     def _bonus(self, mem: Memory, grid, robots_xy: np.ndarray, now: float,
-               plan_xy: np.ndarray):
+               plan_xy: np.ndarray, travel: Optional[PathTravel] = None):
         s = self.settings
         cell = max(2.0, s.sensing_range / 2.0)
         xmin, ymin, xmax, ymax = grid.bounds
@@ -208,9 +218,12 @@ class HorizonCover(Strategy):
             """Worth (M, K) of each candidate's cell, discounted by each robot's travel."""
             col = np.clip(((cand[:, 0] - xmin) / cell).astype(int), 0, nx - 1)
             row = np.clip(((cand[:, 1] - ymin) / cell).astype(int), 0, ny - 1)
-            travel = np.hypot(cand[None, :, 0] - plan_xy[:, None, 0],
-                              cand[None, :, 1] - plan_xy[:, None, 1]) / s.robot_speed
-            return worth[row, col][None, :] * s.discount ** travel
+            if travel is None:
+                distance = np.hypot(cand[None, :, 0] - plan_xy[:, None, 0],
+                                    cand[None, :, 1] - plan_xy[:, None, 1])
+            else:
+                distance = travel.distance(cand)          # inf (unreachable): worth 0
+            return worth[row, col][None, :] * s.discount ** (distance / s.robot_speed)
 
         return bonus
 
@@ -256,7 +269,13 @@ class HorizonCover(Strategy):
             for m in range(len(previous)):
                 if np.isfinite(previous[m]).all() and near[m].any():
                     previous[m] = previous[m] + v[near[m]].mean(axis=0)
-        bonus = self._bonus(mem, planner.grid, positions, now, robots_xy) if s.explore else None
+        # with a map: every robot (itself and the teammates it re-enacts) drives along its
+        # shortest free-space path (one Dijkstra each), and no goal falls in a wall
+        travel = None
+        if planner.free_space is not None:
+            travel = PathTravel(planner.free_space, robots_xy, s.line_of_sight)
+        bonus = (self._bonus(mem, planner.grid, positions, now, robots_xy, travel)
+                 if s.explore else None)
         live = weights > 0.0
         plan = Plan(goal=me, strategy=self.name, reason='', robots=len(names),
                     targets=int(live.sum()))
@@ -268,7 +287,7 @@ class HorizonCover(Strategy):
         speeds = np.full(len(robots_xy), s.robot_speed)
         goals, scores = plan_team(robots_xy, speeds, xy[live], v[live], planner.grid.bounds,
                                   s.horizon_config(), previous, weights[live], bonus,
-                                  active_m)
+                                  active_m, travel)
         for name, goal in zip(plan_names, goals):
             if name in names:
                 mem.goals[name] = tuple(goal)

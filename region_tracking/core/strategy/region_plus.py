@@ -65,9 +65,13 @@ class RegionPlus(Strategy):
             if settings.goals:
                 fields_, at = plus.robot_fields(grid, region, view, cfg.robot_model,
                                                 cfg.robot_sigma, cfg.gaussian_cutoff)
+                distances = None
+                if planner.free_space is not None:   # with a map: path lengths, one each
+                    distances = [planner.free_space.geodesic_distance(float(x), float(y))
+                                 for x, y in view.positions]
                 goal, u, big_u = plus.place_team(
                     grid, d_t, fields_, at, view.positions, view.self_index,
-                    region.peak(), cfg.regularisation, cfg.cost_scale)
+                    region.peak(), cfg.regularisation, cfg.cost_scale, distances)
                 plan.reason = f'own place in the team placement ({lost} lost target(s) kept)'
             else:
                 goal = grid.centre(*strategies.global_max(big_u))
