@@ -121,7 +121,8 @@
     # horizon_cover: how long an out-of-range teammate is kept. (s, range [0, 3600])
     cover_teammate_memory: 60.0
     # horizon_cover: with a map, a target behind a wall does not count as seen from a
-    #   position (no effect without a map).
+    #   position, and a lost track a wall hides is not dropped (no effect without a map;
+    #   about doubles the plan time).
     cover_line_of_sight: true
     # horizon_cover: worth of space not seen lately.
     cover_explore: true

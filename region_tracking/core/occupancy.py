@@ -42,6 +42,8 @@ from scipy.sparse.csgraph import dijkstra
 
 #: Occupancy values (0..100) at or above this are occupied; -1 (unknown) counts as free.
 OCCUPIED_THRESHOLD = 50
+#: How many shortest-path trees (by start point) a FreeSpace remembers.
+TREE_CACHE = 32
 
 
 @dataclass(frozen=True)
@@ -116,6 +118,9 @@ class FreeSpace:
         self.occupied = np.asarray(occupied, dtype=bool)
         self.free = ~self.occupied
         self._graph = _grid_graph(self.free, grid.resolution)
+        #: the last few shortest-path trees by start point (a batch run plans every robot
+        #: with one planner, so each robot's tree is wanted once per robot and plan period)
+        self._trees: dict = {}
 
     def nearest_free(self, x: float, y: float) -> Optional[tuple[int, int]]:
         """Return the free cell nearest (x, y) (its own cell when free), None on a full map."""
@@ -145,12 +150,25 @@ class FreeSpace:
 
         distance is :meth:`geodesic_distance` (shape grid.shape); predecessor (shape
         grid.shape, flat cell indices) is the previous cell on the path to each cell, -9999
-        at the start cell and where no path exists (scipy's convention). One Dijkstra.
+        at the start cell and where no path exists (scipy's convention). One Dijkstra (the
+        last TREE_CACHE start points are remembered); both arrays are read-only.
         """
+        key = (float(x), float(y))
+        cached = self._trees.get(key)
+        if cached is None:
+            cached = self._trees[key] = self._shortest_paths(*key)
+            while len(self._trees) > TREE_CACHE:
+                del self._trees[next(iter(self._trees))]
+        return cached
+
+    def _shortest_paths(self, x: float, y: float) -> tuple[np.ndarray, np.ndarray]:
         start = self.nearest_free(x, y)
         out = np.full(self.grid.shape, math.inf)
         if start is None:
-            return out, np.full(self.grid.shape, -9999, dtype=np.int32)
+            pred = np.full(self.grid.shape, -9999, dtype=np.int32)
+            out.setflags(write=False)
+            pred.setflags(write=False)
+            return out, pred
         row, col = start
         cx, cy = self.grid.centre(row, col)
         source = row * self.grid.nx + col
@@ -158,7 +176,10 @@ class FreeSpace:
                               return_predecessors=True)
         out = dist.reshape(self.grid.shape) + math.hypot(cx - x, cy - y)
         out[self.occupied] = math.inf
-        return out, pred.reshape(self.grid.shape)
+        pred = pred.reshape(self.grid.shape)
+        out.setflags(write=False)
+        pred.setflags(write=False)
+        return out, pred
 
     def visible(self, x: float, y: float, radius: float) -> np.ndarray:
         """

@@ -48,7 +48,8 @@ With a map (``RegionPlanner.set_map``), every robot of the plan drives along its
 free-space path (:class:`~region_tracking.core.occupancy.PathTravel`, one Dijkstra per robot
 per plan): travel times, the positions on the way and the exploration discount use the path
 length, and candidates in a wall or out of reach are never chosen; with ``cover_line_of_sight``
-a target behind a wall does not count as seen. Without a map, straight lines, as before.
+a target behind a wall does not count as seen (and a lost track a wall hides from the robots
+is kept). Without a map, straight lines, as before.
 """
 
 from __future__ import annotations
@@ -99,9 +100,10 @@ class HorizonCoverConfig:
                             'their last report, with their targets.')
     teammate_memory: float = param(60.0, 'horizon_cover: how long an out-of-range teammate '
                                    'is kept.', unit='s', low=0.0, high=3600.0)
-    line_of_sight: bool = param(True, 'horizon_cover: with a map, a target behind a wall '
-                                'does not count as seen from a position (no effect without '
-                                'a map).')
+    line_of_sight: bool = param(False, 'horizon_cover: with a map, a target behind a wall '
+                                'does not count as seen from a position, and a lost track a '
+                                'wall hides is not dropped (no effect without a map; about '
+                                'doubles the plan time).')
     explore: bool = param(True, 'horizon_cover: worth of space not seen lately.')
     explore_weight: float = param(5.0, 'horizon_cover: worth of a long-unseen candidate, '
                                   'target-seconds.', low=0.0, high=100.0)
@@ -154,8 +156,13 @@ class HorizonCover(Strategy):
 
     # tracks -------------------------------------------------------------------------------
     def _tracks(self, mem: Memory, current: np.ndarray, robots_xy: np.ndarray,
-                now: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Update the tracks with the targets in view; return (xy, v, weight) to plan with."""
+                now: float, space=None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """
+        Update the tracks with the targets in view; return (xy, v, weight) to plan with.
+
+        space (a FreeSpace, with line of sight on a map): a lost track a wall hides from the
+        robots near it is kept (they could not have seen it).
+        """
         s = self.settings
         if now < mem.last_now:
             mem.xy, mem.v, mem.stamp = np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0)
@@ -183,7 +190,11 @@ class HorizonCover(Strategy):
             keep &= age <= s.memory
             if len(robots_xy):
                 near = np.hypot(*(predicted[:, None, :] - robots_xy[None]).transpose(2, 0, 1))
-                keep &= ~(near.min(axis=1) < s.sensing_range - GATE)
+                should_see = near < s.sensing_range - GATE
+                if space is not None and should_see.any():
+                    i, j = np.nonzero(should_see)
+                    should_see[i, j] = space.clear(robots_xy[j], predicted[i])
+                keep &= ~should_see.any(axis=1)
         else:
             keep &= False
         lost_xy, lost_v, lost_stamp = predicted[keep], mem.v[keep], mem.stamp[keep]
@@ -240,7 +251,8 @@ class HorizonCover(Strategy):
         for k, name in enumerate(names):
             if name != view.self_name:
                 mem.mates[name] = (now, positions[k].copy(), ctx.team.targets_of(name, now))
-        xy, v, weights = self._tracks(mem, current, positions, now)
+        space = planner.free_space if s.line_of_sight else None
+        xy, v, weights = self._tracks(mem, current, positions, now, space)
         robots, active, plan_names = [positions], [np.ones(len(names), dtype=bool)], names[:]
         if s.teammates:
             for name, (stamp, pos, their) in sorted(mem.mates.items()):
