@@ -165,13 +165,15 @@ def _percentile(values, q):
     return ordered[lo] + (ordered[hi] - ordered[lo]) * (k - lo)
 
 
-def measure(driver_thread: bool, window: float = WINDOW) -> dict:
+def measure(driver_thread: bool, window: float = WINDOW, executor: str = 'events') -> dict:
     """Run robot --with-driver on the emulator under the 1 km team; return frame statistics."""
     from bench_robot import cpu_seconds
     from ros_harness import RosEnv
+    from region_tracking.nodes.common import EXECUTOR_ENV
     from region_tracking.tools.sim_team import robot_command
     server = _timed_emulator()
     env = RosEnv()
+    env.env[EXECUTOR_ENV] = executor   # the main executor (the driver thread's is lean)
     try:
         env.start([os.path.abspath(__file__), '--team'], name='team')
         args = robot_command('robot1', 'global_max', [
@@ -203,27 +205,32 @@ def measure(driver_thread: bool, window: float = WINDOW) -> dict:
             'load': os.getloadavg()[0]}
 
 
+#: (driver_thread, main executor, what): the default first, then the baselines.
+CASES = ((True, 'events', 'driver on its own executor thread, EventsExecutor for the rest'),
+         (True, 'lean', 'baseline: driver thread, LeanExecutor for the rest'),
+         (False, 'events', 'baseline: one EventsExecutor for every node'))
+
+
 def run() -> list:
-    """Return the rows: own driver thread (the default) and one shared executor (baseline)."""
+    """Return the rows: the default (driver thread + EventsExecutor) and two baselines."""
     rows = []
-    for driver_thread in (True, False):
-        r = measure(driver_thread)
-        what = ('driver on its own executor thread' if driver_thread
-                else 'baseline: one executor for every node')
+    for index, (driver_thread, executor, what) in enumerate(CASES):
+        r = measure(driver_thread, executor=executor)
+        default = index == 0
         note = (f'{what}; {r["frames"]} frames in {WINDOW:g} s ({r["rate"]:.1f}/s, '
                 f'keepalive {KEEPALIVE_RATE:g} Hz); robot process CPU {r["cpu"]:.0f} % of a '
                 f'core; 1 km x 1 km, {TEAMMATES + 1} robots, {TARGETS} targets, update_rate '
                 f'2 Hz; {os.cpu_count()} CPUs, load average {r["load"]:.1f} (shared machine)')
         met = r['p99_jitter_ms'] <= JITTER_GOAL_MS and r['max_gap_ms'] <= GAP_GOAL_MS
-        suffix = '' if driver_thread else ' (baseline, one executor)'
+        suffix = '' if default else f' ({what.split(": ", 1)[-1]})'
         rows.append({'name': 'keep-alive p99 jitter under 1 km planning' + suffix,
                      'value': r['p99_jitter_ms'], 'unit': 'ms',
-                     'goal': f'<= {JITTER_GOAL_MS:g} ms' if driver_thread else '',
-                     'met': bool(met) if driver_thread else None, 'note': note})
+                     'goal': f'<= {JITTER_GOAL_MS:g} ms' if default else '',
+                     'met': bool(met) if default else None, 'note': note})
         rows.append({'name': 'keep-alive longest gap under 1 km planning' + suffix,
                      'value': r['max_gap_ms'], 'unit': 'ms',
-                     'goal': f'<= {GAP_GOAL_MS:g} ms' if driver_thread else '',
-                     'met': bool(r['max_gap_ms'] <= GAP_GOAL_MS) if driver_thread else None,
+                     'goal': f'<= {GAP_GOAL_MS:g} ms' if default else '',
+                     'met': bool(r['max_gap_ms'] <= GAP_GOAL_MS) if default else None,
                      'note': note})
     return rows
 
@@ -234,10 +241,11 @@ def main() -> int:
     parser.add_argument('--team', action='store_true')
     parser.add_argument('--shared', action='store_true', help='only the one-executor baseline')
     parser.add_argument('--window', type=float, default=WINDOW)
+    parser.add_argument('--executor', choices=('events', 'lean'), default='events')
     args = parser.parse_args()
     if args.team:
         return probe_team(SIZE, TEAMMATES, TARGETS)
-    print(measure(not args.shared, args.window))
+    print(measure(not args.shared, args.window, args.executor))
     return 0
 
 

@@ -24,7 +24,7 @@ CPU time is read from /proc over a window after warm-up, in percent of one core.
 With --profile, py-spy samples the robot process over the window and the top functions (own
 time and total time) are printed: that is the table in docs/performance.md.
 
-    python benchmarks/bench_robot.py [--profile] [--window 30]
+    python benchmarks/bench_robot.py [--profile] [--window 30] [--executor events|lean]
 """
 
 import argparse
@@ -182,11 +182,13 @@ def _short(frame: str) -> str:
 
 
 def measure(window: float = WINDOW, profile: bool = False, extra: tuple = (),
-            sim_extra: tuple = ()) -> dict:
+            sim_extra: tuple = (), executor: str = 'events') -> dict:
     """Run the scenario once; return {'cpu': percent, 'load': ..., 'profile': ...}."""
     from ros_harness import RosEnv
+    from region_tracking.nodes.common import EXECUTOR_ENV
     from region_tracking.tools.sim_team import robot_command, sim_command
     env = RosEnv()
+    env.env[EXECUTOR_ENV] = executor   # the robot's executor (the sim's too)
     result = {}
     try:
         env.start(sim_command(['robot1'], 12, 3, 1.0,
@@ -205,15 +207,21 @@ def measure(window: float = WINDOW, profile: bool = False, extra: tuple = (),
 
 
 def run() -> list:
-    """Return the benchmark row."""
-    result = measure()
-    cpu, load = result['cpu'], result['load']
+    """Return the rows: the default EventsExecutor, and the LeanExecutor in the same run."""
+    results = {kind: measure(executor=kind) for kind in ('events', 'lean')}
+    cpu, load = results['events']['cpu'], results['events']['load']
+    base = results['lean']['cpu']
+    note = (f'GPS 5, IMU 50, odom 50, scan 10 (360 beams), detections 5 Hz; 3 teammates at '
+            f'5 Hz; {WINDOW:g} s window; {os.cpu_count()} CPUs, load average {load[0]:.1f} '
+            f'(shared machine)')
     return [{'name': 'CPU of one robot process at 1x, standard sensor set + 3 teammates',
              'value': cpu, 'unit': '% of a core', 'goal': f'<= {GOAL_PERCENT:g} %',
              'met': bool(cpu <= GOAL_PERCENT),
-             'note': f'GPS 5, IMU 50, odom 50, scan 10 (360 beams), detections 5 Hz; 3 '
-                     f'teammates at 5 Hz; {WINDOW:g} s window; {os.cpu_count()} CPUs, load '
-                     f'average {load[0]:.1f} (shared machine)'}]
+             'note': f'EventsExecutor (the default); {note}'},
+            {'name': 'CPU of one robot process at 1x (baseline: LeanExecutor, same run)',
+             'value': base, 'unit': '% of a core', 'goal': '', 'met': None,
+             'note': f'REGION_TRACKING_EXECUTOR=lean; events / lean = {cpu / base:.2f}; '
+                     f'load average {results["lean"]["load"][0]:.1f}'}]
 
 
 def main() -> int:
@@ -224,11 +232,13 @@ def main() -> int:
     parser.add_argument('--window', type=float, default=WINDOW)
     parser.add_argument('-p', dest='params', action='append', default=[],
                         help='extra robot parameter name:=value')
+    parser.add_argument('--executor', choices=('events', 'lean'), default='events',
+                        help='the robot process executor (REGION_TRACKING_EXECUTOR)')
     args = parser.parse_args()
     if args.teammates:
         return probe_teammates(args.teammates)
-    result = measure(args.window, args.profile, tuple(args.params))
-    print(f"robot CPU {result['cpu']:.2f} % of a core, load average "
+    result = measure(args.window, args.profile, tuple(args.params), executor=args.executor)
+    print(f"robot CPU ({args.executor}) {result['cpu']:.2f} % of a core, load average "
           f"{result['load'][0]:.2f} {result['load'][1]:.2f}")
     if result.get('profile'):
         own, total, samples = result['profile']

@@ -132,6 +132,7 @@ class RosEnv:
             'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST',
             'RMW_IMPLEMENTATION': 'rmw_fastrtps_cpp',
             'PYTHONUNBUFFERED': '1',
+            'PYTHONFAULTHANDLER': '1',  # a crash prints every thread's Python stack
             'RCUTILS_COLORIZED_OUTPUT': '0',
         })
         self.env.pop('ROS_LOCALHOST_ONLY', None)

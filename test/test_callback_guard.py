@@ -15,9 +15,10 @@
 """
 No exception inside a callback or timer kills a node or its process-mates.
 
-Over real DDS, every node executable runs as shipped (its own main(), spin_nodes, the guarded
-executor of nodes/guard.py) under test/processes/probe_faults.py, which makes every
-subscription, timer and service callback it creates raise on its 1st, 4th, 7th, ... call:
+Over real DDS, every node executable runs as shipped (its own main(), spin_nodes and its
+executor, the callbacks guarded by nodes/guard.py's GuardedNode) under
+test/processes/probe_faults.py, which makes every subscription, timer and service callback
+it creates raise on its 1st, 4th, 7th, ... call:
 the sim world, the four nodes of one `robot` process, and the RMP driver in `robot
 --with-driver` on the RMP emulator. Each process keeps running, its outputs keep flowing,
 each node logged its skipped steps (throttled, with a count), and SIGINT still exits 0.

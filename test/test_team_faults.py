@@ -86,6 +86,12 @@ def test_killed_robot_is_forgotten_and_new_robot_joins(ros_env, tmp_path):
     bag = str(tmp_path / 'bag')
     robots = start_team(ros_env, ['robot1', 'robot2', 'robot3'], bag=bag)
     wait_heard(robots)
+    # The recorder finds topics once a second: let it record robot2 before robot2 dies.
+    recorder = ros_env.processes[0]
+    for suffix in ('team/pose', 'goal_pose'):
+        recorder.wait_for(f'recording /robot2/{suffix}', timeout=60)
+    wait_after(robots['robot2'], 'teammate /robot3 heard', r'goal \(')
+    time.sleep(3.0)
     for proc in (robots['robot1'], robots['robot3']):
         assert 'forgot /robot2' not in proc.output, proc.output[-3000:]
 
@@ -93,7 +99,8 @@ def test_killed_robot_is_forgotten_and_new_robot_joins(ros_env, tmp_path):
     victim = robots.pop('robot2')
     victim.popen.kill()
     victim.popen.wait(timeout=30)
-    remove_orphan_shm(victim.started)
+    # Its Fast DDS shared memory is removed at the end: unlinking files while the others run
+    # races with their use of the shared ports and can cut a newcomer off from them.
     for proc in robots.values():
         proc.wait_for(r'forgot /robot2: silent for more than', timeout=60)
     # ... and plan for the team that is left: itself and one teammate.
@@ -105,11 +112,13 @@ def test_killed_robot_is_forgotten_and_new_robot_joins(ros_env, tmp_path):
                            'std_msgs/msg/String', json.dumps({'data': 'robot4 25.0 40.0 0.0'}),
                            '1'], name='spawn')
     assert spawn.wait_exit(timeout=60) == 0, spawn.output
+    sim = next(p for p in ros_env.processes if p.name == 'sim')
+    sim.wait_for(r'spawned robot robot4', timeout=30)
     robots['robot4'] = ros_env.start(robot_command('robot4', 'global_max',
                                                    [f'peer_timeout:={PEER_TIMEOUT}']),
                                      name='robot4')
+    robots['robot4'].wait_for(r'goal \(', timeout=90)
     wait_heard(robots)
-    robots['robot4'].wait_for(r'goal \(', timeout=60)
     for proc in robots.values():
         wait_after(proc, r'teammate /robot(1|3|4) heard', r'goal \(.*; 3 robot\(s\)')
     # Let the three of them plan for a while, then stop everyone (the recorder first).
@@ -120,6 +129,7 @@ def test_killed_robot_is_forgotten_and_new_robot_joins(ros_env, tmp_path):
         assert proc.alive(), proc.output[-3000:]
     ros_env.processes[0].stop()
     ros_env.stop_all()
+    remove_orphan_shm(victim.started)
     for proc in robots.values():
         assert proc.popen.returncode == 0, proc.output[-3000:]
         assert 'Traceback' not in proc.output, proc.output[-3000:]

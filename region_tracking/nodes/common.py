@@ -27,6 +27,7 @@ from __future__ import annotations
 import array
 from dataclasses import fields, is_dataclass
 import math
+import os
 import re
 import signal
 import sys
@@ -328,31 +329,95 @@ def watch_clock(node: Node, period: float = CLOCK_WARN_PERIOD) -> None:
     node.create_timer(period, check, clock=steady)
 
 
-def spin_nodes(nodes: Sequence[Node], executor: Optional[LeanExecutor] = None) -> None:
-    """Spin nodes on one executor until shutdown (SIGINT or SIGTERM), then destroy them."""
-    # A failing callback is logged and skipped (nodes/guard.py); QoS events and services are
-    # waited on only every so often (nodes/lean_executor.py).
-    executor = LeanExecutor() if executor is None else executor
+#: Environment variable that picks the executor of every process: 'events' (the default,
+#: rclpy's C++ EventsExecutor) or 'lean' (nodes/lean_executor.py, rclpy's Python wait set).
+EXECUTOR_ENV = 'REGION_TRACKING_EXECUTOR'
+EXECUTOR_KINDS = ('events', 'lean')
+#: Longest time one spin_once of the EventsExecutor blocks before rclpy.ok() is checked, s.
+SPIN_SLICE = 0.5
+
+
+def make_executor():
+    """
+    Return the executor the package's processes spin on, by REGION_TRACKING_EXECUTOR.
+
+    'events': rclpy's EventsExecutor (rclpy.experimental; C++, no wait set rebuilt in Python
+    at each wake-up: half the CPU of a robot process, docs/performance.md). It handles
+    SIGINT/SIGTERM itself and shuts the context down in the spinning thread, between
+    callbacks. 'lean': :class:`LeanExecutor`. Callbacks are guarded by the nodes themselves
+    (:class:`~region_tracking.nodes.guard.GuardedNode`) on either.
+    """
+    kind = os.environ.get(EXECUTOR_ENV, 'events').strip().lower() or 'events'
+    if kind not in EXECUTOR_KINDS:
+        print(f'[WARN] {EXECUTOR_ENV}={kind!r} is not one of {", ".join(EXECUTOR_KINDS)}: '
+              'using events', file=sys.stderr)
+        kind = 'events'
+    if kind == 'lean':
+        return LeanExecutor()
+    from rclpy.experimental.events_executor import EventsExecutor
+    return EventsExecutor()
+
+
+class StopRequest:
+    """
+    SIGINT and SIGTERM as a flag: the first asks the spin loop to stop, later ones are ignored.
+
+    Installed once the executor exists, it replaces both rclpy's handler (which shuts the
+    context down from the signal handler, while the main thread may be taking a message or
+    publishing) and the EventsExecutor's own. The context is then shut down only at the end,
+    in the main thread, after the executor and the nodes: no callback, take or publish can
+    meet a half shut-down context, and a second Ctrl-C (a terminal's group plus `ros2 launch`
+    forwarding it) cannot interrupt the clean-up.
+    """
+
+    def __init__(self) -> None:
+        self.requested = False
+
+    def install(self) -> None:
+        """Handle SIGINT and SIGTERM from now on (main thread only; elsewhere: no-op)."""
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            try:
+                signal.signal(sig, self._on_signal)
+            except ValueError:  # not the main thread: rclpy's handling stays
+                return
+
+    def _on_signal(self, signum, frame) -> None:
+        self.requested = True
+        _ignore_stop_signals()
+
+
+def _spin(executor, stop: StopRequest) -> None:
+    """Spin in slices of SPIN_SLICE until a stop signal or the context shuts down."""
+    # rclpy Jazzy's EventsExecutor is driven by spin_once here: its spin() did not run the
+    # callbacks in our tests.
+    while rclpy.ok() and not stop.requested:
+        executor.spin_once(timeout_sec=SPIN_SLICE)
+
+
+def spin_nodes(nodes: Sequence[Node], executor=None) -> None:
+    """Spin nodes on one executor until SIGINT or SIGTERM, then destroy them and shut down."""
+    # A failing callback is logged and skipped (nodes/guard.py GuardedNode); see make_executor.
+    executor = make_executor() if executor is None else executor
+    stop = StopRequest()
     try:
+        stop.install()
         if nodes:
             watch_clock(nodes[0])  # one voice per process: its nodes share the /clock topic
         for node in nodes:
             executor.add_node(node)
-        executor.spin()
+        _spin(executor, stop)
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except RuntimeError:
-        # SIGINT/SIGTERM shut the context down while a callback was publishing or the
-        # executor was taking a message (RCLError: context invalid): that is a normal stop.
-        # The same error while the context is still valid is a real fault: raise it.
+        # The context was shut down while a callback was publishing or a message was being
+        # taken (SIGINT before our handler was installed): a normal stop. The same error while
+        # the context is still valid is a real fault: raise it.
         if rclpy.ok():
             raise
     finally:
-        # Ctrl-C reaches every process of the terminal's group and `ros2 launch` forwards
-        # another SIGINT while the nodes clean up: a second one must not interrupt clean-up.
         _ignore_stop_signals()
-        # The executor first: a spin cut short by KeyboardInterrupt keeps its wait-set
-        # generator, which holds the nodes' handles; destroy_node() would wait on them forever.
+        # The executor first: a spin cut short keeps handles of the nodes; destroy_node()
+        # would wait on them.
         executor.shutdown()
         for node in nodes:
             node.destroy_node()
@@ -379,7 +444,7 @@ def run_node(factory: Callable[[], Node], args: Optional[list] = None) -> int:
     try:
         # made before the node: a Ctrl-C that lands while rclpy builds an executor leaves a
         # half-built one whose __del__ prints a traceback; at this point none comes yet
-        executor = LeanExecutor()
+        executor = make_executor()
         node = factory()
     except ParameterError as error:
         print(f'[FATAL] {error}', file=sys.stderr)

@@ -33,6 +33,7 @@ this executor; subscriptions created later (the planner's per-teammate ones) are
 
 from __future__ import annotations
 
+import inspect
 import math
 import time
 import traceback
@@ -40,6 +41,7 @@ from typing import Callable, Optional
 
 from rclpy.executors import (ConditionReachedException, ShutdownException,
                              SingleThreadedExecutor, TimeoutException)
+from rclpy.node import Node
 
 
 def describe_entity(entity) -> str:
@@ -115,3 +117,87 @@ class GuardedExecutor(SingleThreadedExecutor):
         if not isinstance(error, Exception) or not self._context.ok():
             raise error
         self.failures.report(error, describe_entity(entity), node)
+
+
+def _takes_message_only(callback: Callable) -> bool:
+    """Return True if callback takes one argument (rclpy's MessageOnly subscription)."""
+    try:
+        inspect.signature(callback).bind(object())
+        return True
+    except (TypeError, ValueError):
+        return False
+
+
+class GuardedNode(Node):
+    """
+    A Node whose subscription, timer and service callbacks are guarded at creation.
+
+    The same rule as :class:`GuardedExecutor`, but carried by the callbacks themselves, so it
+    holds on any executor, rclpy's C++ EventsExecutor included (which calls
+    ``entity.callback`` directly and would end spin() on an exception). Subscriptions made
+    later (the planner's per-teammate ones) and rclpy's own (/clock for use_sim_time, the
+    parameter services) go through the same methods and are guarded too.
+    """
+
+    def _failures(self) -> CallbackFailures:
+        failures = self.__dict__.get('_callback_failures')
+        if failures is None:
+            failures = self.__dict__['_callback_failures'] = CallbackFailures()
+        return failures
+
+    def _report(self, error: Exception, what: str) -> None:
+        """Log a failed callback (throttled); re-raise it once the context has shut down."""
+        if not self.context.ok():
+            raise error   # SIGINT/SIGTERM while it ran: a normal stop
+        self._failures().report(error, what, self)
+
+    def _guard(self, callback: Callable, what: str) -> Callable:
+        """Wrap a timer's (or a message-only subscription's) callback with the guard."""
+        def guarded(*args):
+            try:
+                return callback(*args)
+            except Exception as error:  # noqa: B902 - logged and skipped, see above
+                self._report(error, what)
+            return None
+        guarded.__wrapped__ = callback
+        return guarded
+
+    def _guard_with_info(self, callback: Callable, what: str) -> Callable:
+        """Wrap a (message, message_info) subscription callback with the guard."""
+        def guarded(msg, info=None):
+            if info is None and isinstance(msg, tuple) and len(msg) == 2:
+                # rclpy Jazzy's EventsExecutor passes the (message, info) pair as one argument
+                msg, info = msg
+            try:
+                return callback(msg, info)
+            except Exception as error:  # noqa: B902 - logged and skipped, see above
+                self._report(error, what)
+            return None
+        # rclpy picks the callback type from the signature: keep the two-argument one
+        guarded.__signature__ = inspect.signature(callback)
+        return guarded
+
+    def create_subscription(self, msg_type, topic, callback, qos_profile, **kwargs):
+        """Create a subscription whose callback is guarded."""
+        what = f'subscription {topic}'
+        guarded = (self._guard(callback, what) if _takes_message_only(callback)
+                   else self._guard_with_info(callback, what))
+        return super().create_subscription(msg_type, topic, guarded, qos_profile, **kwargs)
+
+    def create_timer(self, timer_period_sec, callback, *args, **kwargs):
+        """Create a timer whose callback is guarded."""
+        return super().create_timer(
+            timer_period_sec, self._guard(callback, f'timer {timer_period_sec:g} s'),
+            *args, **kwargs)
+
+    def create_service(self, srv_type, srv_name, callback, **kwargs):
+        """Create a service whose callback is guarded: a failed request gets the empty reply."""
+        what = f'service {srv_name}'
+
+        def guarded(request, response):
+            try:
+                return callback(request, response)
+            except Exception as error:  # noqa: B902 - logged, answered empty
+                self._report(error, what)
+            return srv_type.Response()
+        return super().create_service(srv_type, srv_name, guarded, **kwargs)

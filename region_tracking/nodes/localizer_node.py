@@ -42,7 +42,6 @@ from typing import Optional
 
 from nav_msgs.msg import Odometry
 import numpy as np
-from rclpy.node import Node
 from region_tracking.core import ekf as core
 from region_tracking.core.ekf import (EkfConfig, gps_covariance, GpsMeasurement, imu_variance,
                                       imu_yaw, ImuMeasurement, SpeedMeasurement, UnicycleEkf)
@@ -55,6 +54,7 @@ from region_tracking.nodes.common import (add_combination_check, config_from,
                                           declare_parameters, param_specs, ParameterError,
                                           RELIABLE_QOS, run_node, SENSOR_QOS, ThrottledWarnings,
                                           validate_config)
+from region_tracking.nodes.guard import GuardedNode
 from region_tracking.nodes.tf import TfBroadcaster, transform as tf_transform
 from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 
@@ -70,7 +70,7 @@ WARN_PERIOD = 5.0
 PARAMS = param_specs(LocalizerConfig, FrameConfig)
 
 
-class LocalizerNode(Node):
+class LocalizerNode(GuardedNode):
     """EKF localizer of one robot: gps/fix, imu/data, odom -> odometry/filtered."""
 
     def __init__(self, **kwargs):

@@ -38,7 +38,6 @@ from typing import Optional
 from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from nav_msgs.msg import Odometry
 import numpy as np
-from rclpy.node import Node
 from region_tracking.core.frames import FrameConfig, Frames
 from region_tracking.core.geometry import compose, Pose2D
 from region_tracking.core.node_configs import NavigatorNodeConfig
@@ -48,6 +47,7 @@ from region_tracking.nodes.common import (add_combination_check, config_from,
                                           declare_parameters, LATCHED_QOS, param_specs,
                                           ParameterError, RELIABLE_QOS, run_node, SENSOR_QOS,
                                           ThrottledWarnings, validate_config)
+from region_tracking.nodes.guard import GuardedNode
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
 
@@ -64,7 +64,7 @@ PARAMS = param_specs(NavigatorNodeConfig, VfhParams, FrameConfig)
 VFH_NAMES = [f.name for f in dataclasses.fields(VfhParams)]
 
 
-class NavigatorNode(Node):
+class NavigatorNode(GuardedNode):
     """The navigator: thin plumbing around :class:`region_tracking.core.vfh.VfhPlus`."""
 
     def __init__(self, **kwargs) -> None:

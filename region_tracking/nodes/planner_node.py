@@ -40,7 +40,6 @@ import re
 from geometry_msgs.msg import PoseArray, PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import OccupancyGrid, Odometry
 import numpy as np
-from rclpy.node import Node
 from region_tracking.core.frames import FrameConfig
 from region_tracking.core.node_configs import PlannerNodeConfig
 from region_tracking.core.planner import PlannerConfig, RegionPlanner
@@ -49,6 +48,7 @@ from region_tracking.nodes import convert
 from region_tracking.nodes.common import (add_combination_check, declare_parameters, MAP_QOS,
                                           param_specs, ParameterError, RELIABLE_QOS, run_node,
                                           SENSOR_QOS, ThrottledWarnings)
+from region_tracking.nodes.guard import GuardedNode
 from region_tracking.sim.radio import parse_radio, Radio, RadioParams
 
 POSE_TYPE = 'geometry_msgs/msg/PoseWithCovarianceStamped'
@@ -66,7 +66,7 @@ PARAMS = param_specs(PlannerConfig, PlannerNodeConfig, RadioParams, FrameConfig)
 _CONFIG_FIELDS = {f.name for f in dataclasses.fields(PlannerConfig)}
 
 
-class PlannerNode(Node):
+class PlannerNode(GuardedNode):
     """Thin rclpy wrapper around RegionPlanner and TeamState (see the module docstring)."""
 
     def __init__(self, **kwargs) -> None:

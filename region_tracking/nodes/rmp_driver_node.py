@@ -36,7 +36,6 @@ from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from rclpy.clock import Clock, ClockType
-from rclpy.node import Node
 from region_tracking.core import rmp_protocol as rp
 from region_tracking.core.frames import FrameConfig, Frames
 from region_tracking.core.geometry import quaternion_from_rpy
@@ -50,6 +49,7 @@ from region_tracking.nodes import convert
 from region_tracking.nodes.common import (add_combination_check, config_from,
                                           declare_parameters, DRIVER_QOS, param_specs,
                                           RELIABLE_QOS, run_node, validate_config)
+from region_tracking.nodes.guard import GuardedNode
 from region_tracking.nodes.tf import TfBroadcaster, transform as tf_transform
 from sensor_msgs.msg import BatteryState, Imu
 from std_srvs.srv import SetBool, Trigger
@@ -70,7 +70,7 @@ def _finite_status(s: rp.RmpStatus) -> bool:
         s.right_wheel_speed, s.ui_battery_voltage, s.powerbase_battery_voltage))
 
 
-class RmpDriverNode(Node):
+class RmpDriverNode(GuardedNode):
     """The Segway RMP driver node (see the module docstring)."""
 
     def __init__(self, **kwargs):

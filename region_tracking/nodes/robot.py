@@ -45,6 +45,7 @@ from region_tracking.core.params import param
 from region_tracking.nodes.common import (add_combination_check, declare_parameters,
                                           param_specs, ParameterError, spin_nodes,
                                           stopped_while_starting, validate_config)
+from region_tracking.nodes.guard import GuardedNode
 from region_tracking.nodes.lean_executor import LeanExecutor
 
 #: (executable = config file stem, module, class) of the nodes every robot runs, in order.
@@ -119,7 +120,7 @@ def ros_arguments(argv: list[str]) -> list[str]:
     return tokens
 
 
-class RobotNode(Node):
+class RobotNode(GuardedNode):
     """The robot's own small node: holds the robot-level parameters of this process."""
 
     def __init__(self, **kwargs) -> None:

@@ -39,7 +39,6 @@ from geometry_msgs.msg import Point, PoseArray, Twist
 from nav_msgs.msg import OccupancyGrid, Odometry
 import numpy as np
 from rclpy.clock import Clock, ClockType
-from rclpy.node import Node
 from region_tracking.core.geodesy import Datum
 from region_tracking.core.geometry import Pose2D
 from region_tracking.core.grid import Grid
@@ -47,6 +46,7 @@ from region_tracking.nodes import convert
 from region_tracking.nodes.common import (add_combination_check, declare_parameters,
                                           DRIVER_QOS, MAP_QOS, param_specs, ParameterError,
                                           RELIABLE_QOS, run_node, validate_config)
+from region_tracking.nodes.guard import GuardedNode
 from region_tracking.nodes.tf import (StaticTfBroadcaster, TfBroadcaster,
                                       transform as tf_transform)
 from region_tracking.sim.node_config import NAME_RE, SimWorldNodeConfig
@@ -66,7 +66,7 @@ PARAMS = param_specs(SimWorldNodeConfig)
 TICK = 0.02  # wall seconds between timer callbacks
 
 
-class SimWorldNode(Node):
+class SimWorldNode(GuardedNode):
     """The simulated world: robots, targets, sensors, ground truth, Observation."""
 
     def __init__(self, **kwargs) -> None:

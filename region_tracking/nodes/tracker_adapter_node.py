@@ -39,7 +39,6 @@ from typing import Optional
 from geometry_msgs.msg import PoseArray, PoseWithCovarianceStamped
 from nav_msgs.msg import Odometry
 import numpy as np
-from rclpy.node import Node
 
 from region_tracking.core import pose_history as ph
 from region_tracking.core.detections import detections_to_targets, TargetSet
@@ -51,6 +50,7 @@ from region_tracking.nodes import convert
 from region_tracking.nodes.common import (add_combination_check, declare_parameters,
                                           param_specs, RELIABLE_QOS, run_node, SENSOR_QOS,
                                           ThrottledWarnings, validate_config)
+from region_tracking.nodes.guard import GuardedNode
 
 #: Repeats of one kind of warning are logged at most this often, s (steady time).
 WARN_PERIOD = 5.0
@@ -60,7 +60,7 @@ WARN_PERIOD = 5.0
 PARAMS = param_specs(TrackerAdapterConfig, FrameConfig)
 
 
-class TrackerAdapterNode(Node):
+class TrackerAdapterNode(GuardedNode):
     """Bridge of one robot's tracker to the team: team/pose and team/targets in map."""
 
     def __init__(self, **kwargs):

@@ -59,9 +59,9 @@ from geometry_msgs.msg import PoseArray, PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import OccupancyGrid
 import rclpy
 from rclpy.clock import Clock, ClockType
-from rclpy.node import Node
 from region_tracking.nodes.common import RELIABLE_QOS, SENSOR_QOS, spin_nodes
 from region_tracking.nodes.convert import checked_yaw, pose_2d
+from region_tracking.nodes.guard import GuardedNode
 from region_tracking.nodes.tf import TF_QOS, TF_STATIC_LISTENER_QOS
 from region_tracking.tools import live_scene as ls
 from sensor_msgs.msg import LaserScan, NavSatFix
@@ -97,7 +97,7 @@ def _nanoseconds(stamp) -> int:
     return int(stamp.sec) * 1_000_000_000 + int(stamp.nanosec)
 
 
-class LiveView(Node):
+class LiveView(GuardedNode):
     """Subscribe to the team's topics and serve them to Foxglove."""
 
     def __init__(self, options: argparse.Namespace, **kwargs) -> None:

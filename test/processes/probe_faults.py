@@ -18,10 +18,11 @@ Probe: run a node executable with a fault injected into every callback it create
     python test/processes/probe_faults.py --fail-every 3 region_tracking.nodes.robot \
         [executable arguments ...]
 
-Before the executable's main() runs, Node.create_subscription / create_timer /
-create_service are wrapped so that every callback they are given raises RuntimeError
-('injected fault') on its 1st, (1+N)th, (1+2N)th, ... call and works normally otherwise. The
-executable then runs exactly as shipped (its own main(), spin_nodes, the guarded executor).
+Before the executable's main() runs, the create_subscription / create_timer / create_service
+methods of GuardedNode (nodes/guard.py: the node class of every node of the package) are
+wrapped so that every callback they are given raises RuntimeError ('injected fault') on its
+1st, (1+N)th, (1+2N)th, ... call and works normally otherwise, inside the nodes' own guard.
+The executable then runs exactly as shipped (its own main(), spin_nodes and its executor).
 The test checks that the process survives, its outputs keep flowing, and every node logged
 its skipped steps.
 """
@@ -32,9 +33,9 @@ import importlib
 import os
 import sys
 
-from rclpy.node import Node
-
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
+
+from region_tracking.nodes.guard import GuardedNode  # noqa: E402
 
 
 class InjectedFault(RuntimeError):
@@ -57,9 +58,9 @@ def faulty(callback, every: int):
 
 def install(every: int) -> None:
     """Wrap the callbacks of every subscription, timer and service created from now on."""
-    create_subscription = Node.create_subscription
-    create_timer = Node.create_timer
-    create_service = Node.create_service
+    create_subscription = GuardedNode.create_subscription
+    create_timer = GuardedNode.create_timer
+    create_service = GuardedNode.create_service
 
     def subscription(self, msg_type, topic, callback, *args, **kwargs):
         return create_subscription(self, msg_type, topic, faulty(callback, every),
@@ -73,9 +74,9 @@ def install(every: int) -> None:
             return create_service(self, srv_type, name, callback, *args, **kwargs)
         return create_service(self, srv_type, name, faulty(callback, every), *args, **kwargs)
 
-    Node.create_subscription = subscription
-    Node.create_timer = timer
-    Node.create_service = service
+    GuardedNode.create_subscription = subscription
+    GuardedNode.create_timer = timer
+    GuardedNode.create_service = service
 
 
 #: rclpy's own parameter services stay intact (the test may use them).
