@@ -329,7 +329,7 @@ class PathTravel:
             ok = np.isfinite(total[m]) & (total[m] > 0.0)
             node = np.where(ok, cells, size)
             # the path backwards as cell indices: the point's cell, ..., the start cell
-            chain = []
+            chain: list[np.ndarray] = []
             while not (node == size).all() and len(chain) <= size:
                 chain.append(node)
                 node = up[node]
