@@ -165,7 +165,7 @@ def _percentile(values, q):
     return ordered[lo] + (ordered[hi] - ordered[lo]) * (k - lo)
 
 
-def measure(driver_thread: bool, window: float = WINDOW, executor: str = 'events') -> dict:
+def measure(driver_thread: bool, window: float = WINDOW, executor: str = 'lean') -> dict:
     """Run robot --with-driver on the emulator under the 1 km team; return frame statistics."""
     from bench_robot import cpu_seconds
     from ros_harness import RosEnv
@@ -205,14 +205,14 @@ def measure(driver_thread: bool, window: float = WINDOW, executor: str = 'events
             'load': os.getloadavg()[0]}
 
 
-#: (driver_thread, main executor, what): the default first, then the baselines.
-CASES = ((True, 'events', 'driver on its own executor thread, EventsExecutor for the rest'),
-         (True, 'lean', 'baseline: driver thread, LeanExecutor for the rest'),
-         (False, 'events', 'baseline: one EventsExecutor for every node'))
+#: (driver_thread, main executor, what): the default first, then the alternatives.
+CASES = ((True, 'lean', 'driver on its own executor thread, LeanExecutor for the rest'),
+         (True, 'events', 'alternative: driver thread, EventsExecutor for the rest'),
+         (False, 'lean', 'baseline: one LeanExecutor for every node'))
 
 
 def run() -> list:
-    """Return the rows: the default (driver thread + EventsExecutor) and two baselines."""
+    """Return the rows: the default (driver thread + LeanExecutor) and two alternatives."""
     rows = []
     for index, (driver_thread, executor, what) in enumerate(CASES):
         r = measure(driver_thread, executor=executor)
@@ -241,7 +241,7 @@ def main() -> int:
     parser.add_argument('--team', action='store_true')
     parser.add_argument('--shared', action='store_true', help='only the one-executor baseline')
     parser.add_argument('--window', type=float, default=WINDOW)
-    parser.add_argument('--executor', choices=('events', 'lean'), default='events')
+    parser.add_argument('--executor', choices=('lean', 'events'), default='lean')
     args = parser.parse_args()
     if args.team:
         return probe_team(SIZE, TEAMMATES, TARGETS)

@@ -182,7 +182,7 @@ def _short(frame: str) -> str:
 
 
 def measure(window: float = WINDOW, profile: bool = False, extra: tuple = (),
-            sim_extra: tuple = (), executor: str = 'events') -> dict:
+            sim_extra: tuple = (), executor: str = 'lean') -> dict:
     """Run the scenario once; return {'cpu': percent, 'load': ..., 'profile': ...}."""
     from ros_harness import RosEnv
     from region_tracking.nodes.common import EXECUTOR_ENV
@@ -207,21 +207,22 @@ def measure(window: float = WINDOW, profile: bool = False, extra: tuple = (),
 
 
 def run() -> list:
-    """Return the rows: the default EventsExecutor, and the LeanExecutor in the same run."""
-    results = {kind: measure(executor=kind) for kind in ('events', 'lean')}
-    cpu, load = results['events']['cpu'], results['events']['load']
-    base = results['lean']['cpu']
+    """Return the rows: the default LeanExecutor, and the EventsExecutor in the same run."""
+    results = {kind: measure(executor=kind) for kind in ('lean', 'events')}
+    cpu, load = results['lean']['cpu'], results['lean']['load']
+    events = results['events']['cpu']
     note = (f'GPS 5, IMU 50, odom 50, scan 10 (360 beams), detections 5 Hz; 3 teammates at '
             f'5 Hz; {WINDOW:g} s window; {os.cpu_count()} CPUs, load average {load[0]:.1f} '
             f'(shared machine)')
     return [{'name': 'CPU of one robot process at 1x, standard sensor set + 3 teammates',
              'value': cpu, 'unit': '% of a core', 'goal': f'<= {GOAL_PERCENT:g} %',
              'met': bool(cpu <= GOAL_PERCENT),
-             'note': f'EventsExecutor (the default); {note}'},
-            {'name': 'CPU of one robot process at 1x (baseline: LeanExecutor, same run)',
-             'value': base, 'unit': '% of a core', 'goal': '', 'met': None,
-             'note': f'REGION_TRACKING_EXECUTOR=lean; events / lean = {cpu / base:.2f}; '
-                     f'load average {results["lean"]["load"][0]:.1f}'}]
+             'note': f'LeanExecutor (the default); {note}'},
+            {'name': 'CPU of one robot process at 1x (EventsExecutor, opt-in, same run)',
+             'value': events, 'unit': '% of a core', 'goal': f'<= {GOAL_PERCENT:g} %',
+             'met': bool(events <= GOAL_PERCENT),
+             'note': f'REGION_TRACKING_EXECUTOR=events; events / lean = {events / cpu:.2f}; '
+                     f'load average {results["events"]["load"][0]:.1f}'}]
 
 
 def main() -> int:
@@ -232,7 +233,7 @@ def main() -> int:
     parser.add_argument('--window', type=float, default=WINDOW)
     parser.add_argument('-p', dest='params', action='append', default=[],
                         help='extra robot parameter name:=value')
-    parser.add_argument('--executor', choices=('events', 'lean'), default='events',
+    parser.add_argument('--executor', choices=('lean', 'events'), default='lean',
                         help='the robot process executor (REGION_TRACKING_EXECUTOR)')
     args = parser.parse_args()
     if args.teammates:

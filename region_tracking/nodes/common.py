@@ -329,10 +329,13 @@ def watch_clock(node: Node, period: float = CLOCK_WARN_PERIOD) -> None:
     node.create_timer(period, check, clock=steady)
 
 
-#: Environment variable that picks the executor of every process: 'events' (the default,
-#: rclpy's C++ EventsExecutor) or 'lean' (nodes/lean_executor.py, rclpy's Python wait set).
+#: Environment variable that picks the executor of every process: 'lean' (the default,
+#: nodes/lean_executor.py, rclpy's Python wait set) or 'events' (rclpy's C++ EventsExecutor:
+#: 0.6x the CPU, but a node on it did not exit after Ctrl-C under `ros2 launch` in 2 of 3 full
+#: test runs, docs/performance.md).
 EXECUTOR_ENV = 'REGION_TRACKING_EXECUTOR'
-EXECUTOR_KINDS = ('events', 'lean')
+EXECUTOR_KINDS = ('lean', 'events')
+DEFAULT_EXECUTOR = 'lean'
 #: Longest time one spin_once of the EventsExecutor blocks before rclpy.ok() is checked, s.
 SPIN_SLICE = 0.5
 
@@ -341,17 +344,16 @@ def make_executor():
     """
     Return the executor the package's processes spin on, by REGION_TRACKING_EXECUTOR.
 
-    'events': rclpy's EventsExecutor (rclpy.experimental; C++, no wait set rebuilt in Python
-    at each wake-up: half the CPU of a robot process, docs/performance.md). It handles
-    SIGINT/SIGTERM itself and shuts the context down in the spinning thread, between
-    callbacks. 'lean': :class:`LeanExecutor`. Callbacks are guarded by the nodes themselves
-    (:class:`~region_tracking.nodes.guard.GuardedNode`) on either.
+    'lean' (default): :class:`LeanExecutor`. 'events': rclpy's EventsExecutor
+    (rclpy.experimental; C++, no wait set rebuilt in Python at each wake-up: 0.6x the CPU of
+    a robot process, docs/performance.md; opt-in, see EXECUTOR_ENV). Callbacks are guarded
+    by the nodes themselves (:class:`~region_tracking.nodes.guard.GuardedNode`) on either.
     """
-    kind = os.environ.get(EXECUTOR_ENV, 'events').strip().lower() or 'events'
+    kind = os.environ.get(EXECUTOR_ENV, DEFAULT_EXECUTOR).strip().lower() or DEFAULT_EXECUTOR
     if kind not in EXECUTOR_KINDS:
         print(f'[WARN] {EXECUTOR_ENV}={kind!r} is not one of {", ".join(EXECUTOR_KINDS)}: '
-              'using events', file=sys.stderr)
-        kind = 'events'
+              f'using {DEFAULT_EXECUTOR}', file=sys.stderr)
+        kind = DEFAULT_EXECUTOR
     if kind == 'lean':
         return LeanExecutor()
     from rclpy.experimental.events_executor import EventsExecutor
