@@ -151,14 +151,15 @@ class GuardedNode(Node):
             raise error   # SIGINT/SIGTERM while it ran: a normal stop
         self._failures().report(error, what, self)
 
-    def _guard(self, callback: Callable, what: str) -> Callable:
-        """Wrap a timer's (or a message-only subscription's) callback with the guard."""
+    def _guard(self, callback: Callable, what: str,
+               fallback: Callable[..., object] = lambda *args: None) -> Callable:
+        """Wrap callback: on an Exception, report it and return fallback(*args) instead."""
         def guarded(*args):
             try:
                 return callback(*args)
             except Exception as error:  # noqa: B902 - logged and skipped, see above
                 self._report(error, what)
-            return None
+            return fallback(*args)
         guarded.__wrapped__ = callback
         return guarded
 
@@ -192,12 +193,6 @@ class GuardedNode(Node):
 
     def create_service(self, srv_type, srv_name, callback, **kwargs):
         """Create a service whose callback is guarded: a failed request gets the empty reply."""
-        what = f'service {srv_name}'
-
-        def guarded(request, response):
-            try:
-                return callback(request, response)
-            except Exception as error:  # noqa: B902 - logged, answered empty
-                self._report(error, what)
-            return srv_type.Response()
+        guarded = self._guard(callback, f'service {srv_name}',
+                              fallback=lambda request, response: srv_type.Response())
         return super().create_service(srv_type, srv_name, guarded, **kwargs)
