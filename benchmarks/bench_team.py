@@ -17,9 +17,11 @@ The team over real DDS: detection -> goal_pose latency, and CPU per robot proces
 
 Latency: one `robot` process (its four nodes, wall time, default config) on the sim world's
 sensors, with the sim's own detections off. A probe publishes a tracker's detections
-(robot frame, 5 Hz) of one static target that jumps between two places 12 m apart at
-random times, and times, on its own clock, the first goal_pose closer to the new place than
-to the old one (detections -> tracker_adapter -> team/targets -> planner -> goal_pose).
+(robot frame, 5 Hz) of one static target that jumps between places 12 m apart at random
+times, and times, on its own clock, the first goal_pose closer to the new place than to the
+old one (detections -> tracker_adapter -> team/targets -> planner -> goal_pose). Every place
+is inside the world, WORLD_MARGIN m from its edges: a place outside is dropped by the
+adapter (out of bounds) and would be a jump no goal can answer.
 
 CPU: the sim world (3 robots, 12 targets, 1x real time, /clock) and three `robot` processes
 on sim time; CPU time from /proc over a window after warm-up, in percent of one core.
@@ -43,6 +45,9 @@ sys.path.insert(0, ROOT)
 
 JUMPS = 40          # target jumps timed
 JUMP_PERIOD = 1.5   # s between jumps, plus a random 0-0.5 s
+#: The planner's and adapter's default bounds (config/*.yaml) and the margin kept from them, m.
+WORLD = (0.0, 0.0, 50.0, 50.0)
+WORLD_MARGIN = 3.0
 CPU_WARMUP = 6.0    # s after every robot is up
 CPU_WINDOW = 15.0   # s measured
 
@@ -67,7 +72,20 @@ def probe_latency(jumps: int, period: float) -> int:
     node = rclpy.create_node('latency_probe', start_parameter_services=False)
     pub = node.create_publisher(PoseArray, '/robot1/detections', SENSOR_QOS)
     state = {'pose': None, 'target': None, 'old': None, 't0': None, 'latencies': []}
-    places = [(6.0, 6.0), (6.0, -6.0)]   # robot frame, m
+    # robot frame, m: ahead-left and ahead-right first; behind when ahead leaves the world
+    places = [(6.0, 6.0), (6.0, -6.0), (-6.0, 6.0), (-6.0, -6.0)]
+
+    def next_place(x, y, yaw):
+        """Return the first place inside the world at least 8 m from the current target."""
+        c, s = math.cos(yaw), math.sin(yaw)
+        xmin, ymin, xmax, ymax = WORLD
+        for local in places:
+            world = (x + c * local[0] - s * local[1], y + s * local[0] + c * local[1])
+            inside = (xmin + WORLD_MARGIN <= world[0] <= xmax - WORLD_MARGIN
+                      and ymin + WORLD_MARGIN <= world[1] <= ymax - WORLD_MARGIN)
+            if inside and (state['target'] is None or math.dist(world, state['target']) >= 8.0):
+                return world
+        return None
 
     def on_odom(msg):
         p = msg.pose.pose.position
@@ -89,7 +107,7 @@ def probe_latency(jumps: int, period: float) -> int:
     deadline = time.monotonic() + 90.0
     while state['pose'] is None and time.monotonic() < deadline:
         rclpy.spin_once(node, timeout_sec=0.1)
-    index, next_jump, next_pub = 0, time.monotonic(), 0.0
+    next_jump, next_pub = time.monotonic(), 0.0
     jitter = random.Random(7)
     done = 0
     while time.monotonic() < deadline + 60.0:
@@ -97,12 +115,12 @@ def probe_latency(jumps: int, period: float) -> int:
         if done > jumps and now >= next_jump:
             break                          # the last jump had its period to be answered
         if now >= next_jump and state['pose'] is not None:
-            x, y, yaw = state['pose']
-            local = places[index % 2]
-            index += 1
-            c, s = math.cos(yaw), math.sin(yaw)
+            place = next_place(*state['pose'])
+            if place is None:              # nowhere to jump from here: wait for the robot
+                rclpy.spin_once(node, timeout_sec=0.01)
+                continue
             state['old'] = state['target']
-            state['target'] = (x + c * local[0] - s * local[1], y + s * local[0] + c * local[1])
+            state['target'] = place
             state['t0'] = now if done > 0 else None   # the first jump only primes the planner
             done += 1
             next_jump = now + period + jitter.uniform(0.0, 0.5)   # no phase lock to 2 Hz

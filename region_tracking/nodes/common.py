@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import array
 from dataclasses import fields, is_dataclass
+import faulthandler
 import math
 import os
 import re
@@ -338,6 +339,9 @@ EXECUTOR_KINDS = ('lean', 'events')
 DEFAULT_EXECUTOR = 'lean'
 #: Longest time one spin_once of the EventsExecutor blocks before rclpy.ok() is checked, s.
 SPIN_SLICE = 0.5
+#: A process still cleaning up this long after a stop signal prints its threads' stacks, s
+#: (`ros2 launch` escalates to SIGTERM after 5 s and SIGKILL after 10 s more).
+STOP_STACKS_AFTER = 4.0
 
 
 def make_executor():
@@ -386,6 +390,9 @@ class StopRequest:
     def _on_signal(self, signum, frame) -> None:
         self.requested = True
         _ignore_stop_signals()
+        # A clean-up that hangs (not seen on the LeanExecutor; see make_executor) prints
+        # every thread's stack once, so the cause can be read from the log.
+        faulthandler.dump_traceback_later(STOP_STACKS_AFTER, exit=False)
 
 
 def _spin(executor, stop: StopRequest) -> None:
@@ -425,6 +432,7 @@ def spin_nodes(nodes: Sequence[Node], executor=None) -> None:
             node.destroy_node()
         rclpy.try_shutdown()
         _ignore_stop_signals()  # try_shutdown puts back Python's handlers
+        faulthandler.cancel_dump_traceback_later()
 
 
 def _ignore_stop_signals() -> None:

@@ -42,6 +42,7 @@ from region_tracking.core.geometry import quaternion_from_rpy
 from region_tracking.core.node_configs import RmpDriverConfig
 from region_tracking.core.rmp_kinematics import CommandShaper, WheelOdometry
 from region_tracking.drivers.can_transport import CanTransport
+from region_tracking.drivers.keepalive import KeepAliveThread
 from region_tracking.drivers.link import RmpLink
 from region_tracking.drivers.serial_transport import SerialTransport
 from region_tracking.drivers.transport import Backoff
@@ -91,6 +92,8 @@ class RmpDriverNode(GuardedNode):
         self._config_queue: collections.deque = collections.deque()
         self._last_status: rp.RmpStatus | None = None
         self._lock = threading.Lock()
+        #: the shaper and the configuration queue: the keep-alive thread and the executor's
+        self._command_lock = threading.Lock()
         self._dropped_cmds = 0
         self._last_shaped = None
         self._reported_errors = (0, 0, 0)
@@ -116,17 +119,20 @@ class RmpDriverNode(GuardedNode):
         self.create_service(Trigger, '~/stop', self._on_stop)
         self.create_service(SetBool, '~/enable', self._on_enable)
         self.create_service(Trigger, '~/reset_integrators', self._on_reset_integrators)
-        # Timers run on the steady clock: the base must hear from us every 10-300 ms and its
-        # data comes at its own pace, whatever /clock does under use_sim_time. Message stamps
-        # use ROS time.
+        # The keep-alive has a thread of its own (drivers/keepalive.py: on time whatever the
+        # executor is doing); the timers run on the steady clock: the base must hear from us
+        # every 10-300 ms and its data comes at its own pace, whatever /clock does under
+        # use_sim_time. Message stamps use ROS time.
+        self.keepalive = KeepAliveThread(1.0 / p['keepalive_rate'], self._on_keepalive,
+                                         name='rmp_keepalive', on_error=self._on_tick_error)
         steady = Clock(clock_type=ClockType.STEADY_TIME)
-        self.create_timer(1.0 / p['keepalive_rate'], self._on_keepalive, clock=steady)
         self.create_timer(1.0 / p['publish_rate'], self._on_publish, clock=steady)
         self.create_timer(p['diagnostics_period'], self._on_diagnostics, clock=steady)
         self.get_logger().info(
             f'RMP driver ({p["rmp_type"]}) on {transport.description}; keepalive '
             f'{p["keepalive_rate"]:.0f} Hz, motor_timeout {p["motor_timeout"]} s')
         self.link.start()
+        self.keepalive.start()
 
     # -- parameters -------------------------------------------------------------------------
     def _shaper_limits(self) -> tuple:
@@ -163,10 +169,12 @@ class RmpDriverNode(GuardedNode):
 
     def _on_params(self, changed: dict) -> None:
         if any(name in SHAPER_PARAMS for name in changed):
-            self.shaper.configure(*self._shaper_limits())
+            with self._command_lock:
+                self.shaper.configure(*self._shaper_limits())
         names = [name for name in CONFIG_PARAMS if name in changed]
         if names:
-            self._config_queue.extend(self._config_commands(names))
+            with self._command_lock:
+                self._config_queue.extend(self._config_commands(names))
             self.get_logger().info(f'configuration changed, sending: {", ".join(names)}')
 
     # -- link -------------------------------------------------------------------------------
@@ -189,12 +197,21 @@ class RmpDriverNode(GuardedNode):
         return time.monotonic()
 
     def _on_cmd_vel(self, msg: Twist) -> None:
-        reason = self.shaper.request(msg.linear.x, msg.angular.z, self._now())
+        with self._command_lock:
+            reason = self.shaper.request(msg.linear.x, msg.angular.z, self._now())
         if reason is not None:
             self._dropped_cmds += 1
             self.get_logger().warning(f'cmd_vel dropped: {reason}', throttle_duration_sec=5.0)
 
+    def _on_tick_error(self, error: BaseException) -> None:
+        self.get_logger().error(f'keep-alive tick failed: {error!r}', throttle_duration_sec=5.0)
+
     def _on_keepalive(self) -> None:
+        """Send the shaped command (zero without a streaming base); keep-alive thread."""
+        with self._command_lock:
+            self._keepalive_locked()
+
+    def _keepalive_locked(self) -> None:
         if not self.link.streaming:
             # A base we do not hear from gets only zero (keepalive); motion restarts from
             # zero, ramped, with the next cmd_vel once status flows again.
@@ -218,7 +235,8 @@ class RmpDriverNode(GuardedNode):
             self._config_queue.appendleft((config_id, config_param))
 
     def _on_stop(self, request, response):
-        self.shaper.set_enabled(False)
+        with self._command_lock:
+            self.shaper.set_enabled(False)
         sent = self.link.send(rp.command_message(0.0, 0.0, self.rmp))
         response.success = True
         response.message = ('base stopped and disabled; call ~/enable to move again'
@@ -227,7 +245,8 @@ class RmpDriverNode(GuardedNode):
         return response
 
     def _on_enable(self, request, response):
-        self.shaper.set_enabled(bool(request.data))
+        with self._command_lock:
+            self.shaper.set_enabled(bool(request.data))
         response.success = True
         response.message = 'base enabled' if request.data else 'base stopped and disabled'
         self.get_logger().info(response.message)
@@ -333,6 +352,9 @@ class RmpDriverNode(GuardedNode):
             'commanded_angular': f'{self.shaper.output[1]:.3f}',
             'cmd_vel_dropped': self._dropped_cmds,
             'odometry_rebaselines': self.odometry.rebaselines,
+            'keepalive_ticks': self.keepalive.ticks,
+            'keepalive_max_late_ms': f'{1e3 * self.keepalive.max_late:.1f}',
+            'keepalive_skipped': self.keepalive.skipped,
         }
         values.update(stats)
         if s is not None:
@@ -388,7 +410,8 @@ class RmpDriverNode(GuardedNode):
         return msg
 
     def destroy_node(self) -> None:
-        """Send a zero command, stop the link thread, then destroy the node."""
+        """Stop the keep-alive, send a zero command, stop the link thread, destroy the node."""
+        self.keepalive.stop()
         self.link.stop(send_zero=True)
         super().destroy_node()
 

@@ -24,7 +24,8 @@ line's --ros-args on top, so `/**` keys of one node's file never leak into anoth
 the same process. A `-p name:=value` on the command line reaches every node that declares
 that parameter. The team nodes share one executor (nodes/common.py spin_nodes); the RMP
 driver, when there, spins on an executor of its own in a second thread (`driver_thread`),
-so a long plan never delays its keep-alive commands.
+so a long plan never delays its odometry; its keep-alive commands go out from a thread of
+their own (drivers/keepalive.py) whatever the executors are doing.
 """
 
 from __future__ import annotations

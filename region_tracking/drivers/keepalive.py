@@ -1,0 +1,108 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+The keep-alive clock: one thread that calls a function at a fixed rate, on time.
+
+An executor timer reaches its callback through the executor's own Python (waking, building
+the ready list, dispatching), and every step of it can wait for the GIL while the planner or
+message conversion runs in another thread: in `robot --with-driver` that made the command
+frames 9-30 ms late at p99 (docs/performance.md). :class:`KeepAliveThread` sleeps until each
+deadline and calls ``tick`` at once: one wait for the GIL (at most the interpreter's switch
+interval while other threads run Python) and the few lines of ``tick``. Deadlines are fixed
+(``start + k * period``), so a late tick does not shift the next ones; deadlines missed by
+more than a period are skipped, not caught up in a burst.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import threading
+import time
+from typing import Callable, Optional
+
+#: The interpreter hands the GIL to a waiting thread at least this often while the keep-alive
+#: runs (s; Python's default is 0.005): the bound on how late a tick can start while other
+#: threads run Python code (0.5 ms: p99 1.5 ms late against 5.7 ms at the default, measured
+#: beside a 1 km planning loop).
+SWITCH_INTERVAL = 0.0005
+#: Nice value asked for the thread (refused without the privilege: then it stays as it is).
+NICE = -10
+
+
+class KeepAliveThread:
+    """Call tick() every period s from a thread of its own until stop()."""
+
+    def __init__(self, period: float, tick: Callable[[], None], name: str = 'keepalive',
+                 on_error: Optional[Callable[[BaseException], None]] = None,
+                 clock: Callable[[], float] = time.monotonic) -> None:
+        """Tick every period s; an exception from tick goes to on_error and the clock goes on."""
+        if not period > 0.0:
+            raise ValueError(f'period must be > 0, got {period}')
+        self.period = float(period)
+        self.tick = tick
+        self.name = name
+        self.on_error = on_error or (lambda error: None)
+        self.clock = clock
+        self.ticks = 0
+        self.skipped = 0
+        self.max_late = 0.0
+        self._stop = threading.Event()
+        self._thread: Optional[threading.Thread] = None
+
+    @property
+    def running(self) -> bool:
+        """Return True while the thread runs."""
+        return self._thread is not None and self._thread.is_alive()
+
+    def start(self) -> None:
+        """Start the thread (once) and shorten the interpreter's switch interval."""
+        if self._thread is not None:
+            return
+        sys.setswitchinterval(min(sys.getswitchinterval(), SWITCH_INTERVAL))
+        self._thread = threading.Thread(target=self._run, name=self.name, daemon=True)
+        self._thread.start()
+
+    def stop(self, timeout: float = 2.0) -> None:
+        """Stop ticking and wait for the thread (a tick under way is finished first)."""
+        self._stop.set()
+        if self._thread is not None and self._thread is not threading.current_thread():
+            self._thread.join(timeout)
+
+    def _run(self) -> None:
+        try:
+            os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), NICE)
+        except (AttributeError, OSError):
+            pass                 # not permitted (or not Linux): the default priority
+        start = self.clock()
+        k = 1
+        while not self._stop.is_set():
+            deadline = start + k * self.period
+            delay = deadline - self.clock()
+            if delay > 0.0 and self._stop.wait(delay):
+                break
+            late = self.clock() - deadline
+            if late > self.period:  # asleep through whole periods: skip them
+                missed = int(late // self.period)
+                self.skipped += missed
+                k += missed
+            else:
+                self.max_late = max(self.max_late, late)
+            k += 1
+            self.ticks += 1
+            try:
+                self.tick()
+            except Exception as error:  # noqa: B902 - the clock must outlive a bad tick
+                self.on_error(error)
