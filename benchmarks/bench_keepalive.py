@@ -112,6 +112,29 @@ def probe_team(size: float, teammates: int, targets: int) -> int:
     return 0
 
 
+def _instrument_priority() -> None:
+    """
+    Make the frame reader (this thread) a better clock than what it measures.
+
+    The reader shares this process with the emulator's threads and the machine with the
+    robot and the team probe: on a loaded machine its own wake-ups were late by up to 30 ms
+    (the driver's keep-alive thread, measured inside, was 5-6 ms late at p99 in the same
+    run). So it asks for real-time scheduling (else nice -10) and this process for a 0.5 ms
+    switch interval; without the privilege it stays as it is (and the numbers include its
+    delays).
+    """
+    sys.setswitchinterval(min(sys.getswitchinterval(), 0.0005))
+    try:
+        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(20))
+        return
+    except (AttributeError, OSError):
+        pass
+    try:
+        os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), -10)
+    except (AttributeError, OSError):
+        pass
+
+
 def _timed_emulator():
     """Return a started PtyEmulator whose command frames are timestamped on arrival."""
     from region_tracking.core import rmp_protocol as rp
@@ -131,6 +154,7 @@ def _timed_emulator():
             self._reader.start()
 
         def _read_loop(self):
+            _instrument_priority()
             while not self._stop.is_set():
                 try:
                     ready, _, _ = select.select([self.master], [], [], 0.05)

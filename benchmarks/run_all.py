@@ -73,9 +73,12 @@ def main(argv=None):
     parser.add_argument('--out-dir', default=HERE)
     args = parser.parse_args(argv)
     sys.path.insert(0, os.path.dirname(HERE))
+    sys.path.insert(0, HERE)
     paths = sorted(glob.glob(os.path.join(HERE, 'bench_*.py')))
     if args.only:
         paths = [p for p in paths if os.path.basename(p)[6:-3] in args.only]
+    from bench_machine import reference
+    machine_before = reference()
     results, failed = {}, []
     for path in paths:
         bench = os.path.basename(path)[6:-3]
@@ -94,7 +97,9 @@ def main(argv=None):
         print(f'   [{time.perf_counter() - start:.1f} s]', flush=True)
     meta = {'date': datetime.datetime.now().isoformat(timespec='seconds'),
             'python': platform.python_version(), 'machine': platform.machine(),
-            'cpus': os.cpu_count()}
+            'cpus': os.cpu_count(),
+            # the machine's speed before and after (bench_machine.py): compare days by it
+            'machine_reference_before': machine_before, 'machine_reference_after': reference()}
     os.makedirs(args.out_dir, exist_ok=True)
     with open(os.path.join(args.out_dir, 'results.json'), 'w', encoding='utf-8') as handle:
         json.dump({'meta': meta, 'results': results, 'failed': failed}, handle, indent=2)

@@ -38,7 +38,12 @@ from typing import Callable, Optional
 #: threads run Python code (0.5 ms: p99 1.5 ms late against 5.7 ms at the default, measured
 #: beside a 1 km planning loop).
 SWITCH_INTERVAL = 0.0005
-#: Nice value asked for the thread (refused without the privilege: then it stays as it is).
+#: Real-time (SCHED_FIFO) priority asked for the thread, as ros2_control asks for its loop;
+#: without the privilege (CAP_SYS_NICE, or an rtprio limit) the nice value below is asked,
+#: and without that the thread keeps the default. The thread sleeps between ticks, so it
+#: takes a few tenths of a millisecond of a core per tick whatever its priority.
+RT_PRIORITY = 10
+#: Nice value asked when real-time scheduling is refused.
 NICE = -10
 
 
@@ -59,6 +64,8 @@ class KeepAliveThread:
         self.ticks = 0
         self.skipped = 0
         self.max_late = 0.0
+        #: 'SCHED_FIFO 10', 'nice -10' or 'default': what the thread got (once started)
+        self.scheduling = 'not started'
         self._stop = threading.Event()
         self._thread: Optional[threading.Thread] = None
 
@@ -81,11 +88,22 @@ class KeepAliveThread:
         if self._thread is not None and self._thread is not threading.current_thread():
             self._thread.join(timeout)
 
-    def _run(self) -> None:
+    def _raise_priority(self) -> str:
+        """Ask for real-time scheduling, else a lower nice value; return what was granted."""
+        try:
+            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(RT_PRIORITY))
+            return f'SCHED_FIFO {RT_PRIORITY}'
+        except (AttributeError, OSError):
+            pass                 # not permitted (or not Linux)
         try:
             os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), NICE)
+            return f'nice {NICE}'
         except (AttributeError, OSError):
-            pass                 # not permitted (or not Linux): the default priority
+            return 'default'
+
+    def _run(self) -> None:
+        # sched_setscheduler(0) and PRIO_PROCESS with the native id act on this thread only
+        self.scheduling = self._raise_priority()
         start = self.clock()
         k = 1
         while not self._stop.is_set():
