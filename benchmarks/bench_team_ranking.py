@@ -30,7 +30,6 @@ of `make bench` (run_all skips it unless asked: RUN_TEAM_RANKING=1).
 """
 
 import argparse
-import fcntl
 import json
 import os
 import re
@@ -41,22 +40,11 @@ import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
+sys.path.insert(0, os.path.join(ROOT, 'test'))
+
+from ros_harness import _claim_domain  # noqa: E402 - the test runs' domain locks, shared
 
 STRATEGIES = ('global_max', 'horizon_cover', 'cog_following')
-_LOCK_DIR = os.path.join(tempfile.gettempdir(), 'region_tracking_domains')
-
-
-def _claim_domain() -> tuple:
-    """Lock a ROS_DOMAIN_ID no test run holds (the test harness's lock files)."""
-    os.makedirs(_LOCK_DIR, exist_ok=True)
-    for domain in range(100, 20, -1):
-        fd = os.open(os.path.join(_LOCK_DIR, f'{domain}.lock'), os.O_CREAT | os.O_RDWR)
-        try:
-            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
-            return domain, fd
-        except OSError:
-            os.close(fd)
-    raise RuntimeError('no free ROS_DOMAIN_ID')
 
 
 def dds_run(strategy: str, seed: int, duration: float, rtf: float, domain: int) -> float:
