@@ -32,6 +32,7 @@ import os
 import re
 import signal
 import sys
+import threading
 import time
 from typing import Any, Callable, Optional, Sequence, Union
 
@@ -364,6 +365,11 @@ def make_executor():
     return EventsExecutor()
 
 
+#: Set once a stop signal came (StopRequest): threads that outlive the executor, such as the
+#: RMP driver's keep-alive, read it to command zero at once instead of the last command.
+STOPPING = threading.Event()
+
+
 class StopRequest:
     """
     SIGINT and SIGTERM as a flag: the first asks the spin loop to stop, later ones are ignored.
@@ -389,6 +395,7 @@ class StopRequest:
 
     def _on_signal(self, signum, frame) -> None:
         self.requested = True
+        STOPPING.set()
         _ignore_stop_signals()
         # A clean-up that hangs (not seen on the LeanExecutor; see make_executor) prints
         # every thread's stack once, so the cause can be read from the log.

@@ -49,7 +49,7 @@ from region_tracking.drivers.transport import Backoff
 from region_tracking.nodes import convert
 from region_tracking.nodes.common import (add_combination_check, config_from,
                                           declare_parameters, DRIVER_QOS, param_specs,
-                                          RELIABLE_QOS, run_node, validate_config)
+                                          RELIABLE_QOS, run_node, STOPPING, validate_config)
 from region_tracking.nodes.guard import GuardedNode
 from region_tracking.nodes.tf import TfBroadcaster, transform as tf_transform
 from sensor_msgs.msg import BatteryState, Imu
@@ -212,6 +212,10 @@ class RmpDriverNode(GuardedNode):
             self._keepalive_locked()
 
     def _keepalive_locked(self) -> None:
+        if STOPPING.is_set():
+            # Ctrl-C / SIGTERM: the process is stopping; the keep-alive outlives the
+            # executor for a moment, and sends zero in it, not the last command
+            self.shaper.stop()
         if not self.link.streaming:
             # A base we do not hear from gets only zero (keepalive); motion restarts from
             # zero, ramped, with the next cmd_vel once status flows again.
