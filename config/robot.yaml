@@ -15,6 +15,7 @@
     # Directory of the per-node defaults <executable>.yaml; '' = the package's config/
     #   directory. (read-only)
     config_dir: ''
-    # With the driver: spin it on its own executor thread, so planning never delays the RMP
-    #   keep-alive (false: one executor for every node). (read-only)
+    # With the driver: spin it on its own executor thread, so planning never delays its
+    #   odometry and services (false: one executor for every node; the keep-alive has a
+    #   thread of its own either way). (read-only)
     driver_thread: true

@@ -82,8 +82,9 @@ class RobotConfig:
     config_dir: str = param('', "Directory of the per-node defaults <executable>.yaml; '' = "
                             "the package's config/ directory.", read_only=True)
     driver_thread: bool = param(True, 'With the driver: spin it on its own executor thread, '
-                                'so planning never delays the RMP keep-alive (false: one '
-                                'executor for every node).', read_only=True)
+                                'so planning never delays its odometry and services (false: '
+                                'one executor for every node; the keep-alive has a thread of '
+                                'its own either way).', read_only=True)
 
     def validate(self) -> None:
         """Raise ValueError unless nodes is a non-empty subset of the team nodes."""
