@@ -200,18 +200,3 @@ def test_with_line_of_sight_a_target_behind_the_wall_is_not_covered():
     assert seeing[0, 0, 0].tolist() == [False, True]
     assert space.clear(robot, open_side[None]).tolist() == [True]
     assert space.clear(robot, behind[None]).tolist() == [False]
-
-
-def test_exploration_does_not_count_space_behind_a_wall_as_seen():
-    """A robot next to the wall sees its own side; the lattice cells beyond stay unseen."""
-    from region_tracking.core.strategy.horizon_cover import HorizonCover
-    grid, occupied = _wall_world()
-    space = FreeSpace(grid, occupied)
-    xs = np.array([21.0, 29.0, 25.5])   # lattice centres: own side, behind the wall, in it
-    ys = np.array([10.0])
-    near = np.ones((1, 3), dtype=bool)
-    seen = HorizonCover._in_sight(space, 23.0, 10.0, xs, ys, near)
-    assert seen.tolist() == [[True, False, True]]
-    open_space = FreeSpace(grid, np.zeros(grid.shape, dtype=bool))
-    assert HorizonCover._in_sight(open_space, 23.0, 10.0, xs, ys, near).all()
-    assert not HorizonCover._in_sight(space, 23.0, 10.0, xs, ys, ~near).any()

@@ -210,29 +210,6 @@ class HorizonCover(Strategy):
         return xy, v, weights
 
     # exploration ----------------------------------------------------------------------------
-    @staticmethod
-    def _in_sight(space, x: float, y: float, xs: np.ndarray, ys: np.ndarray,
-                  near: np.ndarray) -> np.ndarray:
-        """
-        Return which lattice cells of near a robot at (x, y) sees on the map (ny, nx) bool.
-
-        A cell is seen when the line to its centre crosses no wall; a cell whose centre is in
-        a wall counts as seen when in range (it cannot be looked into, and must not draw the
-        robot to it as unexplored).
-        """
-        rows, cols = np.nonzero(near)
-        out = np.zeros(near.shape, dtype=bool)
-        if len(rows) == 0:
-            return out
-        centres = np.column_stack([xs[cols], ys[rows]])
-        g = space.grid
-        cc = np.clip(np.floor((centres[:, 0] - g.xmin) / g.resolution).astype(int), 0, g.nx - 1)
-        cr = np.clip(np.floor((centres[:, 1] - g.ymin) / g.resolution).astype(int), 0, g.ny - 1)
-        walled = space.occupied[cr, cc]
-        start = np.repeat([[x, y]], len(centres), axis=0)
-        out[rows, cols] = walled | space.clear(start, centres)
-        return out
-
     def _bonus(self, mem: Memory, grid, robots_xy: np.ndarray, now: float,
                plan_xy: np.ndarray, travel: Optional[PathTravel] = None):
         s = self.settings
@@ -245,10 +222,7 @@ class HorizonCover(Strategy):
         xs = xmin + (np.arange(nx) + 0.5) * cell
         ys = ymin + (np.arange(ny) + 0.5) * cell
         for x, y in robots_xy:
-            near = (ys[:, None] - y) ** 2 + (xs[None, :] - x) ** 2 <= s.sensing_range ** 2
-            if travel is not None:
-                near &= self._in_sight(travel.space, x, y, xs, ys, near)
-            mem.seen[near] = now
+            mem.seen[(ys[:, None] - y) ** 2 + (xs[None, :] - x) ** 2 <= s.sensing_range ** 2] = now
         worth = s.explore_weight * np.clip((now - mem.seen) / s.explore_tau, 0.0, 1.0)
 
         def bonus(cand: np.ndarray) -> np.ndarray:
