@@ -186,6 +186,7 @@ def test_serial_motion_timeout_garbage_and_bad_input(ros_env, tmp_path):
     # the keep-alive thread's own account (drivers/keepalive.py)
     assert int(values['keepalive_ticks']) > 0 and float(values['keepalive_max_late_ms']) >= 0.0
     assert int(values['keepalive_skipped']) >= 0
+    assert values['keepalive_scheduling'] in ('SCHED_FIFO 10', 'nice -10', 'default')
     battery = echo(ros_env, 'battery', 'sensor_msgs/msg/BatteryState', '--count', '1')
     bat = wait_message(battery, lambda m: True)
     assert bat['voltage'] == 72.0 and abs(bat['percentage'] - 0.6) < 1e-6

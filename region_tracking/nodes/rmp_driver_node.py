@@ -359,6 +359,7 @@ class RmpDriverNode(GuardedNode):
             'keepalive_ticks': self.keepalive.ticks,
             'keepalive_max_late_ms': f'{1e3 * self.keepalive.max_late:.1f}',
             'keepalive_skipped': self.keepalive.skipped,
+            'keepalive_scheduling': self.keepalive.scheduling,
         }
         values.update(stats)
         if s is not None:
