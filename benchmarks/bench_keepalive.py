@@ -123,16 +123,10 @@ def _instrument_priority() -> None:
     switch interval; without the privilege it stays as it is (and the numbers include its
     delays).
     """
-    sys.setswitchinterval(min(sys.getswitchinterval(), 0.0005))
-    try:
-        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(20))
-        return
-    except (AttributeError, OSError):
-        pass
-    try:
-        os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), -10)
-    except (AttributeError, OSError):
-        pass
+    from region_tracking.drivers.keepalive import (raise_thread_priority,
+                                                   shorten_switch_interval, SWITCH_INTERVAL)
+    shorten_switch_interval(SWITCH_INTERVAL)
+    raise_thread_priority(20, -10)
 
 
 def _timed_emulator():

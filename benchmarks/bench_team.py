@@ -66,6 +66,7 @@ def probe_latency(jumps: int, period: float) -> int:
     from geometry_msgs.msg import Pose, PoseArray, PoseStamped
     from nav_msgs.msg import Odometry
     import rclpy
+    from region_tracking.core.geometry import Pose2D, to_global
     from region_tracking.nodes.common import RELIABLE_QOS, SENSOR_QOS
 
     rclpy.init()
@@ -77,10 +78,8 @@ def probe_latency(jumps: int, period: float) -> int:
 
     def next_place(x, y, yaw):
         """Return the first place inside the world at least 8 m from the current target."""
-        c, s = math.cos(yaw), math.sin(yaw)
         xmin, ymin, xmax, ymax = WORLD
-        for local in places:
-            world = (x + c * local[0] - s * local[1], y + s * local[0] + c * local[1])
+        for world in (tuple(map(float, p)) for p in to_global(Pose2D(x, y, yaw), places)):
             inside = (xmin + WORLD_MARGIN <= world[0] <= xmax - WORLD_MARGIN
                       and ymin + WORLD_MARGIN <= world[1] <= ymax - WORLD_MARGIN)
             if inside and (state['target'] is None or math.dist(world, state['target']) >= 8.0):

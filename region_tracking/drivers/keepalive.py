@@ -47,6 +47,31 @@ RT_PRIORITY = 10
 NICE = -10
 
 
+def shorten_switch_interval(interval: float) -> None:
+    """Make the interpreter hand the GIL over at least every interval s (never longer)."""
+    sys.setswitchinterval(min(sys.getswitchinterval(), interval))
+
+
+def raise_thread_priority(rt_priority: Optional[int], nice: int) -> str:
+    """
+    Ask for SCHED_FIFO rt_priority for the calling thread (None: do not), else nice.
+
+    Return what was granted: 'SCHED_FIFO <p>', 'nice <n>' or 'default' (neither permitted,
+    or not Linux). Both calls act on the calling thread only (pid 0, the native thread id).
+    """
+    if rt_priority is not None:
+        try:
+            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(rt_priority))
+            return f'SCHED_FIFO {rt_priority}'
+        except (AttributeError, OSError):
+            pass                 # not permitted (or not Linux)
+    try:
+        os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), nice)
+        return f'nice {nice}'
+    except (AttributeError, OSError):
+        return 'default'
+
+
 class KeepAliveThread:
     """Call tick() every period s from a thread of its own until stop()."""
 
@@ -78,7 +103,7 @@ class KeepAliveThread:
         """Start the thread (once) and shorten the interpreter's switch interval."""
         if self._thread is not None:
             return
-        sys.setswitchinterval(min(sys.getswitchinterval(), SWITCH_INTERVAL))
+        shorten_switch_interval(SWITCH_INTERVAL)
         self._thread = threading.Thread(target=self._run, name=self.name, daemon=True)
         self._thread.start()
 
@@ -88,22 +113,8 @@ class KeepAliveThread:
         if self._thread is not None and self._thread is not threading.current_thread():
             self._thread.join(timeout)
 
-    def _raise_priority(self) -> str:
-        """Ask for real-time scheduling, else a lower nice value; return what was granted."""
-        try:
-            os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(RT_PRIORITY))
-            return f'SCHED_FIFO {RT_PRIORITY}'
-        except (AttributeError, OSError):
-            pass                 # not permitted (or not Linux)
-        try:
-            os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), NICE)
-            return f'nice {NICE}'
-        except (AttributeError, OSError):
-            return 'default'
-
     def _run(self) -> None:
-        # sched_setscheduler(0) and PRIO_PROCESS with the native id act on this thread only
-        self.scheduling = self._raise_priority()
+        self.scheduling = raise_thread_priority(RT_PRIORITY, NICE)
         start = self.clock()
         k = 1
         while not self._stop.is_set():

@@ -204,7 +204,9 @@ class RmpDriverNode(GuardedNode):
             self.get_logger().warning(f'cmd_vel dropped: {reason}', throttle_duration_sec=5.0)
 
     def _on_tick_error(self, error: BaseException) -> None:
-        self.get_logger().error(f'keep-alive tick failed: {error!r}', throttle_duration_sec=5.0)
+        # the guard's throttled report (traceback the first time, then counts), as for any
+        # callback; the keep-alive thread goes on either way
+        self._failures().report(error, 'keep-alive tick', self)
 
     def _on_keepalive(self) -> None:
         """Send the shaped command (zero without a streaming base); keep-alive thread."""

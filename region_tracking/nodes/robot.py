@@ -43,6 +43,7 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 
 from region_tracking.core.params import param
+from region_tracking.drivers.keepalive import raise_thread_priority
 from region_tracking.nodes.common import (add_combination_check, declare_parameters,
                                           param_specs, ParameterError, spin_nodes,
                                           stopped_while_starting, validate_config)
@@ -193,10 +194,9 @@ def main(args: Optional[list[str]] = None) -> int:
     return 0
 
 
-#: With the driver thread: the interpreter hands the GIL over at least this often (s; Python's
-#: default is 0.005), so a keep-alive due while a plan runs Python code waits at most that.
-SWITCH_INTERVAL = 0.001
 #: Nice value asked for the driver thread (refused without the privilege: then it stays 0).
+#: The interpreter's switch interval is already short: the driver's keep-alive thread
+#: (drivers/keepalive.py) shortened it when the driver node was built.
 DRIVER_NICE = -10
 
 
@@ -204,13 +204,9 @@ def spin_in_thread(node: Node) -> tuple:
     """Spin node on its own LeanExecutor in a daemon thread; return (executor, thread)."""
     executor = LeanExecutor()
     executor.add_node(node)
-    sys.setswitchinterval(min(sys.getswitchinterval(), SWITCH_INTERVAL))
 
     def run() -> None:
-        try:
-            os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), DRIVER_NICE)
-        except (AttributeError, OSError):
-            pass                 # not permitted (or not Linux): the default priority
+        raise_thread_priority(None, DRIVER_NICE)
         try:
             executor.spin()
         except ExternalShutdownException:
