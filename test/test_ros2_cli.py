@@ -414,7 +414,11 @@ def test_team_record_line_from_readme(team):
     assert re.search(r'offered_qos_profiles:\s*\n\s*- ', metadata) and \
         'reliability: reliable' in metadata, metadata[:3000]
     shutil.rmtree(os.path.join(ros2.home, 'team_bag'))
-    echo = ros2.run(*bash(README_GOAL_ECHO.replace('echo', 'echo --once')), timeout=60)
+    for _ in range(3):  # the CLI's new daemon may not have discovered the topic yet
+        echo = ros2.run(*bash(README_GOAL_ECHO.replace('echo', 'echo --once')), timeout=60)
+        if 'does not appear to be published yet' not in echo.stdout:
+            break
+        time.sleep(2.0)
     assert 'frame_id: map' in echo.stdout, echo.stdout
     described = ros2.run(*bash(README_DESCRIBE), timeout=60).stdout
     assert re.search(r'Min value: .*\n.*Max value: ', described), described
