@@ -252,13 +252,15 @@ finite = st.floats(allow_nan=True, allow_infinity=True, width=32)
 
 
 @settings(max_examples=80, deadline=None)
-@given(st.lists(finite, min_size=360, max_size=360), finite, finite, finite,
+@given(st.lists(finite, min_size=1, max_size=72), finite, finite, finite,
        st.floats(-2.0, 2.0))
-def test_any_input_gives_finite_justified_commands(ranges, x, y, yaw, speed):
+def test_any_input_gives_finite_justified_commands(beams, x, y, yaw, speed):
+    # up to 72 drawn ranges repeated around the 360 beams: a full 360-float list per example
+    # overran Hypothesis' input buffer often enough to fail its filter health check
     nav = VfhPlus()
     nav.set_goal(3.0, 4.0, 0.0)
     pose = Pose2D(x, y, yaw)
-    nav.add_scan(pose, ANGLES, np.asarray(ranges, dtype=float), 0.05, 30.0)
+    nav.add_scan(pose, ANGLES, np.resize(np.asarray(beams, dtype=float), 360), 0.05, 30.0)
     cmd = nav.compute(pose, speed, 1.0)
     assert math.isfinite(cmd.linear) and math.isfinite(cmd.angular)
     p = nav.params
