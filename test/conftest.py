@@ -34,6 +34,16 @@ def ros_env():
         env.close()
 
 
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    """On a failed test that used ros_env, add the domain's and the machine's state."""
+    outcome = yield
+    report = outcome.get_result()
+    env = getattr(item, 'funcargs', {}).get('ros_env')
+    if report.when == 'call' and report.failed and isinstance(env, RosEnv):
+        report.sections.append(('DDS state at the failure', env.state()))
+
+
 @pytest.fixture(scope='session')
 def colcon_install(tmp_path_factory):
     """Build the package once per session with colcon in a temporary workspace."""

@@ -16,35 +16,43 @@
 The one helper for tests that use DDS: isolation and processes that always stop.
 
 Every :class:`RosEnv` takes its own ROS_DOMAIN_ID (held by a lock file, so parallel test
-runs never share one), a temporary ROS_HOME / ROS_LOG_DIR, and localhost-only discovery.
+runs never share one; consecutive environments take different ones, so nothing a test left
+behind reaches the next), a temporary ROS_HOME / ROS_LOG_DIR, and localhost-only discovery.
 Children run with this interpreter (the venv's), and :meth:`RosEnv.stop_all` stops them with
 SIGINT, then SIGTERM, then SIGKILL plus removal of the Fast DDS shared memory they left.
+:meth:`RosEnv.close` then kills whatever still runs with the environment's ROS_HOME (a child's
+own children) and warns about it.
 """
 
 from __future__ import annotations
 
 import fcntl
+import itertools
 import os
 import queue
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
 import threading
 import time
 from typing import Optional
+import warnings
 
-from region_tracking.tools.processes import stop_process
+from region_tracking.tools.processes import remove_orphan_shm, stop_process
 
 DOMAIN_RANGE = range(20, 101)
 _LOCK_DIR = os.path.join(tempfile.gettempdir(), 'region_tracking_domains')
+#: environments made by this test run so far: each starts its search one domain further on
+_CLAIMS = itertools.count()
 
 
 def _claim_domain() -> tuple[int, int]:
     """Lock and return (domain_id, lock_fd) for a domain no other test run holds."""
     os.makedirs(_LOCK_DIR, exist_ok=True)
-    start = os.getpid() % len(DOMAIN_RANGE)
+    start = (os.getpid() + 7 * next(_CLAIMS)) % len(DOMAIN_RANGE)
     for offset in range(len(DOMAIN_RANGE)):
         domain = DOMAIN_RANGE[(start + offset) % len(DOMAIN_RANGE)]
         fd = os.open(os.path.join(_LOCK_DIR, f'{domain}.lock'), os.O_CREAT | os.O_RDWR)
@@ -112,7 +120,6 @@ class RosProcess:
 
     def stop(self, grace: float = 10.0) -> Optional[int]:
         """Stop: SIGINT, then SIGTERM, then SIGKILL and shared-memory clean-up."""
-        self.popen.started_at = self.started
         code = stop_process(self.popen, grace)
         self._reader.join(timeout=2.0)
         return code
@@ -123,6 +130,7 @@ class RosEnv:
 
     def __init__(self) -> None:
         self.domain_id, self._lock_fd = _claim_domain()
+        remove_orphan_shm()   # what earlier SIGKILLed processes left (on any domain)
         self.home = tempfile.mkdtemp(prefix='rt_ros_home_')
         self.env = dict(os.environ)
         self.env.update({
@@ -159,8 +167,64 @@ class RosEnv:
         for proc in reversed(self.processes):
             proc.stop()
 
+    def leftovers(self) -> list[tuple[int, str]]:
+        """(pid, command line) of live processes with this environment's ROS_HOME."""
+        found = []
+        mark = b'ROS_HOME=' + self.home.encode() + b'\0'
+        for pid in filter(str.isdigit, os.listdir('/proc')):
+            if int(pid) == os.getpid():
+                continue
+            try:
+                with open(f'/proc/{pid}/environ', 'rb') as environ:
+                    if mark not in environ.read() + b'\0':
+                        continue
+                with open(f'/proc/{pid}/cmdline', 'rb') as cmdline:
+                    found.append((int(pid), cmdline.read().replace(b'\0', b' ').decode()))
+            except OSError:
+                continue
+        return found
+
+    def state(self) -> str:
+        """Describe the machine and this domain in a few lines, for a failed test's report."""
+        base = 7400 + 250 * self.domain_id
+        ids = set()
+        for table in ('/proc/net/udp', '/proc/net/udp6'):
+            try:
+                with open(table, encoding='ascii') as udp:
+                    ports = [int(line.split()[1].rsplit(':', 1)[1], 16)
+                             for line in list(udp)[1:]]
+            except (OSError, IndexError, ValueError):
+                continue
+            ids.update((port - base - 10) // 2 for port in ports
+                       if base + 10 <= port < base + 250 and port % 2 == 0)
+        try:
+            shm = [n for n in os.listdir('/dev/shm') if 'fastrtps' in n]
+            usage = shutil.disk_usage('/dev/shm')
+            shm_line = (f'/dev/shm: {len(shm)} Fast DDS files, {usage.used >> 20} MiB used of '
+                        f'{usage.total >> 20} MiB')
+        except OSError as error:
+            shm_line = f'/dev/shm: {error}'
+        lines = [f'ROS_DOMAIN_ID {self.domain_id}: participant ids bound {sorted(ids)}',
+                 'load average ' + ' '.join(f'{x:.2f}' for x in os.getloadavg()),
+                 shm_line]
+        lines += [f'{p.name}: pid {p.popen.pid}, '
+                  + ('running' if p.alive() else f'exit {p.popen.returncode}')
+                  for p in self.processes]
+        return '\n'.join(lines)
+
     def close(self) -> None:
         """Stop everything, release the domain id and remove the temporary ROS_HOME."""
         self.stop_all()
+        left = self.leftovers()
+        for pid, _ in left:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except OSError:
+                pass
+        if left:
+            time.sleep(0.5)
+            remove_orphan_shm()
+            warnings.warn('processes left running after the test, killed: '
+                          + '; '.join(f'{pid} {cmd[:120]}' for pid, cmd in left))
         os.close(self._lock_fd)
         shutil.rmtree(self.home, ignore_errors=True)

@@ -129,7 +129,7 @@ def test_killed_robot_is_forgotten_and_new_robot_joins(ros_env, tmp_path):
         assert proc.alive(), proc.output[-3000:]
     ros_env.processes[0].stop()
     ros_env.stop_all()
-    remove_orphan_shm(victim.started)
+    remove_orphan_shm()
     for proc in robots.values():
         assert proc.popen.returncode == 0, proc.output[-3000:]
         assert 'Traceback' not in proc.output, proc.output[-3000:]
