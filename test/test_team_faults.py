@@ -75,6 +75,27 @@ def wait_after(proc, first, then, timeout=90.0):
                          + proc.output[-3000:])
 
 
+def wait_moved(ros_env, name, distance=1.5, timeout=120.0):
+    """Wait until robot name's team/pose is distance m from its first one (net, not noise)."""
+    echo = ros_env.start_module(TOPIC, 'echo', f'/{name}/team/pose',
+                                'geometry_msgs/msg/PoseWithCovarianceStamped', '--reliable',
+                                name=f'{name}_pose')
+    deadline = time.monotonic() + timeout
+    first, moved = None, 0.0
+    while time.monotonic() < deadline and echo.alive():
+        for line in list(echo.lines):
+            if line.startswith('{'):
+                p = json.loads(line)['pose']['pose']['position']
+                first = first or (p['x'], p['y'])
+                moved = max(moved, math.hypot(p['x'] - first[0], p['y'] - first[1]))
+        if moved >= distance:
+            echo.stop()
+            return
+        time.sleep(0.5)
+    echo.stop()
+    raise AssertionError(f'{name} moved {moved:.2f} m (< {distance} m) in {timeout} s')
+
+
 def goals_between(run, name, start, end):
     """Return the (K, 2) goals robot name published in sim time [start, end] (bag time)."""
     goals = np.array(run.robots[name].goal, dtype=float).reshape(-1, 3)
@@ -125,6 +146,8 @@ def test_killed_robot_is_forgotten_and_new_robot_joins(ros_env, tmp_path):
     echo = ros_env.start_module(TOPIC, 'echo', '/robot4/goal_pose',
                                 'geometry_msgs/msg/PoseStamped', '--count', '10', '--reliable')
     assert echo.wait_exit(timeout=120) == 0, echo.output
+    # ... and until robot4 has driven (on a loaded machine ten goals can come before that)
+    wait_moved(ros_env, 'robot4')
     for proc in robots.values():
         assert proc.alive(), proc.output[-3000:]
     ros_env.processes[0].stop()
