@@ -28,6 +28,7 @@ from __future__ import annotations
 
 import fcntl
 import itertools
+import json
 import os
 import queue
 import re
@@ -38,7 +39,7 @@ import sys
 import tempfile
 import threading
 import time
-from typing import Optional
+from typing import Callable, Optional
 import warnings
 
 from region_tracking.tools.processes import remove_orphan_shm, stop_process
@@ -111,6 +112,31 @@ class RosProcess:
                 return match
         raise AssertionError(f'{self.name}: no line matching {pattern!r} within {timeout} s; '
                              f'exit={self.popen.poll()}; output:\n{self.output[-4000:]}')
+
+    def messages(self) -> list[dict]:
+        """Return the JSON messages a topic echo printed so far (one per '{' line)."""
+        out = []
+        for line in list(self.lines):
+            if line.startswith('{'):
+                try:
+                    out.append(json.loads(line))
+                except ValueError:
+                    pass
+        return out
+
+    def wait_message(self, predicate: Callable[[list[dict]], bool],
+                     timeout: float = 60.0) -> list[dict]:
+        """Wait until predicate(messages so far) is true; return those messages."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            msgs = self.messages()
+            if predicate(msgs):
+                return msgs
+            if not self.alive():
+                break
+            time.sleep(0.2)
+        raise AssertionError(f'{self.name}: no matching messages within {timeout} s; last: '
+                             f'{self.messages()[-3:]}')
 
     def wait_exit(self, timeout: float = 30.0) -> int:
         """Wait for the process to exit by itself; return its exit code."""

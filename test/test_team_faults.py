@@ -80,20 +80,16 @@ def wait_moved(ros_env, name, distance=1.5, timeout=120.0):
     echo = ros_env.start_module(TOPIC, 'echo', f'/{name}/team/pose',
                                 'geometry_msgs/msg/PoseWithCovarianceStamped', '--reliable',
                                 name=f'{name}_pose')
-    deadline = time.monotonic() + timeout
-    first, moved = None, 0.0
-    while time.monotonic() < deadline and echo.alive():
-        for line in list(echo.lines):
-            if line.startswith('{'):
-                p = json.loads(line)['pose']['pose']['position']
-                first = first or (p['x'], p['y'])
-                moved = max(moved, math.hypot(p['x'] - first[0], p['y'] - first[1]))
-        if moved >= distance:
-            echo.stop()
-            return
-        time.sleep(0.5)
-    echo.stop()
-    raise AssertionError(f'{name} moved {moved:.2f} m (< {distance} m) in {timeout} s')
+
+    def far_enough(msgs):
+        xy = [(m['pose']['pose']['position']['x'], m['pose']['pose']['position']['y'])
+              for m in msgs]
+        return any(math.dist(p, xy[0]) >= distance for p in xy)
+
+    try:
+        echo.wait_message(far_enough, timeout)
+    finally:
+        echo.stop()
 
 
 def goals_between(run, name, start, end):
