@@ -126,7 +126,8 @@ def sample_cpu(pid: int, window: float, profile: bool = False,
               'profile': None}
     if spy is not None:
         spy.wait(timeout=window + 30)
-        result['profile'] = top_functions(raw) if os.path.exists(raw) else None
+        result['profile'] = (top_functions(raw, int(os.environ.get('BENCH_TOP', '12')))
+                             if os.path.exists(raw) else None)
     return result
 
 
