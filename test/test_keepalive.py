@@ -12,7 +12,7 @@
 # See the License for the specific language governing permissions and
 # limitations under the License.
 
-"""The keep-alive clock (drivers/keepalive.py): ticks, a failing tick, skipped periods, stop."""
+"""The keep-alive clock (drivers/keepalive.py): ticks, failing ticks, skips, deadlines, stop."""
 
 import sys
 import threading
@@ -85,6 +85,53 @@ def test_periods_slept_through_are_skipped_not_caught_up():
     assert _wait_for(lambda: not clock.running)
     assert clock.skipped == 2
     assert ticks == [0.25, 1.25, 1.5]
+
+
+def test_the_tick_knows_its_deadline_and_the_next():
+    """The deadline and the next one as the tick sees them; after skipped periods, the last."""
+    now = [10.0]
+    seen = []
+    clock = None
+
+    def tick():
+        seen.append((now[0], clock.deadline, clock.next_deadline))
+        if len(seen) == 2:
+            now[0] += 0.9            # the next wakes at 11.05: 10.75 slept through, 11.0 due
+        elif len(seen) == 4:
+            clock._stop.set()
+        now[0] += 0.1 if len(seen) < 2 else 0.05
+
+    clock = KeepAliveThread(0.25, tick, clock=lambda: now[0])
+    assert clock.deadline is None and clock.next_deadline is None
+    clock.start()
+    assert _wait_for(lambda: not clock.running)
+    # start 10.0; the fake clock stands still while the thread waits, so every tick comes
+    # at the fake time it was left at
+    assert [(d, n) for _, d, n in seen] == [(10.25, 10.5), (10.5, 10.75), (11.0, 11.25),
+                                            (11.25, 11.5)]
+    assert clock.skipped == 1
+    # the next deadline a tick is told is, float for float, the deadline of the next tick
+    # (unless the thread sleeps through it)
+    assert seen[0][2] == seen[1][1] and seen[2][2] == seen[3][1]
+
+
+def test_deadlines_on_the_real_clock():
+    """Each tick serves a deadline at or before it; the next is one period later."""
+    seen = []
+    clock = None
+
+    def tick():
+        seen.append((clock.clock(), clock.deadline, clock.next_deadline))
+
+    clock = KeepAliveThread(0.01, tick)
+    try:
+        clock.start()
+        assert _wait_for(lambda: len(seen) >= 5)
+    finally:
+        clock.stop()
+    for at, deadline, following in seen:
+        assert at >= deadline - 1e-3               # Event.wait does not return early
+        assert following == pytest.approx(deadline + 0.01)
 
 
 def test_period_must_be_positive():

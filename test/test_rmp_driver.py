@@ -18,6 +18,7 @@ rmp_driver end to end over real DDS against the RMP emulator, on a pty and on CA
 Every process is separate: the emulator console script (a pty the driver opens by a real tty
 path, or a python-can udp_multicast bus), the driver node, and the topic tool / probe.
 Waits are on messages and log lines with generous timeouts; nothing asserts on timing.
+The keep-alive's prepared frames are checked in process, on a hand-driven clock.
 """
 
 import json
@@ -35,10 +36,12 @@ import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 from region_tracking.core import rmp_protocol as rp
+from region_tracking.core.rmp_kinematics import CommandShaper
 from region_tracking.nodes.common import RELIABLE_QOS, SENSOR_QOS
 from region_tracking.nodes.rmp_driver_node import RmpDriverNode
 from region_tracking.sim.rmp_base_model import RmpEmulator
 from region_tracking.tools.rmp_emulator import CanEmulator
+from std_srvs.srv import Trigger
 
 pytestmark = pytest.mark.ros
 
@@ -186,6 +189,8 @@ def test_serial_motion_timeout_garbage_and_bad_input(ros_env, tmp_path):
     # the keep-alive thread's own account (drivers/keepalive.py)
     assert int(values['keepalive_ticks']) > 0 and float(values['keepalive_max_late_ms']) >= 0.0
     assert int(values['keepalive_skipped']) >= 0
+    assert float(values['keepalive_max_write_late_ms']) >= 0.0
+    assert int(values['keepalive_prepared_frames']) + int(values['keepalive_computed_frames']) > 0
     assert values['keepalive_scheduling'] in ('SCHED_FIFO 10', 'nice -10', 'default')
     battery = echo(ros_env, 'battery', 'sensor_msgs/msg/BatteryState', '--count', '1')
     bat = wait_message(battery, lambda m: True)
@@ -322,6 +327,9 @@ def test_in_process_node_on_virtual_can(ros_env, monkeypatch):
             time.sleep(0.05)
         assert odoms and odoms[-1].twist.twist.linear.x > 0.59
         assert odoms[-1].pose.pose.position.x > 0.0
+        # the keep-alive sent frames prepared ahead (after a write or a cmd_vel; the
+        # configuration commands went in them too)
+        assert node._prepared_sent > 0
     finally:
         executor.shutdown()
         for n in (node, probe_node):
@@ -345,3 +353,196 @@ def test_no_hardware_retries_and_exits_cleanly(ros_env, tmp_path):
     assert values['open'] == 'False' and int(values['open_failures']) >= 1
     assert driver.alive()
     assert driver.stop() == 0 and 'Traceback' not in driver.output
+
+
+class _FakeLink:
+    """An RmpLink stand-in: records what is sent, and checks the locks held meanwhile."""
+
+    def __init__(self, node):
+        self.node = node
+        self.streaming = True
+        self.is_open = True
+        self.losses = 0
+        self.sent = []
+        self.transport = type('T', (), {'description': 'fake'})()
+
+    def send(self, msg):
+        # the write happens outside the command lock, inside the frame-order lock
+        assert not self.node._command_lock.locked()
+        assert self.node._send_lock.locked()
+        self.sent.append(msg)
+        return True
+
+    def stats(self):
+        return {'streaming': self.streaming, 'last_error': ''}
+
+    def stop(self, send_zero=True):
+        pass
+
+
+class _FakeKeepAlive:
+    """The keep-alive's deadlines, set by the test; tick() runs the node's tick at one."""
+
+    def __init__(self, node, clock, period=0.05):
+        self.node, self.clock, self.period = node, clock, period
+        self.deadline = None
+        self.next_deadline = 1.0
+        self.ticks = self.skipped = 0
+        self.max_late = 0.0
+        self.scheduling = 'fake'
+
+    def tick(self, late=0.0, skip=0):
+        self.deadline = self.next_deadline + skip * self.period
+        self.next_deadline = self.deadline + self.period
+        self.clock[0] = self.deadline + late
+        self.ticks += 1
+        self.node._on_keepalive()
+        return self.node.link.sent[-1] if self.node.link.sent else None
+
+    def stop(self):
+        pass
+
+
+def _frame(shaped, config=(rp.CFG_NONE, 0), rmp=rp.rmp_type('rmp200')):
+    return rp.command_message(shaped.linear, shaped.angular, rmp, *config)
+
+
+def test_keepalive_prepared_frames_on_a_fake_link(ros_env, monkeypatch, tmp_path):
+    """
+    The keep-alive sends the frame prepared ahead when nothing changed since, else computes it.
+
+    The prepared frame is what the shaper gives at the deadline; every change (cmd_vel,
+    ~/stop, parameters, a config command, the link, another deadline, motor_timeout passed at
+    the real time of the tick) gives the frame computed at the tick.
+    """
+    for key in ('ROS_HOME', 'ROS_LOG_DIR', 'ROS_AUTOMATIC_DISCOVERY_RANGE'):
+        monkeypatch.setenv(key, ros_env.env[key])
+    context = rclpy.Context()
+    rclpy.init(context=context, domain_id=ros_env.domain_id)
+    node = None
+    try:
+        node = RmpDriverNode(context=context, parameter_overrides=[
+            Parameter('port', value=str(tmp_path / 'no-such-tty')),
+            Parameter('reconnect_initial', value=60.0), Parameter('reconnect_max', value=60.0)])
+        node.keepalive.stop()
+        node.link.stop(send_zero=False)
+        clock = [0.0]
+        node._now = lambda: clock[0]
+        node.link = link = _FakeLink(node)
+        node.keepalive = ka = _FakeKeepAlive(node, clock)
+        # the reference: the shaper as the keep-alive drives it, stepped at the same times
+        ref = CommandShaper(1.0, 1.0, 1.0, 2.0, 0.5)
+
+        def counts():
+            return node._prepared_sent, node._computed_sent
+
+        def twist(x):
+            msg = Twist()
+            msg.linear.x = x
+            return msg
+
+        assert ka.tick() == _frame(ref.step(1.0)) and counts() == (0, 1)   # nothing prepared
+        assert ka.tick(late=0.004) == _frame(ref.step(1.05)) and counts() == (1, 1)
+
+        clock[0] = 1.06                                      # a cmd_vel between two ticks
+        node._on_cmd_vel(twist(0.5))
+        ref.request(0.5, 0.0, 1.06)
+        assert node._prepared.deadline == 1.1                # prepared again, by the callback
+        for i in range(3):                                   # sent as prepared, at deadlines
+            sent = ka.tick(late=0.003)
+            expected = ref.step(ka.deadline)
+            assert sent == _frame(expected) and expected.linear > 0.0
+        assert counts() == (4, 1)
+        assert node.shaper.output == ref.output
+
+        # a tick after a skipped deadline: the frame prepared for the skipped one is not sent
+        sent = ka.tick(skip=1, late=0.001)
+        assert sent == _frame(ref.step(ka.deadline + 0.001)) and counts() == (4, 2)
+
+        # motor_timeout: the last request was at 1.06; the deadline 1.55 is within 0.5 s of
+        # it, but the tick comes at 1.57: zero, as the step at the tick gives
+        while ka.next_deadline < 1.55 - 1e-6:
+            ka.tick()
+            ref.step(ka.deadline)
+        assert ka.next_deadline == pytest.approx(1.55)
+        assert not node._prepared.preview.command.timed_out
+        sent = ka.tick(late=0.02)
+        expected = ref.step(ka.deadline + 0.02)
+        assert expected.timed_out and sent == _frame(expected)
+        assert sent == rp.command_message(0.0, 0.0, node.rmp)
+        prepared, computed = counts()
+        assert computed == 3
+
+        # ~/stop: zero written at once, the prepared motion frame is never sent
+        clock[0] = ka.next_deadline - 0.01
+        node._on_cmd_vel(twist(0.8))
+        ref.request(0.8, 0.0, clock[0])
+        assert node._prepared is not None and node._prepared.preview.command.linear > 0.0
+        node._on_stop(Trigger.Request(), Trigger.Response())
+        ref.set_enabled(False)
+        assert link.sent[-1] == rp.command_message(0.0, 0.0, node.rmp)
+        assert node._prepared is None
+        assert ka.tick() == _frame(ref.step(ka.deadline)) == link.sent[-2]
+        assert counts() == (prepared, computed + 1)
+        assert ka.tick() == _frame(ref.step(ka.deadline))    # prepared zero
+        assert counts() == (prepared + 1, computed + 1)
+        node.shaper.set_enabled(True)
+        ref.set_enabled(True)
+
+        # a parameter change invalidates; the next frame uses the new limits
+        clock[0] = ka.next_deadline - 0.01
+        node._on_cmd_vel(twist(0.8))
+        ref.request(0.8, 0.0, clock[0])
+        for _ in range(2):
+            ka.tick()
+            ref.step(ka.deadline)
+        prepared, computed = counts()
+        node.set_parameters([Parameter('max_linear_acceleration', value=4.0)])
+        ref.configure(1.0, 1.0, 4.0, 2.0, 0.5)
+        assert ka.tick() == _frame(ref.step(ka.deadline))
+        assert counts() == (prepared, computed + 1)
+
+        # a configuration command queued between two ticks goes out at the next one, once
+        node._on_reset_integrators(Trigger.Request(), Trigger.Response())
+        reset = rp.config_reset_integrators(rp.RESET_ALL)
+        assert ka.tick() == _frame(ref.step(ka.deadline), reset)
+        assert counts() == (prepared, computed + 2)
+        assert ka.tick() == _frame(ref.step(ka.deadline)) and counts() == (prepared + 1,
+                                                                           computed + 2)
+        assert not node._config_queue
+        # a queued command already in the prepared frame: sent by it, popped once
+        node._on_params({'gain_schedule': 'tall'})           # queues config 13 ...
+        ka.tick()
+        ref.step(ka.deadline)                                # ... sent computed
+        with node._command_lock:
+            node._extend_config_locked([reset, reset])
+        prepared, computed = counts()
+        assert ka.tick() == _frame(ref.step(ka.deadline), reset)         # computed: queued
+        assert ka.tick() == _frame(ref.step(ka.deadline), reset)         # prepared with it
+        assert counts() == (prepared + 1, computed + 1) and not node._config_queue
+
+        # the link: lost and back between two ticks, or not streaming: zero, nothing prepared
+        link.losses += 1
+        prepared, computed = counts()
+        assert ka.tick() == _frame(ref.step(ka.deadline)) and counts() == (prepared,
+                                                                           computed + 1)
+        link.streaming = False
+        assert ka.tick() == rp.command_message(0.0, 0.0, node.rmp)
+        assert node._prepared is None and node.shaper.output == (0.0, 0.0)
+        link.is_open = False
+        n = len(link.sent)
+        ka.tick()
+        assert len(link.sent) == n                           # nothing written when closed
+
+        # /diagnostics reports the write's lateness and the two kinds of frames
+        published = []
+        monkeypatch.setattr(node, '_publish', lambda pub, msg: published.append(msg))
+        node._on_diagnostics()
+        values = {kv.key: kv.value for kv in published[0].status[0].values}
+        assert float(values['keepalive_max_write_late_ms']) == pytest.approx(20.0, abs=0.05)
+        assert int(values['keepalive_prepared_frames']) == node._prepared_sent > 0
+        assert int(values['keepalive_computed_frames']) == node._computed_sent > 0
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown(context=context)

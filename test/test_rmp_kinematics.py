@@ -12,14 +12,15 @@
 # See the License for the specific language governing permissions and
 # limitations under the License.
 
-"""RMP odometry with int32 wrap-around, and the shaping of motion commands."""
+"""RMP odometry with int32 wrap-around; the shaping of motion commands (step: preview, commit)."""
 
 import math
 
 from hypothesis import given, settings, strategies as st
 import pytest
 from region_tracking.core import rmp_protocol as rp
-from region_tracking.core.rmp_kinematics import CommandShaper, int32_delta, slew, WheelOdometry
+from region_tracking.core.rmp_kinematics import (CommandShaper, int32_delta, slew,
+                                                 StalePreviewError, WheelOdometry)
 from region_tracking.sim.rmp_base_model import RmpEmulator
 
 RMP200 = rp.rmp_type('rmp200')
@@ -140,3 +141,98 @@ def test_shaper_disable_and_stop():
     assert shaper.step(0.35).linear == 0.5
     shaper.stop()
     assert shaper.step(0.4).linear == 0.0
+
+
+def _state(shaper):
+    return (shaper.output, shaper._target, shaper._last_request, shaper._last_step,
+            shaper.enabled, shaper.version)
+
+
+def _script(shaper, commit_with_preview):
+    """Run one sequence of requests, stops and steps; return the commands stepped."""
+    out = []
+    events = [('step', 0.0), ('req', 0.8, -0.6, 0.02), ('step', 0.05), ('step', 0.1),
+              ('req', 0.3, 0.4, 0.12), ('step', 0.15), ('step', 0.2), ('step', 0.7),
+              ('req', 1.0, 0.0, 0.72), ('step', 0.75), ('disable',), ('step', 0.8),
+              ('enable',), ('req', 0.5, 0.5, 0.85), ('step', 0.9), ('stop',), ('step', 0.95),
+              ('req', -0.5, 0.0, 1.0), ('step', 1.05), ('step', 1.6)]
+    for event in events:
+        if event[0] == 'step':
+            if commit_with_preview:
+                preview = shaper.preview(event[1])
+                assert shaper.preview(event[1]) == preview       # previewing changes nothing
+                out.append(shaper.commit(preview))
+            else:
+                out.append(shaper.step(event[1]))
+        elif event[0] == 'req':
+            shaper.request(*event[1:])
+        elif event[0] == 'disable':
+            shaper.set_enabled(False)
+        elif event[0] == 'enable':
+            shaper.set_enabled(True)
+        else:
+            shaper.stop()
+    return out
+
+
+def test_shaper_preview_then_commit_is_step():
+    stepped = CommandShaper(1.0, 1.0, 2.0, 3.0, 0.5)
+    previewed = CommandShaper(1.0, 1.0, 2.0, 3.0, 0.5)
+    assert _script(stepped, False) == _script(previewed, True)
+    assert _state(stepped) == _state(previewed)
+    commands = _script(CommandShaper(1.0, 1.0, 2.0, 3.0, 0.5), False)
+    assert any(c.linear != 0.0 for c in commands) and any(c.timed_out for c in commands)
+
+
+def test_shaper_preview_changes_nothing():
+    shaper = CommandShaper(1.0, 1.0, 2.0, 3.0, 0.5)
+    shaper.step(0.0)
+    shaper.request(1.0, 1.0, 0.0)
+    shaper.step(0.05)
+    before = _state(shaper)
+    first = shaper.preview(0.1)
+    second = shaper.preview(0.1)
+    later = shaper.preview(0.9)                  # timed out there: zero, target zeroed
+    assert first == second and _state(shaper) == before
+    assert first.command.linear == pytest.approx(0.2)
+    assert first.command.angular == pytest.approx(0.3)
+    assert (later.command.linear, later.command.timed_out) == (0.0, True)
+    assert later.target == (0.0, 0.0)
+    assert shaper.commit(first) == first.command
+    assert shaper.output == (first.command.linear, first.command.angular)
+    assert shaper.version == before[-1] + 1
+
+
+@pytest.mark.parametrize('change', [
+    lambda s: s.request(0.1, 0.0, 0.06), lambda s: s.stop(),
+    lambda s: s.set_enabled(False), lambda s: s.set_enabled(True),
+    lambda s: s.configure(0.5, 0.5, 1.0, 1.0, 0.2), lambda s: s.step(0.07)])
+def test_a_preview_is_stale_after_any_change(change):
+    shaper = CommandShaper(1.0, 1.0, 2.0, 3.0, 0.5)
+    shaper.request(1.0, 1.0, 0.0)
+    shaper.step(0.05)
+    preview = shaper.preview(0.1)
+    change(shaper)
+    with pytest.raises(StalePreviewError):
+        shaper.commit(preview)
+    with pytest.raises(StalePreviewError):       # a preview is committed once
+        fresh = shaper.preview(0.1)
+        shaper.commit(fresh)
+        shaper.commit(fresh)
+
+
+def test_a_refused_request_leaves_a_preview_valid():
+    shaper = CommandShaper(1.0, 1.0, 2.0, 3.0, 0.5)
+    shaper.request(1.0, 1.0, 0.0)
+    preview = shaper.preview(0.05)
+    assert shaper.request(math.nan, 0.0, 0.01) is not None
+    assert shaper.commit(preview).linear == pytest.approx(0.0)   # first step: dt 0
+
+
+def test_timed_out_at_is_the_step_rule():
+    shaper = CommandShaper(1.0, 1.0, 2.0, 3.0, 0.5)
+    assert shaper.timed_out_at(0.0)              # no request yet
+    shaper.request(1.0, 0.0, 1.0)
+    for t in (1.0, 1.3, 1.5, 1.5000001, 2.0):
+        assert shaper.timed_out_at(t) == shaper.preview(t).command.timed_out
+    assert not shaper.timed_out_at(1.5) and shaper.timed_out_at(1.5000001)

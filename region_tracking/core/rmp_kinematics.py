@@ -110,6 +110,24 @@ class ShapedCommand:
     enabled: bool
 
 
+@dataclass(frozen=True)
+class ShaperPreview:
+    """
+    What :meth:`CommandShaper.step` would do at time now, not done yet.
+
+    :meth:`CommandShaper.commit` does it, if the shaper has not changed since (version).
+    """
+
+    now: float
+    command: ShapedCommand
+    target: tuple[float, float]
+    version: int
+
+
+class StalePreviewError(ValueError):
+    """A preview committed after the shaper changed (a request, stop, limits, a commit)."""
+
+
 class CommandShaper:
     """
     From cmd_vel requests to the command to send at each keepalive tick.
@@ -117,11 +135,16 @@ class CommandShaper:
     Requests are refused when not finite, clamped to the velocity limits, and approached with
     the acceleration limits. When no request came for motor_timeout seconds, when disabled,
     or after stop(), the output is zero at once (the RMP's own controller decelerates).
+
+    :meth:`step` is :meth:`preview` then :meth:`commit`: a command can be computed ahead for
+    a later time (the next keep-alive deadline) and committed only when it is sent. Every
+    change of state increments :attr:`version`, so a preview knows whether it still holds.
     """
 
     def __init__(self, max_linear: float, max_angular: float, max_linear_accel: float,
                  max_angular_accel: float, motor_timeout: float):
         """Set the limits (m/s, rad/s, m/s^2, rad/s^2, s)."""
+        self._version = 0
         self.configure(max_linear, max_angular, max_linear_accel, max_angular_accel,
                        motor_timeout)
         self.enabled = True
@@ -129,6 +152,11 @@ class CommandShaper:
         self._output = (0.0, 0.0)
         self._last_request: Optional[float] = None
         self._last_step: Optional[float] = None
+
+    @property
+    def version(self) -> int:
+        """Return the count of state changes so far (requests taken, stops, limits, commits)."""
+        return self._version
 
     def configure(self, max_linear: float, max_angular: float, max_linear_accel: float,
                   max_angular_accel: float, motor_timeout: float) -> None:
@@ -138,6 +166,7 @@ class CommandShaper:
         self.max_linear_accel = max_linear_accel
         self.max_angular_accel = max_angular_accel
         self.motor_timeout = motor_timeout
+        self._version += 1
 
     def request(self, linear: float, angular: float, now: float) -> Optional[str]:
         """Take a cmd_vel request at time now (s); return None, or why it was refused."""
@@ -148,6 +177,7 @@ class CommandShaper:
         self._target = (max(-self.max_linear, min(self.max_linear, linear)),
                         max(-self.max_angular, min(self.max_angular, angular)))
         self._last_request = now
+        self._version += 1
         return None
 
     def stop(self) -> None:
@@ -155,29 +185,54 @@ class CommandShaper:
         self._target = (0.0, 0.0)
         self._output = (0.0, 0.0)
         self._last_request = None
+        self._version += 1
 
     def set_enabled(self, enabled: bool) -> None:
         """Enable or disable motion; disabling stops at once."""
         self.enabled = enabled
+        self._version += 1
         if not enabled:
             self.stop()
 
     @property
     def output(self) -> tuple[float, float]:
-        """Return the last (linear, angular) returned by :meth:`step`."""
+        """Return the last (linear, angular) committed (returned by :meth:`step`)."""
         return self._output
 
-    def step(self, now: float) -> ShapedCommand:
-        """Return the command to send at time now (s)."""
+    def timed_out_at(self, now: float) -> bool:
+        """Return True if a command at time now (s) is zero for want of a recent request."""
+        return self._last_request is None or now - self._last_request > self.motor_timeout
+
+    def preview(self, now: float) -> ShaperPreview:
+        """Return what :meth:`step` at time now (s) would do, changing nothing."""
         dt = 0.0 if self._last_step is None else now - self._last_step
-        self._last_step = now
-        timed_out = (self._last_request is None
-                     or now - self._last_request > self.motor_timeout)
+        timed_out = self.timed_out_at(now)
         if timed_out or not self.enabled:
-            self._target = (0.0, 0.0)
-            self._output = (0.0, 0.0)
+            target = (0.0, 0.0)
+            output = (0.0, 0.0)
         else:
-            linear = slew(self._output[0], self._target[0], self.max_linear_accel, dt)
-            angular = slew(self._output[1], self._target[1], self.max_angular_accel, dt)
-            self._output = (linear, angular)
-        return ShapedCommand(self._output[0], self._output[1], timed_out, self.enabled)
+            target = self._target
+            output = (slew(self._output[0], target[0], self.max_linear_accel, dt),
+                      slew(self._output[1], target[1], self.max_angular_accel, dt))
+        return ShaperPreview(now, ShapedCommand(output[0], output[1], timed_out, self.enabled),
+                             target, self._version)
+
+    def commit(self, preview: ShaperPreview) -> ShapedCommand:
+        """
+        Do what preview computed (the command was sent) and return its command.
+
+        Raise :class:`StalePreviewError` if the shaper changed since the preview.
+        """
+        if preview.version != self._version:
+            raise StalePreviewError(f'preview of version {preview.version} committed at '
+                                    f'version {self._version}')
+        command = preview.command
+        self._last_step = preview.now
+        self._target = preview.target
+        self._output = (command.linear, command.angular)
+        self._version += 1
+        return command
+
+    def step(self, now: float) -> ShapedCommand:
+        """Return the command to send at time now (s), and commit it."""
+        return self.commit(self.preview(now))

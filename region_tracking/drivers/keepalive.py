@@ -22,7 +22,9 @@ frames 9-30 ms late at p99 (docs/performance.md). :class:`KeepAliveThread` sleep
 deadline and calls ``tick`` at once: one wait for the GIL (at most the interpreter's switch
 interval while other threads run Python) and the few lines of ``tick``. Deadlines are fixed
 (``start + k * period``), so a late tick does not shift the next ones; deadlines missed by
-more than a period are skipped, not caught up in a burst.
+more than a period are skipped, not caught up in a burst. The tick can read the deadline it
+serves (:attr:`KeepAliveThread.deadline`) and the next one
+(:attr:`KeepAliveThread.next_deadline`), to prepare its next work ahead of time.
 """
 
 from __future__ import annotations
@@ -89,6 +91,12 @@ class KeepAliveThread:
         self.ticks = 0
         self.skipped = 0
         self.max_late = 0.0
+        #: the deadline of the tick under way, or of the last one (None before the first):
+        #: after periods slept through, the last of them
+        self.deadline: Optional[float] = None
+        #: the deadline of the next tick (None until started); a tick after it if the thread
+        #: sleeps through it
+        self.next_deadline: Optional[float] = None
         #: 'SCHED_FIFO 10', 'nice -10' or 'default': what the thread got (once started)
         self.scheduling = 'not started'
         self._stop = threading.Event()
@@ -117,6 +125,7 @@ class KeepAliveThread:
         self.scheduling = raise_thread_priority(RT_PRIORITY, NICE)
         start = self.clock()
         k = 1
+        self.next_deadline = start + k * self.period
         while not self._stop.is_set():
             deadline = start + k * self.period
             delay = deadline - self.clock()
@@ -127,9 +136,12 @@ class KeepAliveThread:
                 missed = int(late // self.period)
                 self.skipped += missed
                 k += missed
+                deadline = start + k * self.period
             else:
                 self.max_late = max(self.max_late, late)
             k += 1
+            # the same expression as the deadline of the next pass: equal floats
+            self.deadline, self.next_deadline = deadline, start + k * self.period
             self.ticks += 1
             try:
                 self.tick()

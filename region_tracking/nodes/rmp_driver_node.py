@@ -27,10 +27,12 @@ drivers/; this file is plumbing.
 from __future__ import annotations
 
 import collections
+from dataclasses import dataclass
 import math
 import sys
 import threading
 import time
+from typing import Optional
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import Twist
@@ -40,7 +42,7 @@ from region_tracking.core import rmp_protocol as rp
 from region_tracking.core.frames import FrameConfig, Frames
 from region_tracking.core.geometry import quaternion_from_rpy
 from region_tracking.core.node_configs import RmpDriverConfig
-from region_tracking.core.rmp_kinematics import CommandShaper, WheelOdometry
+from region_tracking.core.rmp_kinematics import CommandShaper, ShaperPreview, WheelOdometry
 from region_tracking.drivers.can_transport import CanTransport
 from region_tracking.drivers.keepalive import KeepAliveThread
 from region_tracking.drivers.link import RmpLink
@@ -63,6 +65,23 @@ SHAPER_PARAMS = ('max_linear_velocity', 'max_angular_velocity', 'max_linear_acce
 
 #: The parameters (declared once: region_tracking.core.node_configs and core/frames.py).
 PARAMS = param_specs(RmpDriverConfig, FrameConfig)
+
+
+@dataclass(frozen=True)
+class PreparedFrame:
+    """
+    The command frame for one keep-alive deadline, computed ahead (after the previous write).
+
+    Valid at its tick only if nothing it was computed from changed: the shaper (version), the
+    configuration queue (config_version), the link (still streaming, no loss since).
+    """
+
+    deadline: float
+    preview: ShaperPreview
+    config: Optional[tuple]
+    config_version: int
+    losses: int
+    msg: rp.CanMessage
 
 
 def _finite_status(s: rp.RmpStatus) -> bool:
@@ -92,8 +111,19 @@ class RmpDriverNode(GuardedNode):
         self._config_queue: collections.deque = collections.deque()
         self._last_status: rp.RmpStatus | None = None
         self._lock = threading.Lock()
-        #: the shaper and the configuration queue: the keep-alive thread and the executor's
+        #: the shaper, the configuration queue and the prepared frame: the keep-alive thread,
+        #: the executor's callbacks and the link thread (on_streaming)
         self._command_lock = threading.Lock()
+        #: the order of frames on the link: taken before _command_lock by whoever takes a
+        #: frame and writes it after releasing _command_lock (keep-alive, ~/stop), so that a
+        #: frame taken before a stop is never written after the stop's zero
+        self._send_lock = threading.Lock()
+        #: incremented with every change of _config_queue (under _command_lock)
+        self._config_version = 0
+        self._prepared: Optional[PreparedFrame] = None
+        self._prepared_sent = 0
+        self._computed_sent = 0
+        self._max_write_late = 0.0
         self._dropped_cmds = 0
         self._last_shaped = None
         self._reported_errors = (0, 0, 0)
@@ -105,8 +135,9 @@ class RmpDriverNode(GuardedNode):
             transport = CanTransport(p['can_interface'], p['can_channel'], p['can_bitrate'],
                                      **extra)
         decoder = rp.StatusDecoder(self.rmp, p['commanded_yaw_divisor'])
+        self._zero_msg = rp.command_message(0.0, 0.0, self.rmp)
         self.link = RmpLink(transport, decoder, self._statuses.append,
-                            rp.command_message(0.0, 0.0, self.rmp), log=self._link_log,
+                            self._zero_msg, log=self._link_log,
                             backoff=Backoff(p['reconnect_initial'], p['reconnect_max']),
                             status_timeout=p['status_timeout'],
                             on_streaming=self._queue_config)
@@ -123,8 +154,10 @@ class RmpDriverNode(GuardedNode):
         # executor is doing); the timers run on the steady clock: the base must hear from us
         # every 10-300 ms and its data comes at its own pace, whatever /clock does under
         # use_sim_time. Message stamps use ROS time.
+        # Its deadlines are on the clock of motor_timeout and the slew limits (_now).
         self.keepalive = KeepAliveThread(1.0 / p['keepalive_rate'], self._on_keepalive,
-                                         name='rmp_keepalive', on_error=self._on_tick_error)
+                                         name='rmp_keepalive', on_error=self._on_tick_error,
+                                         clock=self._now)
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.create_timer(1.0 / p['publish_rate'], self._on_publish, clock=steady)
         self.create_timer(p['diagnostics_period'], self._on_diagnostics, clock=steady)
@@ -164,8 +197,14 @@ class RmpDriverNode(GuardedNode):
 
     def _queue_config(self) -> None:
         """Queue every configuration command (when status starts to flow, after each connect)."""
-        if len(self._config_queue) < 4 * len(CONFIG_PARAMS):
-            self._config_queue.extend(self._config_commands(CONFIG_PARAMS))
+        commands = self._config_commands(CONFIG_PARAMS)
+        with self._command_lock:
+            if len(self._config_queue) < 4 * len(CONFIG_PARAMS):
+                self._extend_config_locked(commands)
+
+    def _extend_config_locked(self, commands: list) -> None:
+        self._config_queue.extend(commands)
+        self._config_version += 1
 
     def _on_params(self, changed: dict) -> None:
         if any(name in SHAPER_PARAMS for name in changed):
@@ -173,8 +212,9 @@ class RmpDriverNode(GuardedNode):
                 self.shaper.configure(*self._shaper_limits())
         names = [name for name in CONFIG_PARAMS if name in changed]
         if names:
+            commands = self._config_commands(names)
             with self._command_lock:
-                self._config_queue.extend(self._config_commands(names))
+                self._extend_config_locked(commands)
             self.get_logger().info(f'configuration changed, sending: {", ".join(names)}')
 
     # -- link -------------------------------------------------------------------------------
@@ -197,23 +237,84 @@ class RmpDriverNode(GuardedNode):
         return time.monotonic()
 
     def _on_cmd_vel(self, msg: Twist) -> None:
+        linear, angular = msg.linear.x, msg.angular.z
         with self._command_lock:
-            reason = self.shaper.request(msg.linear.x, msg.angular.z, self._now())
+            reason = self.shaper.request(linear, angular, self._now())
         if reason is not None:
             self._dropped_cmds += 1
             self.get_logger().warning(f'cmd_vel dropped: {reason}', throttle_duration_sec=5.0)
+            return
+        # the request made the prepared frame stale: prepare the next deadline's again, here
+        # rather than in the keep-alive tick
+        self._prepare(self.keepalive.next_deadline)
 
     def _on_tick_error(self, error: BaseException) -> None:
         # the guard's throttled report (traceback the first time, then counts), as for any
         # callback; the keep-alive thread goes on either way
         self._failures().report(error, 'keep-alive tick', self)
 
+    # The keep-alive tick (keep-alive thread). After each write the frame of the next deadline
+    # is computed ahead (_prepare: the shaper's preview at that deadline, the configuration
+    # command at the head of the queue, encoded), committing nothing. At the deadline, if
+    # nothing it was computed from changed, the tick takes those bytes and commits the
+    # preview under the lock (a few comparisons and assignments) and writes them: the tick
+    # after waking is one write. Anything else (no prepared frame, another deadline, a
+    # cmd_vel, ~/stop, ~/enable, new limits, a configuration command queued, the link not
+    # streaming or lost since, STOPPING, motor_timeout passed since the preview) takes the
+    # path that computes the command at the tick, as before. A cmd_vel prepares the frame
+    # again in its own callback.
     def _on_keepalive(self) -> None:
-        """Send the shaped command (zero without a streaming base); keep-alive thread."""
-        with self._command_lock:
-            self._keepalive_locked()
+        """Send the prepared or shaped command (zero without a streaming base)."""
+        deadline = self.keepalive.deadline
+        with self._send_lock:
+            with self._command_lock:
+                now = self._now()
+                frame = self._take_prepared_locked(deadline, now)
+                if frame is None:
+                    shaped, config = self._shape_locked(now)
+            if frame is not None:
+                msg, config = frame.msg, frame.config
+            elif shaped is None or isinstance(shaped, rp.CanMessage):
+                msg = shaped                       # nothing to send, or the zero message
+            else:
+                msg = self._encode(shaped, config)
+            sent = self.link.send(msg) if msg is not None else False
+            written = self._now()
+        if msg is not None:
+            if deadline is not None:
+                self._max_write_late = max(self._max_write_late, written - deadline)
+            if frame is not None:
+                self._prepared_sent += 1
+            else:
+                self._computed_sent += 1
+        if config is not None and not sent:
+            with self._command_lock:
+                self._config_queue.appendleft(config)
+                self._config_version += 1
+        self._prepare(self.keepalive.next_deadline)
 
-    def _keepalive_locked(self) -> None:
+    def _take_prepared_locked(self, deadline: Optional[float],
+                              now: float) -> Optional[PreparedFrame]:
+        """Return the prepared frame, committed, if it is the one to send now; else None."""
+        frame, self._prepared = self._prepared, None
+        if (frame is None or frame.deadline != deadline or STOPPING.is_set()
+                or frame.preview.version != self.shaper.version
+                or frame.config_version != self._config_version
+                or not self.link.streaming or frame.losses != self.link.losses
+                or (not frame.preview.command.timed_out and self.shaper.timed_out_at(now))):
+            return None
+        self._last_shaped = self.shaper.commit(frame.preview)
+        if frame.config is not None:
+            self._config_queue.popleft()     # frame.config: the queue is as it was
+            self._config_version += 1
+        return frame
+
+    def _shape_locked(self, now: float) -> tuple:
+        """
+        Shape the command at now; return (velocities or the zero message or None, config).
+
+        The velocities are (linear, angular), to encode; None: nothing to send.
+        """
         if STOPPING.is_set():
             # Ctrl-C / SIGTERM: the process is stopping; the keep-alive outlives the
             # executor for a moment, and sends zero in it, not the last command
@@ -222,28 +323,63 @@ class RmpDriverNode(GuardedNode):
             # A base we do not hear from gets only zero (keepalive); motion restarts from
             # zero, ramped, with the next cmd_vel once status flows again.
             self.shaper.stop()
-            self._last_shaped = self.shaper.step(self._now())
-            if self.link.is_open:
-                self.link.send(rp.command_message(0.0, 0.0, self.rmp))
-            return
-        shaped = self.shaper.step(self._now())
+            self._last_shaped = self.shaper.step(now)
+            return (self._zero_msg if self.link.is_open else None), None
+        shaped = self.shaper.step(now)
         self._last_shaped = shaped
-        config_id, config_param = (self._config_queue.popleft() if self._config_queue
-                                   else (rp.CFG_NONE, 0))
+        config = self._config_queue.popleft() if self._config_queue else None
+        if config is not None:
+            self._config_version += 1
+        return (shaped.linear, shaped.angular), config
+
+    def _encode(self, velocities: tuple, config: Optional[tuple]) -> Optional[rp.CanMessage]:
+        config_id, config_param = config if config is not None else (rp.CFG_NONE, 0)
         try:
-            msg = rp.command_message(shaped.linear, shaped.angular, self.rmp, config_id,
-                                     config_param, self.layout)
+            return rp.command_message(velocities[0], velocities[1], self.rmp, config_id,
+                                      config_param, self.layout)
         except rp.ProtocolError as error:  # cannot happen with finite shaped values
             self.get_logger().error(f'command not encoded: {error}',
                                     throttle_duration_sec=5.0)
+            return None
+
+    def _prepare(self, deadline: Optional[float]) -> None:
+        """
+        Compute the frame of the keep-alive deadline ahead of it, committing nothing.
+
+        The shaper is previewed at the deadline, or now if that is later (a frame never
+        predates the request it carries; at the tick, motor_timeout is checked again at the
+        real time). Computed outside the lock and kept only if nothing changed meanwhile
+        (the versions, compared under the lock, say so).
+        """
+        losses = self.link.losses        # before streaming: a loss after it changes losses
+        if deadline is None or STOPPING.is_set() or not self.link.streaming:
             return
-        if not self.link.send(msg) and config_id != rp.CFG_NONE:
-            self._config_queue.appendleft((config_id, config_param))
+        at = max(deadline, self._now())
+        with self._command_lock:
+            version, config_version = self.shaper.version, self._config_version
+            config = self._config_queue[0] if self._config_queue else None
+        # outside the lock: any change to the shaper meanwhile changes its version
+        preview = self.shaper.preview(at)
+        if preview.version != version:
+            return
+        command = preview.command
+        msg = self._encode((command.linear, command.angular), config)
+        if msg is None:
+            return
+        frame = PreparedFrame(deadline, preview, config, config_version, losses, msg)
+        with self._command_lock:
+            if (self.shaper.version == version and self._config_version == config_version
+                    and (self._prepared is None or self._prepared.deadline <= deadline)):
+                self._prepared = frame
 
     def _on_stop(self, request, response):
-        with self._command_lock:
-            self.shaper.set_enabled(False)
-        sent = self.link.send(rp.command_message(0.0, 0.0, self.rmp))
+        # under _send_lock: a frame the keep-alive took before this stop is written before
+        # the zero, not after it
+        with self._send_lock:
+            with self._command_lock:
+                self.shaper.set_enabled(False)
+                self._prepared = None
+            sent = self.link.send(self._zero_msg)
         response.success = True
         response.message = ('base stopped and disabled; call ~/enable to move again'
                             + ('' if sent else ' (link down: nothing sent)'))
@@ -263,7 +399,8 @@ class RmpDriverNode(GuardedNode):
             response.success = False
             response.message = 'RMP link is down: integrators not reset'
             return response
-        self._config_queue.append(rp.config_reset_integrators(rp.RESET_ALL))
+        with self._command_lock:
+            self._extend_config_locked([rp.config_reset_integrators(rp.RESET_ALL)])
         with self._lock:
             self.odometry.reset()
         response.success = True
@@ -360,6 +497,10 @@ class RmpDriverNode(GuardedNode):
             'odometry_rebaselines': self.odometry.rebaselines,
             'keepalive_ticks': self.keepalive.ticks,
             'keepalive_max_late_ms': f'{1e3 * self.keepalive.max_late:.1f}',
+            # deadline to the return of the write (the tick's start is keepalive_max_late_ms)
+            'keepalive_max_write_late_ms': f'{1e3 * self._max_write_late:.1f}',
+            'keepalive_prepared_frames': self._prepared_sent,
+            'keepalive_computed_frames': self._computed_sent,
             'keepalive_skipped': self.keepalive.skipped,
             'keepalive_scheduling': self.keepalive.scheduling,
         }
