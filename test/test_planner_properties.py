@@ -179,3 +179,44 @@ def test_malformed_target_arrays_rejected():
     assert team.update_targets('a', np.zeros((0, 2)), 0.0)
     with pytest.raises(ValueError):
         TeamState(comm_range=0.0)
+
+
+group_lists = st.lists(st.lists(st.tuples(st.floats(0.0, 12.0), st.floats(0.0, 12.0)),
+                                max_size=10), min_size=1, max_size=5)
+
+
+@SETTINGS
+@given(groups=group_lists, radius=st.floats(0.0, 4.0))
+def test_dense_merge_equals_the_kd_tree_merge(groups, radius):
+    """The dense distance-matrix merge and the k-d tree + sparse graph merge agree exactly."""
+    from region_tracking.core import team as team_module
+    arrays = [np.array(g, dtype=float).reshape(-1, 2) for g in groups]
+    dense = merge_targets(arrays, radius)
+    saved = team_module.DENSE_MERGE_MAX
+    team_module.DENSE_MERGE_MAX = -1           # every point set takes the k-d tree path
+    try:
+        tree = merge_targets(arrays, radius)
+    finally:
+        team_module.DENSE_MERGE_MAX = saved
+    assert dense.shape == tree.shape and np.array_equal(dense, tree)
+
+
+@SETTINGS
+@given(models=model, strategy=st.sampled_from(PAPER_STRATEGIES),
+       robots=st.lists(point, min_size=2, max_size=4), targets=points, moved=point)
+def test_kept_urgency_gives_the_fields_of_a_fresh_planner(models, strategy, robots, targets,
+                                                          moved):
+    """A planner that reuses the last urgency plans exactly as a fresh planner would."""
+    planner = planner_for(models, strategy)
+    names = [chr(ord('a') + i) for i in range(len(robots))]
+    team = team_of(robots, targets)
+    for stamp, name in enumerate(names + names[:1]):
+        if stamp == len(names):     # a target moves: the kept fields must not be used
+            team.update_targets('a', np.array([moved] + targets[1:]).reshape(-1, 2), 0.0)
+        kept = planner.plan(name, team, 0.0)
+        fresh = planner_for(models, strategy).plan(name, team, 0.0)
+        assert kept.goal == fresh.goal and kept.reason == fresh.reason
+        for field in ('urgency', 'robot_density', 'target_density'):
+            a, b = getattr(kept, field), getattr(fresh, field)
+            assert (a is None) == (b is None)
+            assert a is None or np.array_equal(a, b)

@@ -169,6 +169,8 @@ class RegionPlanner:
         self.tour = strategies.patrol_tour(self.grid, float(config.explore_spacing))
         #: The known map on this grid (set_map), or None: plan in open space.
         self.free_space: Optional[FreeSpace] = None
+        #: (inputs, (u, Dr, Dt)) of the last urgency (see urgency()).
+        self._last_urgency: Optional[tuple] = None
         strategy_class = registry.get(config.strategy)
         #: The configured strategy (it may keep memory between plans, per robot name).
         self.strategy = strategy_class(strategy_class.settings_from(config))
@@ -183,6 +185,7 @@ class RegionPlanner:
         cut by the walls.
         """
         occupied = None if occupancy is None else occupancy.on_grid(self.grid)
+        self._last_urgency = None
         if occupied is None or not occupied.any():
             self.free_space = None        # an empty map is open space: plan as the paper
             return
@@ -236,12 +239,31 @@ class RegionPlanner:
         return density(self.grid, targets_xy, self.region, covs, self.config.gaussian_cutoff,
                        self.fields.take())
 
+    def _urgency_key(self, view: TeamView) -> tuple:
+        """Return what the urgency of view depends on: robots, covariances, targets, map."""
+        covariances = tuple(b'' if c is None else np.asarray(c, dtype=float).tobytes()
+                            for c in view.covariances)
+        return (self.config, self.free_space, view.positions.shape,
+                view.positions.tobytes(), covariances, view.targets_xy.shape,
+                view.targets_xy.tobytes())
+
     def urgency(self, view: TeamView) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Return (u, Dr, Dt) for view."""
+        """
+        Return (u, Dr, Dt) for view (the caller must not modify them).
+
+        The fields depend only on the robots' positions and covariances, the targets and the
+        map, not on whose view it is: the last result is kept and returned again for a view
+        with exactly the same inputs (a batch run plans every robot of a team that sees the
+        same picture once per robot; the fields are computed once).
+        """
+        key = self._urgency_key(view)
+        if self._last_urgency is not None and self._last_urgency[0] == key:
+            return self._last_urgency[1]
         d_r = self.robot_density(view)
         d_t = self.target_density(view.targets_xy)
         u = urgency(d_t, d_r, self.region.peak(), self.config.regularisation,
                     self.fields.take())
+        self._last_urgency = (key, (u, d_r, d_t))
         return u, d_r, d_t
 
     # Planning ------------------------------------------------------------------------------

@@ -87,6 +87,46 @@ def valid_covariance(cov: np.ndarray) -> bool:
                 and cov[0, 0] * cov[1, 1] - cov[0, 1] * cov[1, 0] >= -1e-12)
 
 
+#: Up to this many reported points, merge_targets links them through a dense distance matrix
+#: (a team's few dozen targets: ~10x cheaper than a k-d tree and a sparse graph, the same
+#: groups); above it, the k-d tree's pairs and scipy's connected components.
+DENSE_MERGE_MAX = 256
+
+
+def _linked_components(pts: np.ndarray, owner: np.ndarray,
+                       radius: float) -> Optional[tuple[int, np.ndarray]]:
+    """
+    Return (count, labels) of the groups of points linked within radius, or None (no link).
+
+    Two points are linked when they belong to different owners and lie at most radius apart
+    (squared distance <= radius**2, as scipy's k-d tree compares); groups are the connected
+    components of that graph. Only which points share a label is meant: the numbering is
+    arbitrary.
+    """
+    n = len(pts)
+    if n <= DENSE_MERGE_MAX:
+        dx = pts[:, 0, None] - pts[None, :, 0]
+        dy = pts[:, 1, None] - pts[None, :, 1]
+        linked = (dx * dx + dy * dy <= radius * radius) & (owner[:, None] != owner[None, :])
+        if not linked.any():
+            return None
+        linked[np.diag_indices(n)] = True
+        labels = np.arange(n)
+        while True:          # each point takes its group's smallest index
+            lowest = np.where(linked, labels[None, :], n).min(axis=1)
+            if np.array_equal(lowest, labels):
+                break
+            labels = lowest
+        _, labels = np.unique(labels, return_inverse=True)
+        return int(labels.max()) + 1, labels
+    pairs = cKDTree(pts).query_pairs(radius, output_type='ndarray')
+    pairs = pairs[owner[pairs[:, 0]] != owner[pairs[:, 1]]] if len(pairs) else pairs
+    if len(pairs) == 0:
+        return None
+    graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])), shape=(n, n))
+    return connected_components(graph, directed=False)
+
+
 def merge_targets(groups: Sequence[np.ndarray], merge_radius: float) -> np.ndarray:
     """
     Merge targets reported by different robots that lie within merge_radius of each other.
@@ -103,17 +143,12 @@ def merge_targets(groups: Sequence[np.ndarray], merge_radius: float) -> np.ndarr
     if len(pts) == 0:
         return np.zeros((0, 2))
     owner = np.concatenate([np.full(len(a), i) for i, a in enumerate(arrays)])
-    if merge_radius > 0.0 and len(arrays) > 1:
-        pairs = cKDTree(pts).query_pairs(merge_radius, output_type='ndarray')
-        pairs = pairs[owner[pairs[:, 0]] != owner[pairs[:, 1]]] if len(pairs) else pairs
-    else:
-        pairs = np.zeros((0, 2), dtype=int)
-    if len(pairs) == 0:
+    components = (_linked_components(pts, owner, merge_radius)
+                  if merge_radius > 0.0 and len(arrays) > 1 else None)
+    if components is None:
         merged = pts
     else:
-        graph = coo_matrix((np.ones(len(pairs)), (pairs[:, 0], pairs[:, 1])),
-                           shape=(len(pts), len(pts)))
-        count, labels = connected_components(graph, directed=False)
+        count, labels = components
         # Sum each group's members in (x, y) order, so the mean is bit-for-bit the same
         # whatever order the groups came in.
         order = np.lexsort((pts[:, 1], pts[:, 0], labels))
