@@ -53,6 +53,8 @@ class TeamEntry:
     pose_stamp: float = -math.inf
     targets_xy: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     targets_stamp: float = -math.inf
+    #: The bounds targets_xy was cut to when stored (None: not cut).
+    targets_bounds: Optional[tuple] = None
 
 
 @dataclass
@@ -236,6 +238,7 @@ class TeamState:
             self.last_dropped = 0
         entry = self.entries.setdefault(name, TeamEntry())
         entry.targets_xy, entry.targets_stamp = pts, float(stamp)
+        entry.targets_bounds = self.bounds
         return True
 
     def forget(self, name: str) -> None:
@@ -319,7 +322,15 @@ class TeamState:
                                self.entries[n].pose.y]  # type: ignore[union-attr]
                               for n in names])
         covariances = [self.entries[n].covariance_xy for n in names]
-        targets = merge_targets([self._in_bounds(self.targets_of(n, now)) for n in names],
+        targets = merge_targets([self._targets_in_bounds(n, now) for n in names],
                                 self.merge_radius)
         return TeamView(self_name, names, positions, covariances, targets,
-                        self._in_bounds(self.targets_of(self_name, now)))
+                        self._targets_in_bounds(self_name, now))
+
+    def _targets_in_bounds(self, name: str, now: float) -> np.ndarray:
+        """Return targets_of(name, now) within the bounds (cut again only if stored uncut)."""
+        targets = self.targets_of(name, now)
+        entry = self.entries.get(name)
+        if entry is not None and entry.targets_bounds == self.bounds:
+            return targets           # stored under these bounds: already inside them
+        return self._in_bounds(targets)

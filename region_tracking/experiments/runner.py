@@ -110,8 +110,16 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
                                     world.config.robot_max_speed)
     sense_rng = np.random.default_rng(np.random.SeedSequence(seed).spawn(4)[3])
     names = world.robot_names
-    teams = {n: TeamState(config.peer_timeout, config.merge_radius,
-                          planner_range(comm_range), config.bounds) for n in names}
+    # Without a radio model every robot hears every report at once, so all robots hold the
+    # same team picture: one TeamState serves them all (the planner scopes it by its own
+    # comm_range per robot; no strategy writes to it). With a radio, each robot has its own.
+    if radio is None:
+        shared = TeamState(config.peer_timeout, config.merge_radius,
+                           planner_range(comm_range), config.bounds)
+        teams = {n: shared for n in names}
+    else:
+        teams = {n: TeamState(config.peer_timeout, config.merge_radius,
+                              planner_range(comm_range), config.bounds) for n in names}
     wcfg = world.config
     dt = float(scenario.dt)
     steps = int(round(scenario.duration / dt))
@@ -142,7 +150,7 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
                     local = sensor.detect(pose, targets, sense_rng, world.obstacles)
                     seen = to_global(pose, local)
                 reports.append((name, pose, seen))
-            for name in names:
+            for name in (names if radio is not None else names[:1]):
                 team = teams[name]
                 for other, pose, seen in reports:
                     if radio is None or other == name:

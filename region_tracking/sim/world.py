@@ -203,6 +203,11 @@ class World:
         v = np.asarray(v, dtype=float).reshape(-1)
         w = np.asarray(w, dtype=float).reshape(-1)
         ok = np.isfinite(v) & np.isfinite(w)
+        if ok.all():
+            self._cmd[:, 0] = v
+            self._cmd[:, 1] = w
+            self._cmd_time[:] = self.time
+            return
         self._cmd[ok, 0] = v[ok]
         self._cmd[ok, 1] = w[ok]
         self._cmd_time[ok] = self.time
@@ -314,36 +319,45 @@ class World:
         self.time = round(self.time + dt, 9)  # ns resolution, like ROS time; no drift
 
     def _step_robots(self, dt: float) -> None:
+        # Per robot in plain floats (a team is a handful of robots: numpy's per-call cost
+        # would dominate); the arithmetic is that of the elementwise array code, operation
+        # for operation, so the trajectories are the same to the last bit.
         cfg = self.config
-        if not self._names:
+        count = len(self._names)
+        if not count:
             return
-        stale = (self.time - self._cmd_time) > cfg.cmd_timeout + 1e-9
-        v_cmd = np.minimum(np.maximum(self._cmd[:, 0], -cfg.robot_max_speed),
-                           cfg.robot_max_speed)
-        w = np.minimum(np.maximum(self._cmd[:, 1], -cfg.robot_max_turn_rate),
-                       cfg.robot_max_turn_rate)
-        if stale.any():
-            v_cmd[stale] = 0.0
-            w[stale] = 0.0
+        v_max, w_max = cfg.robot_max_speed, cfg.robot_max_turn_rate
         dv_max = cfg.robot_max_accel * dt
-        v_old = self._vel[:, 0]
-        v = v_old + np.minimum(np.maximum(v_cmd - v_old, -dv_max), dv_max)
-        yaw_mid = self._poses[:, 2] + 0.5 * w * dt
-        new = self._poses.copy()
-        new[:, 0] += v * dt * np.cos(yaw_mid)
-        new[:, 1] += v * dt * np.sin(yaw_mid)
-        new[:, 2] = (new[:, 2] + w * dt + math.pi) % (2.0 * math.pi) - math.pi
-        moved = v != 0.0
+        timeout = cfg.cmd_timeout + 1e-9
+        poses, commands = self._poses.tolist(), self._cmd.tolist()
+        old_v = self._vel[:, 0].tolist()
+        stamps = self._cmd_time.tolist()
+        new, vel = [], []
+        for i in range(count):
+            x, y, yaw = poses[i]
+            if (self.time - stamps[i]) > timeout:
+                v_cmd = w = 0.0
+            else:
+                v_cmd = min(max(commands[i][0], -v_max), v_max)
+                w = min(max(commands[i][1], -w_max), w_max)
+            v = old_v[i] + min(max(v_cmd - old_v[i], -dv_max), dv_max)
+            yaw_mid = yaw + 0.5 * w * dt
+            new.append([x + v * dt * math.cos(yaw_mid), y + v * dt * math.sin(yaw_mid),
+                        (yaw + w * dt + math.pi) % (2.0 * math.pi) - math.pi])
+            vel.append([v, w])
+        new_poses, new_vel = np.array(new), np.array(vel)
+        moved = new_vel[:, 0] != 0.0
         if moved.any():
-            blocked = np.zeros(len(new), dtype=bool)
-            blocked[moved] = self._collides(new[moved, :2])
+            blocked = np.zeros(count, dtype=bool)
+            blocked[moved] = self._collides(new_poses[moved, :2])
             if blocked.any():
-                new[blocked, :2] = self._poses[blocked, :2]
-                v = np.where(blocked, 0.0, v)
-        self._accel[:, 0] = (v - v_old) / dt
-        self._accel[:, 1] = v * w
-        self._poses = new
-        self._vel = np.column_stack([v, w])
+                new_poses[blocked, :2] = self._poses[blocked, :2]
+                new_vel[blocked, 0] = 0.0
+        self._accel = np.empty((count, 2))
+        self._accel[:, 0] = (new_vel[:, 0] - self._vel[:, 0]) / dt
+        self._accel[:, 1] = new_vel[:, 0] * new_vel[:, 1]
+        self._poses = new_poses
+        self._vel = new_vel
 
     def _step_targets(self, dt: float) -> None:
         if len(self._tid) == 0:
@@ -364,7 +378,10 @@ class World:
             self._thead = self._thead.copy()
             self._thead[change] = rng.uniform(-math.pi, math.pi, len(change))
         step = cfg.target_speed * dt
-        new = self._txy + step * np.column_stack([np.cos(self._thead), np.sin(self._thead)])
+        direction = np.empty_like(self._txy)
+        np.cos(self._thead, out=direction[:, 0])
+        np.sin(self._thead, out=direction[:, 1])
+        new = self._txy + step * direction
         new, self._thead = self._reflect(new, self._thead)
         if len(self.obstacles.circles) or len(self.obstacles.segments):
             hit = self.obstacles.inside(new, cfg.target_radius)
