@@ -63,13 +63,19 @@ def drive_towards_many(poses: np.ndarray, goals_xy: np.ndarray, max_speed: float
     goals = np.asarray(goals_xy, dtype=float).reshape(-1, 2)
     dx = goals[:, 0] - poses[:, 0]
     dy = goals[:, 1] - poses[:, 1]
-    dist = np.hypot(dx, dy)
-    err = np.arctan2(dy, dx) - poses[:, 2]
-    err = (err + math.pi) % (2.0 * math.pi) - math.pi
-    w = np.minimum(np.maximum(heading_gain * err, -max_turn_rate), max_turn_rate)
-    align = np.maximum(1.0 - np.abs(err) / turn_in_place, 0.0)
-    approach = np.minimum(dist / slow_radius, 1.0) if slow_radius > 0.0 else 1.0
-    v = max_speed * align * approach
-    # NaN compares False: a non-finite pose or goal never counts as "still to go"
-    go = (dist >= goal_tolerance) & np.isfinite(dist) & np.isfinite(err)
-    return np.where(go, v, 0.0), np.where(go, w, 0.0)
+    dist = np.hypot(dx, dy).tolist()
+    # The rest per robot in plain floats (a team is a handful of robots); the operations are
+    # those of the elementwise array code (math.atan2 and numpy's arctan2 agree bit for bit).
+    v_out, w_out = [], []
+    for d, ex, ey, yaw in zip(dist, dx.tolist(), dy.tolist(), poses[:, 2].tolist()):
+        err = (math.atan2(ey, ex) - yaw + math.pi) % (2.0 * math.pi) - math.pi
+        # NaN compares False: a non-finite pose or goal never counts as "still to go"
+        if not (d >= goal_tolerance and math.isfinite(d) and math.isfinite(err)):
+            v_out.append(0.0)
+            w_out.append(0.0)
+            continue
+        align = max(1.0 - abs(err) / turn_in_place, 0.0)
+        approach = min(d / slow_radius, 1.0) if slow_radius > 0.0 else 1.0
+        v_out.append(max_speed * align * approach)
+        w_out.append(min(max(heading_gain * err, -max_turn_rate), max_turn_rate))
+    return np.array(v_out), np.array(w_out)

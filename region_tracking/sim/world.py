@@ -346,8 +346,18 @@ class World:
                         (yaw + w * dt + math.pi) % (2.0 * math.pi) - math.pi])
             vel.append([v, w])
         new_poses, new_vel = np.array(new), np.array(vel)
-        moved = new_vel[:, 0] != 0.0
-        if moved.any():
+        if not (len(self.obstacles.circles) or len(self.obstacles.segments)):
+            # no obstacles: a robot is blocked only by the world's edge (_outside, per robot)
+            x0, y0, x1, y1 = self.bounds
+            r = cfg.robot_radius
+            lo_x, hi_x, lo_y, hi_y = x0 + r, x1 - r, y0 + r, y1 - r
+            blocked = [v != 0.0 and (x < lo_x or x > hi_x or y < lo_y or y > hi_y)
+                       for (x, y, _), (v, _) in zip(new, vel)]
+            if any(blocked):
+                blocked = np.array(blocked)
+                new_poses[blocked, :2] = self._poses[blocked, :2]
+                new_vel[blocked, 0] = 0.0
+        elif (moved := new_vel[:, 0] != 0.0).any():
             blocked = np.zeros(count, dtype=bool)
             blocked[moved] = self._collides(new_poses[moved, :2])
             if blocked.any():
@@ -504,9 +514,10 @@ class World:
         x0, y0, x1, y1 = self.bounds
         r = self.config.target_radius
         lo_x, hi_x, lo_y, hi_y = x0 + r, x1 - r, y0 + r, y1 - r
-        x, y = xy[:, 0].copy(), xy[:, 1].copy()
-        if x.min() >= lo_x and x.max() <= hi_x and y.min() >= lo_y and y.max() <= hi_y:
+        (min_x, min_y), (max_x, max_y) = xy.min(axis=0), xy.max(axis=0)
+        if min_x >= lo_x and max_x <= hi_x and min_y >= lo_y and max_y <= hi_y:
             return xy, heading
+        x, y = xy[:, 0].copy(), xy[:, 1].copy()
         heading = heading.copy()
         over = x > hi_x
         x[over] = 2.0 * hi_x - x[over]
