@@ -209,10 +209,15 @@ class CertaintyGrid:
         self.values = shifted
 
     def _index(self, xy: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Return grid indices (i, j) of world points and a mask of those in the window."""
+        """Return grid indices (i, j) of world points (N, 2) and a mask of those in the window."""
+        return self._index_grid(xy[:, 0], xy[:, 1])
+
+    def _index_grid(self, x: np.ndarray,
+                    y: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Return grid indices (i, j) of world points given as x and y arrays, and a mask."""
         cell = self.params.cell_size
-        i = np.floor(xy[:, 0] / cell).astype(np.int64) - self.centre[0] + self.half
-        j = np.floor(xy[:, 1] / cell).astype(np.int64) - self.centre[1] + self.half
+        i = np.floor(x / cell).astype(np.int64) - self.centre[0] + self.half
+        j = np.floor(y / cell).astype(np.int64) - self.centre[1] + self.half
         ok = (i >= 0) & (i < self.size) & (j >= 0) & (j < self.size)
         return i, j, ok
 
@@ -256,10 +261,11 @@ class CertaintyGrid:
             along = t[None, :] < length[:, None]
             px = sensor.x + ux[:, None] * t[None, :]
             py = sensor.y + uy[:, None] * t[None, :]
-            pts = np.column_stack([px[along], py[along]])
-            if len(pts):
-                i, j, ok = self._index(pts)
-                flat = self._cells(i[ok] * self.size + j[ok])
+            # the cells of every sample at once (as _index does per point), then the mask
+            i, j, ok = self._index_grid(px, py)
+            ok &= along
+            if np.any(ok):
+                flat = self._cells((i * self.size + j)[ok])
                 view = self.values.reshape(-1)
                 view[flat] = np.maximum(view[flat] - p.miss_decrement, 0)
         hits = hit[used]
