@@ -47,6 +47,7 @@ sys.path.insert(0, ROOT)
 sys.path.insert(0, HERE)
 
 import bench_robot  # noqa: E402 - the scenario and the CPU sampling are bench_robot's
+from region_tracking.tools.topic import message_class  # noqa: E402
 
 ROBOT = 'robot1'
 NODES = ('localizer', 'tracker_adapter', 'planner', 'navigator')
@@ -70,13 +71,6 @@ def _qos(entry: dict):
     durability = QoSDurabilityPolicy(entry['durability'])
     return QoSProfile(history=history, depth=max(1, entry['depth']),
                       reliability=reliability, durability=durability)
-
-
-def get_message(type_name: str):
-    """Return the message class of 'pkg/msg/Type'."""
-    import importlib
-    package, _, name = type_name.split('/')
-    return getattr(importlib.import_module(f'{package}.msg'), name)
 
 
 def survey(out_path: str) -> int:
@@ -121,7 +115,7 @@ def survey(out_path: str) -> int:
             samples.setdefault(topic, msg)
         return on_message
     for topic, type_name in published.items():
-        node.create_subscription(get_message(type_name), topic, counter(topic), SENSOR_QOS
+        node.create_subscription(message_class(type_name), topic, counter(topic), SENSOR_QOS
                                  if 'map' not in topic else 10)
     end = time.monotonic() + 2.0
     while time.monotonic() < end:        # discovery
@@ -160,13 +154,13 @@ def mirror(plan_path: str) -> int:
         for pub in entry['publishers']:
             rate = rates.get(pub['topic'], 0.0)
             sample = plan['samples'].get(pub['topic'])
-            publisher = node.create_publisher(get_message(pub['type']), pub['topic'],
+            publisher = node.create_publisher(message_class(pub['type']), pub['topic'],
                                               _qos(pub['qos']) if pub['qos'] else 10)
             if rate > 0.0 and sample:
-                msg = deserialize_message(base64.b64decode(sample), get_message(pub['type']))
+                msg = deserialize_message(base64.b64decode(sample), message_class(pub['type']))
                 outputs.append([publisher, msg, rate, 0.0])
         for sub in entry['subscriptions']:
-            nodes_subs = (node, sub['topic'], get_message(sub['type']),
+            nodes_subs = (node, sub['topic'], message_class(sub['type']),
                           _qos(sub['qos']) if sub['qos'] else SENSOR_QOS)
             if '/imu' in sub['topic'] and busiest is None:
                 busiest = nodes_subs

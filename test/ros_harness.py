@@ -136,7 +136,15 @@ class RosProcess:
                 break
             time.sleep(0.2)
         raise AssertionError(f'{self.name}: no matching messages within {timeout} s; last: '
-                             f'{self.messages()[-3:]}')
+                             f'{self.messages()[-3:]}\n{self.output[-2000:]}')
+
+    def first_message(self, predicate: Callable[[dict], bool], timeout: float = 60.0,
+                      start: int = 0) -> tuple[int, dict]:
+        """Wait for the first message (index >= start) satisfying predicate; (index, msg)."""
+        def found(msgs):
+            return any(predicate(m) for m in msgs[start:])
+        msgs = self.wait_message(found, timeout)
+        return next((i, m) for i, m in enumerate(msgs) if i >= start and predicate(m))
 
     def wait_exit(self, timeout: float = 30.0) -> int:
         """Wait for the process to exit by itself; return its exit code."""

@@ -20,7 +20,6 @@ gps/fix (1 m noise), imu/data and odom, plus garbage (NaN and NO_FIX fixes, NaN 
 odometry) when asked; odometry/filtered is compared with the closed-form truth at its stamps.
 """
 
-import json
 import math
 import os
 import statistics
@@ -52,7 +51,7 @@ def stamp_of(msg):
 
 
 def json_lines(proc):
-    return [json.loads(line) for line in proc.lines if line.startswith('{')]
+    return proc.messages()
 
 
 def test_odometry_filtered_follows_the_truth_despite_garbage(ros_env):

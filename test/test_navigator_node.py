@@ -24,7 +24,6 @@ scan and pose: the robot reaches a goal behind an obstacle without touching it.
 import json
 import math
 import os
-import time
 
 import pytest
 
@@ -58,22 +57,12 @@ def goal_json(x, y, frame='map'):
 
 def messages(proc):
     """Return the JSON messages an echo process printed so far."""
-    return [json.loads(line) for line in list(proc.lines) if line.startswith('{')]
+    return proc.messages()
 
 
 def wait_message(proc, predicate, timeout=60.0, start=0):
     """Wait for a message (index >= start) that satisfies predicate; return its index."""
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        msgs = messages(proc)
-        for i in range(start, len(msgs)):
-            if predicate(msgs[i]):
-                return i
-        if not proc.alive():
-            break
-        time.sleep(0.1)
-    raise AssertionError(f'{proc.name}: no matching message within {timeout} s; last: '
-                         f'{messages(proc)[-3:]}')
+    return proc.first_message(predicate, timeout, start)[0]
 
 
 def echo(ros_env, topic, msg_type, name):

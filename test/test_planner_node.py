@@ -23,7 +23,6 @@ with a warning), and parameters (validated at start and at run time; strategy sw
 import json
 import math
 import os
-import time
 
 import pytest
 
@@ -55,21 +54,12 @@ def start_team(env, robots, name='probe'):
 
 def messages(proc):
     """Return the JSON messages an echo process printed so far."""
-    return [json.loads(line) for line in list(proc.lines) if line.startswith('{')]
+    return proc.messages()
 
 
 def wait_message(proc, predicate, timeout=90.0):
     """Wait for a message of an echo process satisfying predicate; return it."""
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        for msg in messages(proc):
-            if predicate(msg):
-                return msg
-        if not proc.alive():
-            break
-        time.sleep(0.2)
-    raise AssertionError(f'{proc.name}: no matching message in {timeout} s; '
-                         f'last: {messages(proc)[-3:]}\n{proc.output[-2000:]}')
+    return proc.first_message(predicate, timeout)[1]
 
 
 def goal_xy(msg):

@@ -56,29 +56,12 @@ NS = '/robot1'
 
 def json_lines(proc):
     """Parse the JSON lines a topic echo printed so far."""
-    out = []
-    for line in list(proc.lines):
-        if line.startswith('{'):
-            try:
-                out.append(json.loads(line))
-            except ValueError:
-                pass
-    return out
+    return proc.messages()
 
 
 def wait_message(proc, predicate, timeout=60.0, after=0):
     """Wait for an echoed message (index >= after) satisfying predicate; return it."""
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        msgs = json_lines(proc)[after:]
-        for msg in msgs:
-            if predicate(msg):
-                return msg
-        if not proc.alive():
-            break
-        time.sleep(0.1)
-    tail = '\n'.join(proc.lines[-5:])
-    raise AssertionError(f'no matching message within {timeout} s; last lines:\n{tail}')
+    return proc.first_message(predicate, timeout, start=after)[1]
 
 
 def echo(ros_env, topic, type_name, *extra):

@@ -346,23 +346,10 @@ class World:
                         (yaw + w * dt + math.pi) % (2.0 * math.pi) - math.pi])
             vel.append([v, w])
         new_poses, new_vel = np.array(new), np.array(vel)
-        if not (len(self.obstacles.circles) or len(self.obstacles.segments)):
-            # no obstacles: a robot is blocked only by the world's edge (_outside, per robot)
-            x0, y0, x1, y1 = self.bounds
-            r = cfg.robot_radius
-            lo_x, hi_x, lo_y, hi_y = x0 + r, x1 - r, y0 + r, y1 - r
-            blocked = [v != 0.0 and (x < lo_x or x > hi_x or y < lo_y or y > hi_y)
-                       for (x, y, _), (v, _) in zip(new, vel)]
-            if any(blocked):
-                blocked = np.array(blocked)
-                new_poses[blocked, :2] = self._poses[blocked, :2]
-                new_vel[blocked, 0] = 0.0
-        elif (moved := new_vel[:, 0] != 0.0).any():
-            blocked = np.zeros(count, dtype=bool)
-            blocked[moved] = self._collides(new_poses[moved, :2])
-            if blocked.any():
-                new_poses[blocked, :2] = self._poses[blocked, :2]
-                new_vel[blocked, 0] = 0.0
+        blocked = (new_vel[:, 0] != 0.0) & self._collides(new_poses[:, :2])
+        if blocked.any():
+            new_poses[blocked, :2] = self._poses[blocked, :2]
+            new_vel[blocked, 0] = 0.0
         self._accel = np.empty((count, 2))
         self._accel[:, 0] = (new_vel[:, 0] - self._vel[:, 0]) / dt
         self._accel[:, 1] = new_vel[:, 0] * new_vel[:, 1]
