@@ -25,9 +25,7 @@ the same picture compute the same plan, so they split the targets without a mess
 Each idea is switchable (ablation):
 
 - ``cover_velocity``: target velocities estimated from consecutive reports (tracks matched
-  by nearest prediction, each with a constant-velocity Kalman filter of core/track_filter.py,
-  ``cover_track_position_noise`` and ``cover_track_accel_noise``); off: targets are predicted
-  to stand still.
+  by nearest prediction); off: targets are predicted to stand still.
 - ``cover_commitment`` (> 0): a robot keeps its previous goal (moved with its targets) unless
   another is better by this fraction of the horizon's worth (hysteresis against thrashing).
 - ``cover_memory`` (s, 0 = off): a target that leaves the team's view stays, predicted along
@@ -62,7 +60,6 @@ from typing import Optional
 
 import numpy as np
 
-from region_tracking.core import track_filter
 from region_tracking.core.coverage import HorizonConfig, plan_team
 from region_tracking.core.occupancy import PathTravel
 from region_tracking.core.params import param
@@ -97,12 +94,6 @@ class HorizonCoverConfig:
                               low=0.0, high=1.0)
     velocity: bool = param(True, 'horizon_cover: predict targets along velocities estimated '
                            'from consecutive reports.')
-    track_position_noise: float = param(
-        0.1, 'horizon_cover: standard deviation of a reported target position per axis, for '
-        "the tracks' velocity filter.", unit='m', low=0.0, low_open=True, high=10.0)
-    track_accel_noise: float = param(
-        0.05, 'horizon_cover: white-noise acceleration density of a target, for the tracks '
-        'velocity filter.', unit='m^2/s^3', low=0.0, low_open=True, high=100.0)
     memory: float = param(20.0, 'horizon_cover: a lost target is kept (predicted, fading) '
                           'this long (0 = off).', unit='s', low=0.0, high=600.0)
     teammates: bool = param(True, 'horizon_cover: keep teammates that left radio range at '
@@ -119,11 +110,6 @@ class HorizonCoverConfig:
     explore_tau: float = param(60.0, 'horizon_cover: unseen space reaches the full worth '
                                'after this long.', unit='s', low=0.0, low_open=True,
                                high=3600.0)
-
-    def track_noise(self) -> track_filter.TrackNoise:
-        """Return the noise model of the tracks' constant-velocity filter."""
-        return track_filter.TrackNoise(position_noise=self.track_position_noise,
-                                       accel_noise=self.track_accel_noise)
 
     def horizon_config(self) -> HorizonConfig:
         """Return the team planner's settings."""
@@ -147,7 +133,6 @@ class Memory:
     xy: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     v: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     stamp: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    cov: np.ndarray = field(default_factory=lambda: np.zeros((0, 3)))   # [pp, pv, vv]
     last_now: float = -math.inf
     mates: dict = field(default_factory=dict)      # name -> (time, xy, targets (K, 2))
     goals: dict = field(default_factory=dict)      # name -> last planned goal
@@ -181,36 +166,24 @@ class HorizonCover(Strategy):
         s = self.settings
         if now < mem.last_now:
             mem.xy, mem.v, mem.stamp = np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0)
-            mem.cov = np.zeros((0, 3))
         dt_all = now - mem.stamp
         predicted = mem.xy + (mem.v * dt_all[:, None] if s.velocity else 0.0)
         used = np.zeros(len(predicted), dtype=bool)
-        pairs = []                                   # (report i, track j)
+        new_v = np.zeros_like(current)
         for i, xy in enumerate(current):
             if len(predicted) == 0:
                 break
             d = np.hypot(*(predicted - xy).T)
             d[used] = np.inf
             j = int(np.argmin(d))
-            if d[j] <= GATE + MAX_TARGET_SPEED * min(max(dt_all[j], 1e-3), 2.0):
+            dt = max(dt_all[j], 1e-3)
+            if d[j] <= GATE + MAX_TARGET_SPEED * min(dt, 2.0):
                 used[j] = True
-                pairs.append((i, j))
-        # every report starts a track; a matched one continues its track's filter
-        noise = s.track_noise()
-        new_xy, new_v = current.copy(), np.zeros_like(current)
-        new_cov = track_filter.new_covariance(len(current), noise)
-        if pairs:
-            i, j = np.array(pairs).T
-            xy_p, cov_p = track_filter.predict(mem.xy[j], mem.v[j], mem.cov[j], dt_all[j],
-                                               noise)
-            xy_u, v_u, new_cov[i] = track_filter.update(xy_p, mem.v[j], cov_p, current[i],
-                                                        noise)
-            speed = np.hypot(*v_u.T)
-            too_fast = speed > MAX_TARGET_SPEED
-            v_u[too_fast] *= (MAX_TARGET_SPEED / speed[too_fast])[:, None]
-            new_v[i] = v_u
-            if s.velocity:
-                new_xy[i] = xy_u
+                raw = (xy - mem.xy[j]) / dt
+                speed = float(np.hypot(*raw))
+                if speed > MAX_TARGET_SPEED:
+                    raw = raw * (MAX_TARGET_SPEED / speed)
+                new_v[i] = 0.5 * raw + 0.5 * mem.v[j] if dt < 5.0 else raw
         keep = ~used
         age = dt_all
         if s.memory > 0.0:
@@ -226,14 +199,13 @@ class HorizonCover(Strategy):
             keep &= False
         lost_xy, lost_v, lost_stamp = predicted[keep], mem.v[keep], mem.stamp[keep]
         # the tracks: current targets (stamp now) + the lost ones (their own stamps)
-        mem.xy = np.vstack([new_xy, mem.xy[keep]])
+        mem.xy = np.vstack([current, mem.xy[keep]])
         mem.v = np.vstack([new_v, lost_v])
-        mem.cov = np.vstack([new_cov, mem.cov[keep]])
         mem.stamp = np.concatenate([np.full(len(current), now), lost_stamp])
         mem.last_now = now
         weights = np.concatenate([np.ones(len(current)),
                                   1.0 - (now - lost_stamp) / max(s.memory, 1e-9)])
-        xy = np.vstack([new_xy, lost_xy])
+        xy = np.vstack([current, lost_xy])
         v = np.vstack([new_v, lost_v]) if s.velocity else np.zeros_like(xy)
         return xy, v, weights
 
