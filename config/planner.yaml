@@ -95,7 +95,7 @@
     # region_plus: time for seen space to regain the full prior. (s, range (0, 3600])
     prior_tau: 30.0
     # horizon_cover: prediction horizon of the team plan. (s, range [1, 120])
-    cover_horizon: 10.0
+    cover_horizon: 6.0
     # horizon_cover: beyond the horizon, targets count every 5 s for this long more (reach
     #   for far targets; 0 = off). (s, range [0, 600])
     cover_tail: 0.0

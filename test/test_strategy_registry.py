@@ -93,7 +93,8 @@ def test_horizon_cover_splits_two_robots_between_two_groups():
 
 
 def test_horizon_cover_predicts_a_moving_target_from_consecutive_reports():
-    planner = RegionPlanner(PlannerConfig(strategy='horizon_cover', cover_explore=False))
+    planner = RegionPlanner(PlannerConfig(strategy='horizon_cover', cover_explore=False,
+                                          cover_horizon=10.0))
     for k in range(4):      # a target walking east at 1 m/s, 10 m north of the robot
         team = _team([(10.0, 10.0)], [(10.0 + k, 17.0)], float(k))
         plan = planner.plan('r0', team, float(k))

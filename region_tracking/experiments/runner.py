@@ -29,7 +29,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 import math
 import time
-from typing import Optional
+from typing import Callable, Optional
 
 import numpy as np
 from region_tracking.core.geometry import Pose2D, to_global
@@ -80,7 +80,8 @@ def build_world(scenario: Scenario, seed: int) -> World:
 
 
 def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
-             run: int = 0, trace: Optional[list] = None, radio=None) -> RunResult:
+             run: int = 0, trace: Optional[list] = None, radio=None,
+             probe: Optional[Callable] = None) -> RunResult:
     """
     Simulate one run of scenario with one strategy and one comm range (m, inf = unlimited).
 
@@ -92,6 +93,9 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
     n(t)) for plots and replays. radio, a :class:`region_tracking.sim.radio.Radio`, carries
     the team reports between robots (loss, delay, partitions; a report counts from its
     arrival, as the planner node stamps reports on receipt); None = every report at once.
+    probe, when given, is called once per plan period after the plans as probe(now, robot
+    poses (M, 3), true targets (N, 2), planner), for diagnostics that read the strategy's
+    state (experiments/knowledge.py).
     """
     start = time.perf_counter()
     world = build_world(scenario, seed)
@@ -176,6 +180,8 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
                 goals[i] = (plan.goal.x, plan.goal.y)
                 plans += 1
                 exploring += plan.exploring
+            if probe is not None:
+                probe(now, poses, targets, planner)
             if trace is not None:
                 trace.append({'time': now, 'robots': poses.copy(), 'goals': goals.copy(),
                               'targets': targets.copy(),

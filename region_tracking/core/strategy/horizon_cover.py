@@ -76,7 +76,7 @@ class HorizonCoverConfig:
 
     #: the same parameter as region_plus's sensing_range (one declaration, shared)
     sensing_range: float = field(default=_SENSING.default, metadata=_SENSING.metadata)
-    horizon: float = param(10.0, 'horizon_cover: prediction horizon of the team plan.',
+    horizon: float = param(6.0, 'horizon_cover: prediction horizon of the team plan.',
                            unit='s', low=1.0, high=120.0)
     tail: float = param(0.0, 'horizon_cover: beyond the horizon, targets count every 5 s '
                         'for this long more (reach for far targets; 0 = off).', unit='s',
