@@ -115,10 +115,6 @@
     # horizon_cover: a lost target is kept (predicted, fading) this long (0 = off). (s,
     #   range [0, 600])
     cover_memory: 20.0
-    # horizon_cover: a remembered target a robot should see but does not is dropped after
-    #   this many more plans (0 = at once; more keeps tracks through missed detections).
-    #   (range [0, 100])
-    cover_misses: 0
     # horizon_cover: keep teammates that left radio range at their last report, with their
     #   targets.
     cover_teammates: true

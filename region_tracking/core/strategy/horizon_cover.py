@@ -96,9 +96,6 @@ class HorizonCoverConfig:
                            'from consecutive reports.')
     memory: float = param(20.0, 'horizon_cover: a lost target is kept (predicted, fading) '
                           'this long (0 = off).', unit='s', low=0.0, high=600.0)
-    misses: int = param(0, 'horizon_cover: a remembered target a robot should see but does '
-                        'not is dropped after this many more plans (0 = at once; more keeps '
-                        'tracks through missed detections).', low=0, high=100)
     teammates: bool = param(True, 'horizon_cover: keep teammates that left radio range at '
                             'their last report, with their targets.')
     teammate_memory: float = param(60.0, 'horizon_cover: how long an out-of-range teammate '
@@ -136,7 +133,6 @@ class Memory:
     xy: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     v: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     stamp: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    misses: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=int))
     last_now: float = -math.inf
     mates: dict = field(default_factory=dict)      # name -> (time, xy, targets (K, 2))
     goals: dict = field(default_factory=dict)      # name -> last planned goal
@@ -170,7 +166,6 @@ class HorizonCover(Strategy):
         s = self.settings
         if now < mem.last_now:
             mem.xy, mem.v, mem.stamp = np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0)
-            mem.misses = np.zeros(0, dtype=int)
         dt_all = now - mem.stamp
         predicted = mem.xy + (mem.v * dt_all[:, None] if s.velocity else 0.0)
         used = np.zeros(len(predicted), dtype=bool)
@@ -191,7 +186,6 @@ class HorizonCover(Strategy):
                 new_v[i] = 0.5 * raw + 0.5 * mem.v[j] if dt < 5.0 else raw
         keep = ~used
         age = dt_all
-        misses = mem.misses
         if s.memory > 0.0:
             keep &= age <= s.memory
             if len(robots_xy):
@@ -200,9 +194,7 @@ class HorizonCover(Strategy):
                 if space is not None and should_see.any():
                     i, j = np.nonzero(should_see)
                     should_see[i, j] = space.clear(robots_xy[j], predicted[i])
-                missed = should_see.any(axis=1) & ~used
-                misses = mem.misses + missed
-                keep &= ~missed | (misses <= s.misses)
+                keep &= ~should_see.any(axis=1)
         else:
             keep &= False
         lost_xy, lost_v, lost_stamp = predicted[keep], mem.v[keep], mem.stamp[keep]
@@ -210,7 +202,6 @@ class HorizonCover(Strategy):
         mem.xy = np.vstack([current, mem.xy[keep]])
         mem.v = np.vstack([new_v, lost_v])
         mem.stamp = np.concatenate([np.full(len(current), now), lost_stamp])
-        mem.misses = np.concatenate([np.zeros(len(current), dtype=int), misses[keep]])
         mem.last_now = now
         weights = np.concatenate([np.ones(len(current)),
                                   1.0 - (now - lost_stamp) / max(s.memory, 1e-9)])
