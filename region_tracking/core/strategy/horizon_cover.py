@@ -96,10 +96,6 @@ class HorizonCoverConfig:
                            'from consecutive reports.')
     memory: float = param(20.0, 'horizon_cover: a lost target is kept (predicted, fading) '
                           'this long (0 = off).', unit='s', low=0.0, high=600.0)
-    new_weight: float = param(1.0, 'horizon_cover: worth of a target reported for the first '
-                              'time (no earlier report matched it), against 1 for a '
-                              'confirmed one (below 1: false alarms lure less).', low=0.0,
-                              high=1.0)
     teammates: bool = param(True, 'horizon_cover: keep teammates that left radio range at '
                             'their last report, with their targets.')
     teammate_memory: float = param(60.0, 'horizon_cover: how long an out-of-range teammate '
@@ -137,7 +133,6 @@ class Memory:
     xy: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     v: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     stamp: np.ndarray = field(default_factory=lambda: np.zeros(0))
-    confirmed: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=bool))
     last_now: float = -math.inf
     mates: dict = field(default_factory=dict)      # name -> (time, xy, targets (K, 2))
     goals: dict = field(default_factory=dict)      # name -> last planned goal
@@ -171,12 +166,10 @@ class HorizonCover(Strategy):
         s = self.settings
         if now < mem.last_now:
             mem.xy, mem.v, mem.stamp = np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0)
-            mem.confirmed = np.zeros(0, dtype=bool)
         dt_all = now - mem.stamp
         predicted = mem.xy + (mem.v * dt_all[:, None] if s.velocity else 0.0)
         used = np.zeros(len(predicted), dtype=bool)
         new_v = np.zeros_like(current)
-        matched = np.zeros(len(current), dtype=bool)
         for i, xy in enumerate(current):
             if len(predicted) == 0:
                 break
@@ -185,7 +178,7 @@ class HorizonCover(Strategy):
             j = int(np.argmin(d))
             dt = max(dt_all[j], 1e-3)
             if d[j] <= GATE + MAX_TARGET_SPEED * min(dt, 2.0):
-                used[j] = matched[i] = True
+                used[j] = True
                 raw = (xy - mem.xy[j]) / dt
                 speed = float(np.hypot(*raw))
                 if speed > MAX_TARGET_SPEED:
@@ -209,12 +202,9 @@ class HorizonCover(Strategy):
         mem.xy = np.vstack([current, mem.xy[keep]])
         mem.v = np.vstack([new_v, lost_v])
         mem.stamp = np.concatenate([np.full(len(current), now), lost_stamp])
-        lost_confirmed = mem.confirmed[keep]
-        mem.confirmed = np.concatenate([matched, lost_confirmed])
         mem.last_now = now
-        weights = np.concatenate([np.where(matched, 1.0, s.new_weight),
-                                  (1.0 - (now - lost_stamp) / max(s.memory, 1e-9))
-                                  * np.where(lost_confirmed, 1.0, s.new_weight)])
+        weights = np.concatenate([np.ones(len(current)),
+                                  1.0 - (now - lost_stamp) / max(s.memory, 1e-9)])
         xy = np.vstack([current, lost_xy])
         v = np.vstack([new_v, lost_v]) if s.velocity else np.zeros_like(xy)
         return xy, v, weights
