@@ -118,6 +118,10 @@
     # horizon_cover: keep teammates that left radio range at their last report, with their
     #   targets.
     cover_teammates: true
+    # horizon_cover: teammates farther than this are not re-planned: kept where they are,
+    #   with the targets they report counted as theirs, as if out of radio range; -1 =
+    #   every teammate in range is planned. (m, range [1, 100000] or -1)
+    cover_plan_radius: 16.0
     # horizon_cover: how long an out-of-range teammate is kept. (s, range [0, 3600])
     cover_teammate_memory: 60.0
     # horizon_cover: with a map, a target behind a wall does not count as seen from a

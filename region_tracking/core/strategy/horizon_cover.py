@@ -35,6 +35,10 @@ Each idea is switchable (ablation):
   ``cover_teammate_memory`` s at its last reported position, with the targets it reported
   last counted as covered by it, so the robot does not rush to targets a teammate out of
   range is probably still watching.
+- ``cover_plan_radius`` (m, -1 = off): teammates in radio range but farther than this are
+  not re-planned: kept where they are with the targets they report counted as theirs (as
+  out-of-range ones), so a robot plans with its neighbours and does not reshuffle the whole
+  team's far side every period.
 - ``cover_explore``: space nobody has seen for a while (up to ``cover_explore_tau`` s) adds
   a worth of ``cover_explore_weight`` (in target-seconds) to the candidates in it, so
   robots with nothing to track go and look.
@@ -98,6 +102,11 @@ class HorizonCoverConfig:
                           'this long (0 = off).', unit='s', low=0.0, high=600.0)
     teammates: bool = param(True, 'horizon_cover: keep teammates that left radio range at '
                             'their last report, with their targets.')
+    plan_radius: float = param(16.0, 'horizon_cover: teammates farther than this are not '
+                               're-planned: kept where they are, with the targets they '
+                               'report counted as theirs, as if out of radio range; -1 = '
+                               'every teammate in range is planned.', unit='m', low=1.0,
+                               high=1e5, special=(-1.0,))
     teammate_memory: float = param(60.0, 'horizon_cover: how long an out-of-range teammate '
                                    'is kept.', unit='s', low=0.0, high=3600.0)
     line_of_sight: bool = param(False, 'horizon_cover: with a map, a target behind a wall '
@@ -238,6 +247,14 @@ class HorizonCover(Strategy):
 
         return bonus
 
+    @staticmethod
+    def _watched(weights: np.ndarray, xy: np.ndarray, their: np.ndarray) -> np.ndarray:
+        """Return weights with the tracks within 1 m of a teammate's own reports at 0."""
+        if len(their) and len(xy):
+            d = np.hypot(*(xy[:, None, :] - np.asarray(their)[None]).transpose(2, 0, 1))
+            weights = np.where(d.min(axis=1) <= 1.0, weights * 0.0, weights)
+        return weights
+
     # plan ---------------------------------------------------------------------------------
     def plan(self, ctx: Context) -> Plan:
         """Return this robot's goal in its own plan of the team (see the module)."""
@@ -254,6 +271,11 @@ class HorizonCover(Strategy):
         space = planner.free_space if s.line_of_sight else None
         xy, v, weights = self._tracks(mem, current, positions, now, space)
         robots, active, plan_names = [positions], [np.ones(len(names), dtype=bool)], names[:]
+        if s.plan_radius > 0.0 and len(names) > 1:
+            far = np.hypot(*(positions - positions[view.self_index]).T) > s.plan_radius
+            active[0] = ~far
+            for k in np.flatnonzero(far):
+                weights = self._watched(weights, xy, ctx.team.targets_of(names[k], now))
         if s.teammates:
             for name, (stamp, pos, their) in sorted(mem.mates.items()):
                 if name in names or now - stamp > s.teammate_memory:
@@ -262,10 +284,7 @@ class HorizonCover(Strategy):
                 active.append(np.zeros(1, dtype=bool))
                 plan_names.append(name)
                 # what it reported last: counted as covered by it (its goal = where it was)
-                if len(their) and len(xy):
-                    d = np.hypot(*(xy[:, None, :] - np.asarray(their)[None]).transpose(2, 0, 1))
-                    watched = d.min(axis=1) <= 1.0
-                    weights = np.where(watched, weights * 0.0, weights)
+                weights = self._watched(weights, xy, their)
         for name in [n for n, (t, _, _) in mem.mates.items() if now - t > s.teammate_memory]:
             del mem.mates[name]
         robots_xy = np.vstack(robots)

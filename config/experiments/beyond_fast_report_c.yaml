@@ -1,0 +1,31 @@
+# Beyond the paper, report block C (2026-12-18): the scenario of beyond_fast_report.yaml on
+# fresh seeds 9100..9119 (20 runs x 300 s), never run before this sweep.
+# horizon_cover has the defaults of 2026-12-18 (horizon 6 s, plan radius 16 m, both chosen
+# on the tuning seeds 2000..2019: hc_tuning*.yaml, hc_radius_tuning*.yaml);
+# no_plan_radius is it planning every teammate in radio range (as before).
+name: beyond_fast_report_c
+description: fig3 world, 5 robots, 20 targets at 0.8 m/s (report block C, seeds 9100-9119)
+world:
+  bounds: [0.0, 0.0, 50.0, 50.0]
+  target_model: random
+  target_speed: 0.8
+  heading_change_rate: 0.2
+  robot_max_speed: 1.0
+  robot_max_turn_rate: 1.5
+obstacles: {}
+robots: 5
+targets: 20
+sensor: {max_range: 8.0, noise_std: 0.0, miss_prob: 0.0, false_alarm_rate: 0.0}
+planner: {grid_resolution: 1.0}
+strategies: [upper_bound, horizon_cover, no_plan_radius, global_max, acmommt]
+comm_ranges: [inf, 24, 8]
+runs: 20
+duration: 300.0
+dt: 0.1
+plan_rate: 1.0
+seed: 9100
+workers: 2
+variants:
+  no_plan_radius:
+    strategy: horizon_cover
+    planner: {cover_plan_radius: -1.0}
