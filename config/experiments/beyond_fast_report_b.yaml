@@ -16,7 +16,7 @@ obstacles: {}
 robots: 5
 targets: 20
 sensor: {max_range: 8.0, noise_std: 0.0, miss_prob: 0.0, false_alarm_rate: 0.0}
-planner: {grid_resolution: 1.0}
+planner: {grid_resolution: 1.0, cover_plan_radius: -1.0}   # as run: before the plan radius existed
 strategies: [upper_bound, horizon_cover, horizon10, global_max, acmommt]
 comm_ranges: [inf, 24, 8]
 runs: 20

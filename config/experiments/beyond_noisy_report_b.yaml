@@ -17,7 +17,7 @@ obstacles: {}
 robots: 4
 targets: 12
 sensor: {max_range: 8.0, noise_std: 0.3, miss_prob: 0.1, false_alarm_rate: 0.2}
-planner: {grid_resolution: 1.0}
+planner: {grid_resolution: 1.0, cover_plan_radius: -1.0}   # as run: before the plan radius existed
 strategies: [upper_bound, horizon_cover, horizon10, global_max, acmommt]
 comm_ranges: [inf, 24, 12, 8]
 runs: 20
