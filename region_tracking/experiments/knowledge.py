@@ -24,7 +24,8 @@ range of some robot; *known* is the share of the true targets within ``KNOWN_RAD
 live track (a target in view or a remembered one, predicted along its velocity) in the
 Horizon Cover memory of some robot. What is observed is known, so a team can observe at
 most what it knows; the upper bound, which knows every target, runs on the same seeds for
-comparison. The rest of the gap is targets no robot has seen (lately).
+comparison. The gap to the bound splits into targets no robot knows of and known targets no
+robot is near.
 """
 
 from __future__ import annotations
