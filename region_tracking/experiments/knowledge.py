@@ -58,19 +58,7 @@ class KnowledgeProbe:
         """Record one plan period (the runner's probe)."""
         if not len(targets):
             return
-        tracks = []
-        for mem in planner.strategy.memory.values():
-            if len(mem.xy):
-                age = now - mem.stamp
-                live = age <= max(planner.strategy.settings.memory, 0.0)
-                tracks.append((mem.xy + mem.v * age[:, None])[live])
-        known = np.zeros(len(targets), dtype=bool)
-        if tracks:
-            pts = np.vstack(tracks)
-            if len(pts):
-                d = np.hypot(targets[:, None, 0] - pts[None, :, 0],
-                             targets[:, None, 1] - pts[None, :, 1])
-                known = d.min(axis=1) <= KNOWN_RADIUS
+        known = observed_mask(planner.strategy.tracks(now), targets, KNOWN_RADIUS)
         seen = observed_mask(poses[:, :2], targets, self.sensing_range)
         self.observed.append(float(seen.mean()))
         self.known.append(float((known | seen).mean()))

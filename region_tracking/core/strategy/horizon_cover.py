@@ -65,6 +65,7 @@ from typing import Optional
 import numpy as np
 
 from region_tracking.core.coverage import HorizonConfig, plan_team
+from region_tracking.core.metrics import observed_mask
 from region_tracking.core.occupancy import PathTravel
 from region_tracking.core.params import param
 from region_tracking.core.strategies_plus import PlusConfig
@@ -148,6 +149,10 @@ class Memory:
     seen: Optional[np.ndarray] = None              # last time each lattice cell was seen
     seen_origin: tuple = (0.0, 0.0, 1.0)
 
+    def predicted(self, now: float, velocity: bool = True) -> np.ndarray:
+        """Return the tracks' positions at now (moved along their velocities if velocity)."""
+        return self.xy + (self.v * (now - self.stamp)[:, None] if velocity else 0.0)
+
 
 class HorizonCover(Strategy):
     """Plan the team's coverage over a horizon from this robot's picture; follow own part."""
@@ -176,7 +181,7 @@ class HorizonCover(Strategy):
         if now < mem.last_now:
             mem.xy, mem.v, mem.stamp = np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0)
         dt_all = now - mem.stamp
-        predicted = mem.xy + (mem.v * dt_all[:, None] if s.velocity else 0.0)
+        predicted = mem.predicted(now, s.velocity)
         used = np.zeros(len(predicted), dtype=bool)
         new_v = np.zeros_like(current)
         for i, xy in enumerate(current):
@@ -250,10 +255,14 @@ class HorizonCover(Strategy):
     @staticmethod
     def _watched(weights: np.ndarray, xy: np.ndarray, their: np.ndarray) -> np.ndarray:
         """Return weights with the tracks within 1 m of a teammate's own reports at 0."""
-        if len(their) and len(xy):
-            d = np.hypot(*(xy[:, None, :] - np.asarray(their)[None]).transpose(2, 0, 1))
-            weights = np.where(d.min(axis=1) <= 1.0, weights * 0.0, weights)
-        return weights
+        return np.where(observed_mask(their, xy, 1.0), weights * 0.0, weights)
+
+    def tracks(self, now: float) -> np.ndarray:
+        """Return the live tracks of every planned robot at now, seen or remembered, (K, 2)."""
+        live = [mem.predicted(now, self.settings.velocity)[now - mem.stamp
+                                                           <= max(self.settings.memory, 0.0)]
+                for mem in self.memory.values()]
+        return np.vstack(live) if live else np.zeros((0, 2))
 
     # plan ---------------------------------------------------------------------------------
     def plan(self, ctx: Context) -> Plan:
