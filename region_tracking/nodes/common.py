@@ -47,6 +47,7 @@ from rclpy.parameter import Parameter
 from rclpy.qos import (qos_profile_sensor_data, QoSDurabilityPolicy, QoSHistoryPolicy,
                        QoSProfile, QoSReliabilityPolicy)
 from region_tracking.core.params import check, coerce, ParamSpec, specs
+from region_tracking.nodes import exit_deadline
 from region_tracking.nodes.lean_executor import LeanExecutor
 
 # QoS per REP 2003: sensor drivers (the RMP driver, the sim's sensors) publish with the
@@ -343,6 +344,13 @@ SPIN_SLICE = 0.5
 #: A process still cleaning up this long after a stop signal prints its threads' stacks, s
 #: (`ros2 launch` escalates to SIGTERM after 5 s and SIGKILL after 10 s more).
 STOP_STACKS_AFTER = 4.0
+#: A process still cleaning up this long after a stop signal says so and exits with status 0
+#: (nodes/exit_deadline.py: a middleware teardown hang holds the GIL), s; before the launch
+#: files' SIGTERM at 20 s.
+STOP_EXIT_AFTER = 10.0
+STOP_EXIT_MESSAGE = ('[WARN] [{process}] clean-up still running {after:.0f} s after the stop '
+                     'signal (pid {pid}; a DDS teardown hang, docs/reliability.md): exiting '
+                     'with status 0 without it')
 
 
 def make_executor():
@@ -397,9 +405,14 @@ class StopRequest:
         self.requested = True
         STOPPING.set()
         _ignore_stop_signals()
-        # A clean-up that hangs (not seen on the LeanExecutor; see make_executor) prints
-        # every thread's stack once, so the cause can be read from the log.
+        # A clean-up that hangs prints every thread's stack once, so the cause can be read
+        # from the log, and ends the process a little later (exit_deadline.py).
         faulthandler.dump_traceback_later(STOP_STACKS_AFTER, exit=False)
+        for stream in (sys.stdout, sys.stderr):
+            stream.flush()
+        exit_deadline.arm(STOP_EXIT_AFTER, STOP_EXIT_MESSAGE.format(
+            process=os.path.basename(sys.argv[0] or 'python'), pid=os.getpid(),
+            after=STOP_EXIT_AFTER))
 
 
 def _spin(executor, stop: StopRequest) -> None:
