@@ -91,8 +91,10 @@ def assert_clean_exit(proc, code: int, what: str) -> None:
     assert not re.search(r'process has died|exit code -?[1-9]', out), \
         f'{what}: a node did not exit cleanly:\n{out[-6000:]}'
     assert code == 0, f'{what}: exit code {code}:\n{out[-4000:]}'
-    if 'clean-up still running' in out:  # exited 0 by its deadline (nodes/exit_deadline.py)
-        warnings.warn(f'{what}: a node hung in its DDS teardown and ended by its deadline')
+    hung = out.find('clean-up still running')
+    if hung >= 0:  # exited 0 by its deadline (nodes/exit_deadline.py): say where it hung
+        warnings.warn(f'{what}: a node hung in its clean-up and ended by its deadline:\n'
+                      f'{out[max(0, hung - 3000):hung + 300]}')
 
 
 def run_parallel(ros2, commands: list, timeout: float = 90.0) -> list:
