@@ -127,7 +127,7 @@
     # horizon_cover: with a map, a target behind a wall does not count as seen from a
     #   position, and a lost track a wall hides is not dropped (no effect without a map;
     #   about doubles the plan time).
-    cover_line_of_sight: true
+    cover_line_of_sight: false
     # horizon_cover: worth of space not seen lately.
     cover_explore: true
     # horizon_cover: worth of a long-unseen candidate, target-seconds. (range [0, 100])
