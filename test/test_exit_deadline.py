@@ -73,3 +73,4 @@ def test_the_stop_signal_arms_it(monkeypatch):
     assert stop.requested
     assert armed and armed[0][0] == common.STOP_EXIT_AFTER
     assert 'exiting with status 0' in armed[0][1] and str(os.getpid()) in armed[0][1]
+    assert common.STOP_EXIT_MARK in armed[0][1]

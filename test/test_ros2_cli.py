@@ -40,6 +40,7 @@ import time
 import warnings
 
 import pytest
+from region_tracking.nodes.common import STOP_EXIT_MARK
 
 pytestmark = pytest.mark.ros
 
@@ -91,7 +92,7 @@ def assert_clean_exit(proc, code: int, what: str) -> None:
     assert not re.search(r'process has died|exit code -?[1-9]', out), \
         f'{what}: a node did not exit cleanly:\n{out[-6000:]}'
     assert code == 0, f'{what}: exit code {code}:\n{out[-4000:]}'
-    hung = out.find('clean-up still running')
+    hung = out.find(STOP_EXIT_MARK)
     if hung >= 0:  # exited 0 by its deadline (nodes/exit_deadline.py): say where it hung
         warnings.warn(f'{what}: a node hung in its clean-up and ended by its deadline:\n'
                       f'{out[max(0, hung - 3000):hung + 300]}')

@@ -348,7 +348,9 @@ STOP_STACKS_AFTER = 4.0
 #: (nodes/exit_deadline.py: a middleware teardown hang holds the GIL), s; before the launch
 #: files' SIGTERM at 20 s.
 STOP_EXIT_AFTER = 10.0
-STOP_EXIT_MESSAGE = ('[WARN] [{process}] clean-up still running {after:.0f} s after the stop '
+#: The words a log is searched for to tell that a process ended by that deadline.
+STOP_EXIT_MARK = 'clean-up still running'
+STOP_EXIT_MESSAGE = ('[WARN] [{process}] ' + STOP_EXIT_MARK + ' {after:.0f} s after the stop '
                      'signal (pid {pid}; a DDS teardown hang, docs/reliability.md): exiting '
                      'with status 0 without it')
 

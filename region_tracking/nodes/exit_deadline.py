@@ -74,17 +74,17 @@ _KEPT: List[object] = []
 
 
 def _libc() -> Optional[ctypes.CDLL]:
-    name = ctypes.util.find_library('c')
-    try:
-        libc = ctypes.CDLL(name, use_errno=True)
-        libc.timer_create  # noqa: B018 (glibc >= 2.34 has it in libc itself)
-    except (OSError, AttributeError, TypeError):
+    """Return the C library that has timer_create (libc from glibc 2.34, else librt)."""
+    for name in ('c', 'rt'):
         try:
-            libc = ctypes.CDLL(ctypes.util.find_library('rt'), use_errno=True)
-            libc.timer_create  # noqa: B018
-        except (OSError, AttributeError, TypeError):
-            return None
-    return libc
+            libc = ctypes.CDLL(ctypes.util.find_library(name))
+        except (OSError, TypeError):
+            continue
+        if hasattr(libc, 'timer_create'):
+            libc.timer_settime.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p,
+                                           ctypes.c_void_p]
+            return libc
+    return None
 
 
 def _timer(libc: ctypes.CDLL, after: float, function: str, value: _SigVal) -> bool:
@@ -100,8 +100,6 @@ def _timer(libc: ctypes.CDLL, after: float, function: str, value: _SigVal) -> bo
     spec = _ITimerSpec()
     spec.it_value.tv_sec = int(seconds)
     spec.it_value.tv_nsec = int((seconds - int(seconds)) * 1e9)
-    libc.timer_settime.argtypes = [ctypes.c_void_p, ctypes.c_int, ctypes.c_void_p,
-                                   ctypes.c_void_p]
     if libc.timer_settime(timer_id, 0, ctypes.byref(spec), None) != 0:
         return False
     _KEPT.append(timer_id)
