@@ -56,7 +56,7 @@ def probe_team(size: float, teammates: int, targets: int) -> int:
     from nav_msgs.msg import Odometry
     import numpy as np
     import rclpy
-    from region_tracking.nodes.common import RELIABLE_QOS
+    from region_tracking.nodes.qos import RELIABLE_QOS
 
     rclpy.init()
     node = rclpy.create_node('team_probe', start_parameter_services=False)
@@ -187,7 +187,7 @@ def measure(driver_thread: bool, window: float = WINDOW, executor: str = 'lean')
     """Run robot --with-driver on the emulator under the 1 km team; return frame statistics."""
     from bench_robot import cpu_seconds
     from ros_harness import RosEnv
-    from region_tracking.nodes.common import EXECUTOR_ENV
+    from region_tracking.nodes.runtime import EXECUTOR_ENV
     from region_tracking.tools.sim_team import robot_command
     server = _timed_emulator()
     env = RosEnv()

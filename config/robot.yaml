@@ -7,7 +7,7 @@
 # docs/parameters.md. Whole numbers are fine for float parameters.
 /**:
   ros__parameters:
-    # Also run the Segway RMP driver in this process (real robot). (read-only)
+    # Also run the Segway RMP driver (real robot), see driver_process. (read-only)
     with_driver: false
     # Team nodes to run here (e.g. without navigator when Nav2 drives the robot from
     #   goal_pose); a non-empty list without repeats of these. (read-only)
@@ -15,7 +15,7 @@
     # Directory of the per-node defaults <executable>.yaml; '' = the package's config/
     #   directory. (read-only)
     config_dir: ''
-    # With the driver: spin it on its own executor thread, so planning never delays its
-    #   odometry and services (false: one executor for every node; the keep-alive has a
-    #   thread of its own either way). (read-only)
-    driver_thread: true
+    # With the driver: run it as a child process of its own (the rmp_driver executable with
+    #   this process's ROS arguments), so planning never delays its keep-alive, odometry
+    #   and services; false: in this process, on the executor of every node. (read-only)
+    driver_process: true

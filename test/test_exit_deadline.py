@@ -37,7 +37,8 @@ def run(script: str) -> subprocess.CompletedProcess:
                           timeout=60, env=dict(os.environ, PYTHONPATH=ROOT))
 
 
-def test_a_hang_with_the_gil_held_ends_with_the_message_and_status_0():
+def test_a_hang_with_the_gil_held_ends_with_the_message_and_its_own_code():
+    from region_tracking.nodes.exit_deadline import DEADLINE_EXIT_CODE
     result = run(
         'import ctypes, sys\n'
         'from region_tracking.nodes import exit_deadline\n'
@@ -45,7 +46,8 @@ def test_a_hang_with_the_gil_held_ends_with_the_message_and_status_0():
         'ctypes.PyDLL(None).sleep(45)\n'
         'print("the hang returned", file=sys.stderr)\n'
         'sys.exit(5)\n')
-    assert result.returncode == 0, result.stderr
+    assert DEADLINE_EXIT_CODE not in (0, 1, 2)
+    assert result.returncode == DEADLINE_EXIT_CODE, result.stderr
     assert result.stdout.strip() == 'clean-up hung: exiting'
     assert 'the hang returned' not in result.stderr
 
@@ -61,16 +63,18 @@ def test_a_process_that_ends_first_keeps_its_own_exit_status():
 
 
 def test_the_stop_signal_arms_it(monkeypatch):
-    from region_tracking.nodes import common
+    from region_tracking.nodes import exit_deadline, runtime
     armed = []
-    monkeypatch.setattr(common.exit_deadline, 'arm', lambda after, text: armed.append(
+    monkeypatch.setattr(runtime.exit_deadline, 'arm', lambda after, text: armed.append(
         (after, text)))
-    monkeypatch.setattr(common.faulthandler, 'dump_traceback_later', lambda *a, **k: None)
-    monkeypatch.setattr(common, '_ignore_stop_signals', lambda: None)
-    stop = common.StopRequest()
+    monkeypatch.setattr(runtime.faulthandler, 'dump_traceback_later', lambda *a, **k: None)
+    monkeypatch.setattr(runtime, 'ignore_stop_signals', lambda: None)
+    stop = runtime.StopRequest()
     stop._on_signal(2, None)
-    common.STOPPING.clear()
-    assert stop.requested
-    assert armed and armed[0][0] == common.STOP_EXIT_AFTER
-    assert 'exiting with status 0' in armed[0][1] and str(os.getpid()) in armed[0][1]
-    assert common.STOP_EXIT_MARK in armed[0][1]
+    stop._on_signal(15, None)       # a second signal: nothing more
+    runtime.STOPPING.clear()
+    assert stop.requested.is_set()
+    assert len(armed) == 1 and armed[0][0] == runtime.STOP_EXIT_AFTER
+    assert f'exiting with code {exit_deadline.DEADLINE_EXIT_CODE}' in armed[0][1]
+    assert str(os.getpid()) in armed[0][1]
+    assert exit_deadline.EXIT_MARK in armed[0][1]

@@ -26,7 +26,7 @@ PROBE = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'processes',
 
 
 @pytest.mark.parametrize('kind, name', [('events', 'EventsExecutor'),
-                                        ('lean', 'LeanExecutor')])
+                                        ('single', 'SingleThreadedExecutor')])
 def test_failing_callbacks_are_skipped_and_the_node_goes_on(ros_env, kind, name):
     ros_env.env['REGION_TRACKING_EXECUTOR'] = kind
     probe = ros_env.start([PROBE], name='probe')

@@ -23,8 +23,8 @@ import rclpy
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from region_tracking.core.params import param
-from region_tracking.nodes.common import (add_combination_check, declare_parameters,
-                                          descriptor, param_specs, ParameterError)
+from region_tracking.nodes.parameters import (add_combination_check, declare_parameters,
+                                              descriptor, param_specs, ParameterError)
 
 pytestmark = pytest.mark.ros
 
@@ -90,18 +90,25 @@ def test_whole_numbers_accepted_for_floats_at_start_and_at_run_time(context):
         node.destroy_node()
 
 
+#: Outside a descriptor's closed range or of the wrong type: refused by rclpy itself, before
+#: any on-set callback, in its own words (ours cannot come first without rclpy internals).
+RCLPY_OUT_OF_RANGE = 'Parameter {name} out of range'
+RCLPY_WRONG_TYPE = 'Wrong parameter type'
+
+
 @pytest.mark.parametrize('name, value, words', [
-    ('rate', -1, 'must be in (0, 100] Hz'), ('rate', 0, 'must be in (0, 100]'),
-    ('rate', 1e308, 'must be in'), ('reach', 0.0, 'or -1'), ('count', 11, 'must be in [0, 10]'),
-    ('mode', 'c', 'must be one of'), ('rate', 'fast', 'must be a number'),
-    ('box', [0.0, 1.0], 'list of 4')])
-def test_bad_run_time_value_refused_with_our_reason(context, name, value, words):
+    ('rate', -1, RCLPY_OUT_OF_RANGE), ('rate', 1e308, RCLPY_OUT_OF_RANGE),
+    ('count', 11, RCLPY_OUT_OF_RANGE), ('rate', 'fast', RCLPY_WRONG_TYPE),
+    ('rate', 0, "parameter 'rate' must be in (0, 100]"), ('reach', 0.0, "parameter 'reach'"),
+    ('reach', 0.0, 'or -1'), ('mode', 'c', "parameter 'mode' must be one of"),
+    ('box', [0.0, 1.0], "parameter 'box' must be a list of 4")])
+def test_bad_run_time_value_refused_with_a_reason(context, name, value, words):
     node = make_node(context)
     values = declare_parameters(node, DemoConfig)
     try:
         result = node.set_parameters([Parameter(name, value=value)])[0]
         assert not result.successful
-        assert f"parameter '{name}'" in result.reason and words in result.reason, result.reason
+        assert words.replace('{name}', name) in result.reason, result.reason
         assert values[name] == node.get_parameter(name).value
     finally:
         node.destroy_node()
@@ -172,7 +179,7 @@ def test_planner_node_refuses_a_range_not_a_type(context):
         assert node.params['update_rate'] == 2.0
         result = node.set_parameters([Parameter('grid_resolution', value=-1)])[0]
         assert not result.successful
-        assert "parameter 'grid_resolution' must be in" in result.reason, result.reason
+        assert 'grid_resolution out of range' in result.reason, result.reason
         assert 'type' not in result.reason
         assert node.set_parameters([Parameter('grid_resolution', value=2)])[0].successful
         assert node.planner.config.grid_resolution == 2.0
@@ -194,7 +201,7 @@ def test_localizer_refuses_huge_noise_at_run_time(context, name):
     node = LocalizerNode(context=context, namespace='/robot1')
     try:
         result = node.set_parameters([Parameter(name, value=1.0e308)])[0]
-        assert not result.successful and f"parameter '{name}' must be in" in result.reason
+        assert not result.successful and f'{name} out of range' in result.reason, result.reason
     finally:
         node.destroy_node()
 

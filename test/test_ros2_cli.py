@@ -37,10 +37,9 @@ import shutil
 import signal
 import subprocess
 import time
-import warnings
 
 import pytest
-from region_tracking.nodes.common import STOP_EXIT_MARK
+from region_tracking.nodes.exit_deadline import EXIT_MARK
 
 pytestmark = pytest.mark.ros
 
@@ -85,17 +84,16 @@ def bash(line: str) -> list:
 
 
 def assert_clean_exit(proc, code: int, what: str) -> None:
-    """Check a stopped ros2 process: exit code 0, no traceback, no node dying of a signal."""
+    """Check a stopped ros2 process: exit 0, no traceback, no node dying or ended by deadline."""
     out = proc.output
+    hung = out.find(EXIT_MARK)
+    assert hung < 0, (f'{what}: a node hung in its clean-up and was ended by its stop deadline '
+                      f'(nodes/exit_deadline.py):\n{out[max(0, hung - 3000):hung + 300]}')
     where = out.find('Traceback')
     assert where < 0, f'{what}: traceback on Ctrl-C:\n{out[max(0, where - 2000):where + 4000]}'
     assert not re.search(r'process has died|exit code -?[1-9]', out), \
         f'{what}: a node did not exit cleanly:\n{out[-6000:]}'
     assert code == 0, f'{what}: exit code {code}:\n{out[-4000:]}'
-    hung = out.find(STOP_EXIT_MARK)
-    if hung >= 0:  # exited 0 by its deadline (nodes/exit_deadline.py): say where it hung
-        warnings.warn(f'{what}: a node hung in its clean-up and ended by its deadline:\n'
-                      f'{out[max(0, hung - 3000):hung + 300]}')
 
 
 def run_parallel(ros2, commands: list, timeout: float = 90.0) -> list:

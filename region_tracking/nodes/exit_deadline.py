@@ -22,8 +22,9 @@ Python thread or signal handler can run again; `ros2 launch` then SIGKILLs the n
 
 :func:`arm` asks the C library for two POSIX timers (``timer_create`` with ``SIGEV_THREAD``)
 whose expiry runs a C function in a new native thread, without the interpreter: the first
-prints a message with ``puts`` (C stdout made unbuffered), the second calls ``_exit(0)``.
-Armed only once a stop was asked for (nodes/common.py StopRequest): by then the nodes have
+prints a message with ``puts`` (C stdout made unbuffered), the second calls ``_exit`` with
+:data:`DEADLINE_EXIT_CODE`.
+Armed only once a stop was asked for (nodes/runtime.py StopRequest): by then the nodes have
 stopped acting, the RMP keep-alive commands zero (STOPPING), and the operating system frees
 what the teardown did not. Where the C library has no ``timer_create`` (not Linux) nothing is
 armed and :func:`arm` returns False.
@@ -40,6 +41,11 @@ SIGEV_THREAD = 2
 _IONBF = 2
 #: Time between the message and the exit, s (the message's native thread runs first).
 EXIT_AFTER_MESSAGE = 0.2
+#: The exit code of a process ended by the deadline: never 0, so a hang is never a clean
+#: stop (124, as coreutils `timeout` exits when the command timed out).
+DEADLINE_EXIT_CODE = 124
+#: The words a log is searched for to tell that a process ended by its stop deadline.
+EXIT_MARK = 'clean-up still running'
 
 
 class _SigVal(ctypes.Union):
@@ -106,9 +112,9 @@ def _timer(libc: ctypes.CDLL, after: float, function: str, value: _SigVal) -> bo
     return True
 
 
-def arm(seconds: float, message: str) -> bool:
+def arm(seconds: float, message: str, code: int = DEADLINE_EXIT_CODE) -> bool:
     """
-    Print `message` and exit the process with status 0 in `seconds`, whatever Python is doing.
+    Print `message` and exit the process with `code` in `seconds`, whatever Python is doing.
 
     Return True if the timers are set. Meant for a process that is stopping anyway; never
     disarmed (the timers end with the process).
@@ -128,5 +134,5 @@ def arm(seconds: float, message: str) -> bool:
     if not _timer(libc, seconds, 'puts', said):
         return False
     status = _SigVal()
-    status.sival_int = 0
+    status.sival_int = code
     return _timer(libc, seconds + EXIT_AFTER_MESSAGE, '_exit', status)

@@ -13,22 +13,20 @@
 # limitations under the License.
 
 """
-Exception-safe spinning: a failing callback is logged (throttled) and skipped, never fatal.
+Exception-safe callbacks: a failing callback is logged (throttled) and skipped, never fatal.
 
-rclpy's executors re-raise an exception from any subscription, timer, service, client or
-guard-condition callback out of spin(), which ends the process, and with it every node that
-shares the executor (the `robot` executable runs four). :class:`GuardedExecutor` runs the
-same callbacks but catches an ``Exception`` from one of them, logs it on the owning node's
-logger as an error (with the traceback the first time, then at most once per ``period``
-seconds per callback, with the running count) and goes on with the next callback. The
-failing step is skipped: the message is dropped, the timer tick is lost, the service request
-gets no response.
+rclpy's executors re-raise an exception from any subscription, timer or service callback out
+of spin(), which ends the process, and with it every node that shares the executor (the
+`robot` executable runs five). Every node of the package is a :class:`GuardedNode`, whose
+callbacks are wrapped when they are created: an ``Exception`` from one is logged on the
+node's logger as an error (with the traceback the first time, then at most once per
+``period`` seconds per callback, with the running count) and the step is skipped: the
+message is dropped, the timer tick is lost, a service request gets the empty response.
+Subscriptions created later (the planner's per-teammate ones) are covered too; it holds on
+any executor.
 
 Not caught: BaseException (KeyboardInterrupt, SystemExit) and any error raised after the
-context was shut down (SIGINT/SIGTERM while a callback was publishing), so a normal stop
-stays a normal stop. Everything every node does runs through here, because
-:func:`region_tracking.nodes.common.spin_nodes` (and so ``run_node`` and ``robot``) spins on
-this executor; subscriptions created later (the planner's per-teammate ones) are covered too.
+context was shut down, so a normal stop stays a normal stop.
 """
 
 from __future__ import annotations
@@ -37,10 +35,8 @@ import inspect
 import math
 import time
 import traceback
-from typing import Callable, Optional
+from typing import Callable
 
-from rclpy.executors import (ConditionReachedException, ShutdownException,
-                             SingleThreadedExecutor, TimeoutException)
 from rclpy.node import Node
 
 
@@ -94,31 +90,6 @@ class CallbackFailures:
         return True
 
 
-class GuardedExecutor(SingleThreadedExecutor):
-    """A SingleThreadedExecutor on which a callback's exception is logged and skipped."""
-
-    def __init__(self, *, context=None, period: float = 5.0) -> None:
-        super().__init__(context=context)
-        self.failures = CallbackFailures(period)
-
-    def _spin_once_impl(self, timeout_sec: Optional[float] = None,
-                        wait_condition: Callable[[], bool] = lambda: False) -> None:
-        # Same as SingleThreadedExecutor._spin_once_impl (rclpy Jazzy), except that the
-        # handler's exception is reported instead of raised (see the module docstring).
-        try:
-            handler, entity, node = self.wait_for_ready_callbacks(
-                timeout_sec, None, wait_condition)
-        except (ShutdownException, TimeoutException, ConditionReachedException):
-            return
-        handler()
-        error = handler.exception()
-        if error is None:
-            return
-        if not isinstance(error, Exception) or not self._context.ok():
-            raise error
-        self.failures.report(error, describe_entity(entity), node)
-
-
 def _takes_message_only(callback: Callable) -> bool:
     """Return True if callback takes one argument (rclpy's MessageOnly subscription)."""
     try:
@@ -132,9 +103,9 @@ class GuardedNode(Node):
     """
     A Node whose subscription, timer and service callbacks are guarded at creation.
 
-    The same rule as :class:`GuardedExecutor`, but carried by the callbacks themselves, so it
-    holds on any executor, rclpy's C++ EventsExecutor included (which calls
-    ``entity.callback`` directly and would end spin() on an exception). Subscriptions made
+    The rule of the module docstring, carried by the callbacks themselves, so it holds on any
+    executor, rclpy's C++ EventsExecutor included (which calls ``entity.callback`` directly
+    and would end spin() on an exception). Subscriptions made
     later (the planner's per-teammate ones) and rclpy's own (/clock for use_sim_time, the
     parameter services) go through the same methods and are guarded too.
     """

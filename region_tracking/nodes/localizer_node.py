@@ -50,12 +50,14 @@ from region_tracking.core.geodesy import Datum, enu_from_geodetic
 from region_tracking.core.geometry import parent_of_odometry, Pose2D, yaw_from_quaternion
 from region_tracking.core.node_configs import LocalizerConfig
 from region_tracking.nodes import convert
-from region_tracking.nodes.common import (add_combination_check, config_from,
-                                          declare_parameters, param_specs, ParameterError,
-                                          RELIABLE_QOS, run_node, SENSOR_QOS, ThrottledWarnings,
-                                          validate_config)
 from region_tracking.nodes.guard import GuardedNode
+from region_tracking.nodes.parameters import (add_combination_check, config_from,
+                                              declare_parameters, param_specs, ParameterError,
+                                              validate_config)
+from region_tracking.nodes.qos import RELIABLE_QOS, SENSOR_QOS
+from region_tracking.nodes.runtime import run_node
 from region_tracking.nodes.tf import TfBroadcaster, transform as tf_transform
+from region_tracking.nodes.throttle import ThrottledWarnings
 from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 
 #: How long the first GPS fix waits for an IMU heading before the filter starts without, s.

@@ -43,11 +43,13 @@ from region_tracking.core.geometry import compose, Pose2D
 from region_tracking.core.node_configs import NavigatorNodeConfig
 from region_tracking.core.vfh import VfhParams, VfhPlus
 from region_tracking.nodes import convert
-from region_tracking.nodes.common import (add_combination_check, config_from,
-                                          declare_parameters, LATCHED_QOS, param_specs,
-                                          ParameterError, RELIABLE_QOS, run_node, SENSOR_QOS,
-                                          ThrottledWarnings, validate_config)
 from region_tracking.nodes.guard import GuardedNode
+from region_tracking.nodes.parameters import (add_combination_check, config_from,
+                                              declare_parameters, param_specs, ParameterError,
+                                              validate_config)
+from region_tracking.nodes.qos import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS
+from region_tracking.nodes.runtime import run_node
+from region_tracking.nodes.throttle import ThrottledWarnings
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
 

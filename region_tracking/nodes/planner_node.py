@@ -45,10 +45,12 @@ from region_tracking.core.node_configs import PlannerNodeConfig
 from region_tracking.core.planner import PlannerConfig, RegionPlanner
 from region_tracking.core.team import TeamState, valid_covariance
 from region_tracking.nodes import convert
-from region_tracking.nodes.common import (add_combination_check, declare_parameters, MAP_QOS,
-                                          param_specs, ParameterError, RELIABLE_QOS, run_node,
-                                          SENSOR_QOS, ThrottledWarnings)
 from region_tracking.nodes.guard import GuardedNode
+from region_tracking.nodes.parameters import (add_combination_check, declare_parameters,
+                                              param_specs, ParameterError)
+from region_tracking.nodes.qos import MAP_QOS, RELIABLE_QOS, SENSOR_QOS
+from region_tracking.nodes.runtime import run_node
+from region_tracking.nodes.throttle import ThrottledWarnings
 from region_tracking.sim.radio import parse_radio, Radio, RadioParams
 
 POSE_TYPE = 'geometry_msgs/msg/PoseWithCovarianceStamped'

@@ -49,10 +49,11 @@ from region_tracking.drivers.link import RmpLink
 from region_tracking.drivers.serial_transport import SerialTransport
 from region_tracking.drivers.transport import Backoff
 from region_tracking.nodes import convert
-from region_tracking.nodes.common import (add_combination_check, config_from,
-                                          declare_parameters, DRIVER_QOS, param_specs,
-                                          RELIABLE_QOS, run_node, STOPPING, validate_config)
 from region_tracking.nodes.guard import GuardedNode
+from region_tracking.nodes.parameters import (add_combination_check, config_from,
+                                              declare_parameters, param_specs, validate_config)
+from region_tracking.nodes.qos import DRIVER_QOS, RELIABLE_QOS
+from region_tracking.nodes.runtime import run_node, STOPPING
 from region_tracking.nodes.tf import TfBroadcaster, transform as tf_transform
 from sensor_msgs.msg import BatteryState, Imu
 from std_srvs.srv import SetBool, Trigger

@@ -22,33 +22,32 @@ Every node gets its defaults from <config_dir>/<executable>.yaml (the package's 
 unless the `config_dir` parameter says otherwise) as node-local arguments, then the command
 line's --ros-args on top, so `/**` keys of one node's file never leak into another node of
 the same process. A `-p name:=value` on the command line reaches every node that declares
-that parameter. The team nodes share one executor (nodes/common.py spin_nodes); the RMP
-driver, when there, spins on an executor of its own in a second thread (`driver_thread`),
-so a long plan never delays its odometry; its keep-alive commands go out from a thread of
-their own (drivers/keepalive.py) whatever the executors are doing.
+that parameter. The team nodes share one executor (nodes/runtime.py spin_nodes); the RMP
+driver, when there, runs as a child process of its own (`driver_process`, :class:`DriverProcess`),
+so a long plan never delays its keep-alive, odometry or services.
 """
 
 from __future__ import annotations
 
 import argparse
+import ctypes
+import ctypes.util
 from dataclasses import dataclass
 import importlib
 import os
+import signal
+import subprocess
 import sys
-import threading
 from typing import Optional
 
 import rclpy
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 
 from region_tracking.core.params import param
-from region_tracking.drivers.keepalive import raise_thread_priority
-from region_tracking.nodes.common import (add_combination_check, declare_parameters,
-                                          param_specs, ParameterError, spin_nodes,
-                                          stopped_while_starting, validate_config)
+from region_tracking.nodes import runtime
 from region_tracking.nodes.guard import GuardedNode
-from region_tracking.nodes.lean_executor import LeanExecutor
+from region_tracking.nodes.parameters import (add_combination_check, declare_parameters,
+                                              param_specs, ParameterError, validate_config)
 
 #: (executable = config file stem, module, class) of the nodes every robot runs, in order.
 TEAM_NODES = (
@@ -61,6 +60,8 @@ TEAM_NODES = (
 DRIVER_NODE = ('rmp_driver', 'region_tracking.nodes.rmp_driver_node', 'RmpDriverNode')
 
 TEAM_NAMES = [exe for exe, _, _ in TEAM_NODES]
+#: prctl(2) option: the signal a child gets when its parent dies.
+PR_SET_PDEATHSIG = 1
 
 
 def _team_subset(value) -> Optional[str]:
@@ -75,17 +76,18 @@ def _team_subset(value) -> Optional[str]:
 class RobotConfig:
     """The robot process's own parameters (each team node has its own config)."""
 
-    with_driver: bool = param(False, 'Also run the Segway RMP driver in this process (real '
-                              'robot).', read_only=True)
+    with_driver: bool = param(False, 'Also run the Segway RMP driver (real robot), see '
+                              'driver_process.', read_only=True)
     nodes: list = param(list(TEAM_NAMES), 'Team nodes to run here (e.g. without navigator '
                         'when Nav2 drives the robot from goal_pose); a non-empty list without '
                         'repeats of these.', read_only=True)
     config_dir: str = param('', "Directory of the per-node defaults <executable>.yaml; '' = "
                             "the package's config/ directory.", read_only=True)
-    driver_thread: bool = param(True, 'With the driver: spin it on its own executor thread, '
-                                'so planning never delays its odometry and services (false: '
-                                'one executor for every node; the keep-alive has a thread of '
-                                'its own either way).', read_only=True)
+    driver_process: bool = param(True, 'With the driver: run it as a child process of its own '
+                                 "(the rmp_driver executable with this process's ROS "
+                                 'arguments), so planning never delays its keep-alive, '
+                                 'odometry and services; false: in this process, on the '
+                                 'executor of every node.', read_only=True)
 
     def validate(self) -> None:
         """Raise ValueError unless nodes is a non-empty subset of the team nodes."""
@@ -164,60 +166,96 @@ def main(args: Optional[list[str]] = None) -> int:
     parser.add_argument('--with-driver', action='store_true',
                         help='also run the Segway RMP driver (or -p with_driver:=true)')
     options = parser.parse_args(rclpy.utilities.remove_ros_args(argv)[1:])
-    rclpy.init(args=argv)
-    robot = None
+    stop = runtime.init(argv)
+    nodes: list[Node] = []
+    driver = None
     try:
-        robot = RobotNode()
+        nodes.append(RobotNode())
+        robot = nodes[0]
         with_driver = options.with_driver or bool(robot.params['with_driver'])
-        nodes = build_nodes(robot, with_driver, ros_arguments(argv))
+        in_process = with_driver and not robot.params['driver_process']
+        if with_driver and not in_process:
+            driver = DriverProcess.start(robot.params['config_dir'] or default_config_dir(),
+                                         ros_arguments(argv), robot.get_logger())
+        nodes += build_nodes(robot, in_process, ros_arguments(argv))
     except ParameterError as error:
         print(f'[FATAL] {error}', file=sys.stderr)
-        if robot is not None:
-            robot.destroy_node()
-        rclpy.try_shutdown()
+        _stop_all(nodes, driver)
         return 2
-    except KeyboardInterrupt:  # Ctrl-C while the nodes were being built
-        return stopped_while_starting()
-    robot.get_logger().info(
-        f'robot {robot.get_namespace()} running ' + ', '.join(n.get_name() for n in nodes))
-    driver = None
-    if with_driver and robot.params['driver_thread']:
-        driver, nodes = nodes[0], nodes[1:]      # DRIVER_NODE is built first
-        executor, thread = spin_in_thread(driver)
+    except BaseException:
+        _stop_all(nodes, driver)
+        raise
+    names = (['rmp_driver'] if driver is not None else []) + [n.get_name() for n in nodes[1:]]
+    robot.get_logger().info(f'robot {robot.get_namespace()} running ' + ', '.join(names))
+    if driver is not None:
+        robot.create_timer(1.0, driver.check)
     try:
-        spin_nodes([robot] + nodes)
+        runtime.spin_nodes(nodes, stop)
     finally:
         if driver is not None:
-            executor.shutdown(timeout_sec=2.0)
-            thread.join(timeout=5.0)
-            driver.destroy_node()
+            driver.stop()
     return 0
 
 
-#: Nice value asked for the driver thread (refused without the privilege: then it stays 0).
-#: The interpreter's switch interval is already short: the driver's keep-alive thread
-#: (drivers/keepalive.py) shortened it when the driver node was built.
-DRIVER_NICE = -10
+def _stop_all(nodes: list[Node], driver: Optional['DriverProcess']) -> None:
+    """Undo a start that failed half-way: the driver process, the nodes, the context."""
+    if driver is not None:
+        driver.stop()
+    runtime.teardown(nodes)
 
 
-def spin_in_thread(node: Node) -> tuple:
-    """Spin node on its own LeanExecutor in a daemon thread; return (executor, thread)."""
-    executor = LeanExecutor()
-    executor.add_node(node)
+class DriverProcess:
+    """
+    The RMP driver as a child process of the robot: its own interpreter, GIL and executor.
 
-    def run() -> None:
-        raise_thread_priority(None, DRIVER_NICE)
-        try:
-            executor.spin()
-        except ExternalShutdownException:
-            pass
-        except RuntimeError:
-            if rclpy.ok():       # a context shut down by SIGINT/SIGTERM is a normal stop
-                raise
+    Started as ``python -m region_tracking.nodes.rmp_driver_node`` with the driver's config
+    file and this process's ROS arguments (so its namespace, remaps and ``-p`` values are
+    the robot's). Planning in the robot process can then never delay its keep-alive,
+    odometry or services. It gets SIGTERM if the robot process dies (``PR_SET_PDEATHSIG``),
+    and a SIGINT when the robot stops; the driver commands zero from its first stop signal.
+    """
 
-    thread = threading.Thread(target=run, name=node.get_name(), daemon=True)
-    thread.start()
-    return executor, thread
+    def __init__(self, popen: subprocess.Popen, logger) -> None:
+        self.popen = popen
+        self.logger = logger
+        self._reported = False
+
+    @classmethod
+    def start(cls, config_dir: str, user_ros_args: list[str], logger) -> 'DriverProcess':
+        """Start the driver process with its config file and the user's ROS arguments."""
+        command = [sys.executable, '-m', DRIVER_NODE[1], '--ros-args']
+        path = os.path.join(config_dir, DRIVER_NODE[0] + '.yaml')
+        if os.path.isfile(path):
+            command += ['--params-file', path]
+        popen = subprocess.Popen(command + user_ros_args, preexec_fn=_end_with_parent)
+        return cls(popen, logger)
+
+    def check(self) -> None:
+        """Log (once) that the driver process ended while the robot runs."""
+        code = self.popen.poll()
+        if code is not None and not self._reported and not runtime.STOPPING.is_set():
+            self._reported = True
+            self.logger.error(f'the rmp_driver process (pid {self.popen.pid}) exited with '
+                              f'code {code}: this robot has no driver now')
+
+    def stop(self, timeout: float = runtime.STOP_EXIT_AFTER + 2.0) -> Optional[int]:
+        """Send the driver process SIGINT and wait for its end (SIGKILL after timeout s)."""
+        if self.popen.poll() is None:
+            self.popen.send_signal(signal.SIGINT)
+            try:
+                self.popen.wait(timeout)
+            except subprocess.TimeoutExpired:
+                self.logger.error(f'the rmp_driver process (pid {self.popen.pid}) did not '
+                                  f'stop in {timeout:.0f} s: killed')
+                self.popen.kill()
+                self.popen.wait()
+        return self.popen.returncode
+
+
+def _end_with_parent() -> None:
+    """In the child before exec: get SIGTERM when the parent (the robot process) dies."""
+    libc = ctypes.CDLL(ctypes.util.find_library('c'), use_errno=True)
+    libc.prctl(PR_SET_PDEATHSIG, signal.SIGTERM)
 
 
 if __name__ == '__main__':

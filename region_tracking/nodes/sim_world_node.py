@@ -43,10 +43,11 @@ from region_tracking.core.geodesy import Datum
 from region_tracking.core.geometry import Pose2D
 from region_tracking.core.grid import Grid
 from region_tracking.nodes import convert
-from region_tracking.nodes.common import (add_combination_check, declare_parameters,
-                                          DRIVER_QOS, MAP_QOS, param_specs, ParameterError,
-                                          RELIABLE_QOS, run_node, validate_config)
 from region_tracking.nodes.guard import GuardedNode
+from region_tracking.nodes.parameters import (add_combination_check, declare_parameters,
+                                              param_specs, ParameterError, validate_config)
+from region_tracking.nodes.qos import DRIVER_QOS, MAP_QOS, RELIABLE_QOS
+from region_tracking.nodes.runtime import run_node
 from region_tracking.nodes.tf import (StaticTfBroadcaster, TfBroadcaster,
                                       transform as tf_transform)
 from region_tracking.sim.node_config import NAME_RE, SimWorldNodeConfig

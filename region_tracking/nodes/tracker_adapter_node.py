@@ -47,10 +47,12 @@ from region_tracking.core.geometry import Pose2D
 from region_tracking.core.node_configs import TrackerAdapterConfig
 from region_tracking.core.pose_history import PoseHistory
 from region_tracking.nodes import convert
-from region_tracking.nodes.common import (add_combination_check, declare_parameters,
-                                          param_specs, RELIABLE_QOS, run_node, SENSOR_QOS,
-                                          ThrottledWarnings, validate_config)
 from region_tracking.nodes.guard import GuardedNode
+from region_tracking.nodes.parameters import (add_combination_check, declare_parameters,
+                                              param_specs, validate_config)
+from region_tracking.nodes.qos import RELIABLE_QOS, SENSOR_QOS
+from region_tracking.nodes.runtime import run_node
+from region_tracking.nodes.throttle import ThrottledWarnings
 
 #: Repeats of one kind of warning are logged at most this often, s (steady time).
 WARN_PERIOD = 5.0

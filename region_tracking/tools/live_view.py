@@ -59,9 +59,10 @@ from geometry_msgs.msg import PoseArray, PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import OccupancyGrid
 import rclpy
 from rclpy.clock import Clock, ClockType
-from region_tracking.nodes.common import RELIABLE_QOS, SENSOR_QOS, spin_nodes
+from region_tracking.nodes import runtime
 from region_tracking.nodes.convert import checked_yaw, pose_2d
 from region_tracking.nodes.guard import GuardedNode
+from region_tracking.nodes.qos import RELIABLE_QOS, SENSOR_QOS
 from region_tracking.nodes.tf import TF_QOS, TF_STATIC_LISTENER_QOS
 from region_tracking.tools import live_scene as ls
 from sensor_msgs.msg import LaserScan, NavSatFix
@@ -351,19 +352,19 @@ def main(argv: Optional[list[str]] = None) -> int:
         print('[FATAL] live_view needs the foxglove-sdk package: '
               'pip install -r requirements-ros.txt', file=sys.stderr)
         return 2
-    rclpy.init(args=argv)
+    stop = runtime.init(argv)
     try:
         node = LiveView(options)
     except RuntimeError as error:           # e.g. the port is taken
         print(f'[FATAL] live_view: cannot serve on {options.host}:{options.port}: {error}',
               file=sys.stderr, flush=True)
-        rclpy.try_shutdown()
+        runtime.teardown([])
         return 1
     node.server_host = options.host
     print(f'live_view: serving on {node.url} (Foxglove: Open connection -> Foxglove '
           'WebSocket)', flush=True)
     try:
-        spin_nodes([node])
+        runtime.spin_nodes([node], stop)
     finally:
         node.close()
     return 0

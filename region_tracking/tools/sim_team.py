@@ -49,7 +49,7 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from region_tracking.core.metrics import observation
 from region_tracking.core.planner import STRATEGIES
-from region_tracking.nodes.common import RELIABLE_QOS, SENSOR_QOS
+from region_tracking.nodes.qos import RELIABLE_QOS, SENSOR_QOS
 from region_tracking.tools.processes import stop_process
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Float64, Int32

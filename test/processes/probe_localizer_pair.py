@@ -22,24 +22,23 @@ The ROS arguments apply to both nodes, as in the per-robot `robot` executable.
 
 import sys
 
-import rclpy
 from rclpy.parameter import Parameter
 
-from region_tracking.nodes.common import spin_nodes
 from region_tracking.nodes.localizer_node import LocalizerNode
+from region_tracking.nodes.runtime import init, spin_nodes
 from region_tracking.nodes.tracker_adapter_node import TrackerAdapterNode
 
 
 def main() -> int:
     """Build both nodes in this process and spin them together until SIGINT."""
-    rclpy.init(args=sys.argv)
+    stop = init(sys.argv)
     # keyword arguments go to rclpy's Node, as the per-robot `robot` executable passes them
     nodes = [LocalizerNode(cli_args=['--ros-args', '-p', 'publish_rate:=25.0']),
              TrackerAdapterNode(parameter_overrides=[Parameter('broadcast_rate', value=4.0)])]
     print('PAIR UP ' + ' '.join(n.get_fully_qualified_name() for n in nodes)
           + f" rates {nodes[0].params['publish_rate']} {nodes[1].params['broadcast_rate']}",
           flush=True)
-    spin_nodes(nodes)
+    spin_nodes(nodes, stop)
     return 0
 
 

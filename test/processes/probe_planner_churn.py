@@ -39,8 +39,8 @@ from rclpy.qos import QoSProfile, QoSReliabilityPolicy
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 
-from region_tracking.nodes.guard import GuardedExecutor  # noqa: E402
 from region_tracking.nodes.planner_node import PlannerNode  # noqa: E402
+from region_tracking.nodes.runtime import make_executor  # noqa: E402
 
 RELIABLE = QoSProfile(depth=10, reliability=QoSReliabilityPolicy.RELIABLE)
 
@@ -77,7 +77,7 @@ def main() -> int:
     planner = PlannerNode(cli_args=['--ros-args', '-r', '__ns:=/r0', '-p', 'peer_timeout:=1.0',
                                     '-p', 'discovery_period:=0.2'])
     peers = rclpy.create_node('churn_peers', start_parameter_services=False)
-    executor = GuardedExecutor()
+    executor = make_executor()
     executor.add_node(planner)
     executor.add_node(peers)
     alive: list = []      # (until, name, pose publisher, targets publisher)

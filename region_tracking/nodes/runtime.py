@@ -1,0 +1,187 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+
+"""
+How every process of the package runs: its executor, its stop signals, start-up and teardown.
+
+- **Executor**: rclpy's C++ EventsExecutor (``rclpy.experimental``) by default; rclpy's
+  SingleThreadedExecutor with ``REGION_TRACKING_EXECUTOR=single``. Callbacks are guarded by
+  the nodes themselves (:class:`~region_tracking.nodes.guard.GuardedNode`), on either.
+- **Signals**: rclpy is initialised with ``SignalHandlerOptions.NO`` (its public switch), so
+  rclpy installs no C-level handler; :class:`StopRequest` handles SIGINT and SIGTERM from
+  the moment rclpy is initialised: the first sets a flag that the spin loop reads (at most
+  :data:`SPIN_SLICE` later), later ones are ignored. Nothing is shut down from a signal
+  handler, so no take, publish or callback meets a half shut-down context, and a SIGTERM +
+  SIGINT pair is one stop.
+- **Teardown**, in the main thread, in this order: the executor (it lets go of the nodes'
+  handles), each node, then the context.
+- **Last resort**: a teardown that hangs in the middleware prints every thread's stack after
+  :data:`STOP_STACKS_AFTER` s and ends the process after :data:`STOP_EXIT_AFTER` s with exit
+  code :data:`~region_tracking.nodes.exit_deadline.DEADLINE_EXIT_CODE`
+  (nodes/exit_deadline.py), never with 0.
+"""
+
+from __future__ import annotations
+
+import faulthandler
+import os
+import signal
+import sys
+import threading
+from typing import Callable, Optional, Sequence
+
+import rclpy
+from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.signals import SignalHandlerOptions
+from region_tracking.nodes import exit_deadline
+from region_tracking.nodes.clock_watch import watch_clock
+from region_tracking.nodes.parameters import ParameterError
+
+#: Environment variable that picks the executor of every process.
+EXECUTOR_ENV = 'REGION_TRACKING_EXECUTOR'
+#: 'events': rclpy's C++ EventsExecutor; 'single': rclpy's SingleThreadedExecutor.
+EXECUTOR_KINDS = ('events', 'single')
+DEFAULT_EXECUTOR = 'events'
+#: Longest time one spin_once blocks before the stop flag is read, s.
+SPIN_SLICE = 0.5
+#: A process still cleaning up this long after a stop signal prints its threads' stacks, s
+#: (`ros2 launch` escalates to SIGTERM after 5 s and SIGKILL after 10 s more).
+STOP_STACKS_AFTER = 4.0
+#: A process still cleaning up this long after a stop signal says so and exits with
+#: exit_deadline.DEADLINE_EXIT_CODE, s; before the launch files' SIGTERM at 20 s.
+STOP_EXIT_AFTER = 10.0
+STOP_EXIT_MESSAGE = ('[ERROR] [{process}] ' + exit_deadline.EXIT_MARK + ' {after:.0f} s after '
+                     'the stop signal (pid {pid}; a middleware teardown hang, '
+                     'docs/reliability.md): exiting with code {code} without it')
+
+#: Set once a stop signal came: threads that outlive the executor, such as the RMP driver's
+#: keep-alive, read it to command zero at once instead of the last command.
+STOPPING = threading.Event()
+
+
+def executor_kind() -> str:
+    """Return the executor kind REGION_TRACKING_EXECUTOR asks for (a warning if unknown)."""
+    kind = os.environ.get(EXECUTOR_ENV, DEFAULT_EXECUTOR).strip().lower() or DEFAULT_EXECUTOR
+    if kind not in EXECUTOR_KINDS:
+        print(f'[WARN] {EXECUTOR_ENV}={kind!r} is not one of {", ".join(EXECUTOR_KINDS)}: '
+              f'using {DEFAULT_EXECUTOR}', file=sys.stderr)
+        kind = DEFAULT_EXECUTOR
+    return kind
+
+
+def make_executor(context=None):
+    """Return a new executor of the kind REGION_TRACKING_EXECUTOR asks for (default events)."""
+    if executor_kind() == 'single':
+        return SingleThreadedExecutor(context=context)
+    from rclpy.experimental import EventsExecutor
+    return EventsExecutor(context=context)
+
+
+class StopRequest:
+    """SIGINT and SIGTERM as a flag: the first asks the spin loop to stop; later ones: ignored."""
+
+    def __init__(self) -> None:
+        self.requested = threading.Event()
+
+    def install(self) -> None:
+        """Handle SIGINT and SIGTERM from now on (main thread only; elsewhere: no-op)."""
+        for sig in (signal.SIGINT, signal.SIGTERM):
+            try:
+                signal.signal(sig, self._on_signal)
+            except ValueError:  # not the main thread
+                return
+
+    def _on_signal(self, signum, frame) -> None:
+        if self.requested.is_set():
+            return
+        self.requested.set()
+        STOPPING.set()
+        ignore_stop_signals()
+        # A clean-up that hangs prints every thread's stack once, so the cause can be read
+        # from the log, and ends the process a little later with its own exit code.
+        faulthandler.dump_traceback_later(STOP_STACKS_AFTER, exit=False)
+        for stream in (sys.stdout, sys.stderr):
+            stream.flush()
+        exit_deadline.arm(STOP_EXIT_AFTER, STOP_EXIT_MESSAGE.format(
+            process=os.path.basename(sys.argv[0] or 'python'), pid=os.getpid(),
+            after=STOP_EXIT_AFTER, code=exit_deadline.DEADLINE_EXIT_CODE))
+
+
+def ignore_stop_signals() -> None:
+    """Ignore SIGINT and SIGTERM from now on (the process is stopping anyway)."""
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        try:
+            signal.signal(sig, signal.SIG_IGN)
+        except ValueError:  # not the main thread: nothing to do there
+            pass
+
+
+def init(args: Optional[list] = None) -> StopRequest:
+    """Initialise rclpy without its signal handlers; return the installed StopRequest."""
+    stop = StopRequest()
+    stop.install()
+    rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
+    return stop
+
+
+def spin_nodes(nodes: Sequence[Node], stop: StopRequest, executor=None) -> None:
+    """Spin nodes on one executor until a stop signal, then destroy them and shut down."""
+    executor = make_executor() if executor is None else executor
+    try:
+        if nodes:
+            watch_clock(nodes[0])  # one voice per process: its nodes share the /clock topic
+        for node in nodes:
+            executor.add_node(node)
+        while rclpy.ok() and not stop.requested.is_set():
+            executor.spin_once(timeout_sec=SPIN_SLICE)
+    except ExternalShutdownException:
+        pass
+    finally:
+        teardown(nodes, executor)
+
+
+def teardown(nodes: Sequence[Node], executor=None) -> None:
+    """Shut down the executor, destroy the nodes, shut the context down (main thread)."""
+    ignore_stop_signals()
+    try:
+        if executor is not None:
+            executor.shutdown()
+        for node in nodes:
+            node.destroy_node()
+    finally:
+        rclpy.try_shutdown()
+        faulthandler.cancel_dump_traceback_later()
+
+
+def run_node(factory: Callable[[], Node], args: Optional[list] = None) -> int:
+    """
+    Console-script main(): init rclpy, build the node, spin it, exit 0 on SIGINT/SIGTERM.
+
+    A refused start-up parameter is reported on stderr and gives exit code 2. A stop signal
+    while the node is being built stops it as soon as it is built.
+    """
+    stop = init(args)
+    try:
+        node = factory()
+    except ParameterError as error:
+        print(f'[FATAL] {error}', file=sys.stderr)
+        teardown([])
+        return 2
+    except BaseException:
+        teardown([])
+        raise
+    spin_nodes([node], stop)
+    return 0
