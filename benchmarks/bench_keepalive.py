@@ -22,16 +22,19 @@ team/targets at 5 Hz, 500 static targets over 1 km x 1 km) and robot1's odometry
 `robot --with-driver` (robot1, bounds 1 km, default config: plans at update_rate 2 Hz, each
 plan about 15-25 ms of CPU) drives the emulator. Over the window: the intervals between
 command frames against the keep-alive period (1 / keepalive_rate), p99 of |interval -
-period| and the longest gap. Twice in the same run: the driver on its own executor thread
-(default, driver_thread) and, as the baseline, every node on one executor.
+period| and the longest gap. Default: the driver as a child process of its own
+(driver_process); the baseline: every node on one executor in one process. ``--runs N``
+repeats the default; ``--beside`` runs a batch sweep (niced, one worker) beside it, as a
+shared robot computer would.
 
-    python benchmarks/bench_keepalive.py
+    python benchmarks/bench_keepalive.py [--runs 10] [--beside] [--shared]
 """
 
 import argparse
 import math
 import os
 import select
+import subprocess
 import sys
 import threading
 import time
@@ -183,7 +186,13 @@ def _percentile(values, q):
     return ordered[lo] + (ordered[hi] - ordered[lo]) * (k - lo)
 
 
-def measure(driver_thread: bool, window: float = WINDOW, executor: str = 'lean') -> dict:
+#: The batch sweep run beside the robot with --beside (niced, one worker).
+SWEEP = [sys.executable, '-m', 'region_tracking.experiments.cli', 'run', 'fig3', '--runs',
+         '20', '--workers', '1', '--quiet', '--strategies', 'global_max']
+
+
+def measure(driver_process: bool, window: float = WINDOW, executor: str = 'events',
+            beside: bool = False) -> dict:
     """Run robot --with-driver on the emulator under the 1 km team; return frame statistics."""
     from bench_robot import cpu_seconds
     from ros_harness import RosEnv
@@ -191,15 +200,19 @@ def measure(driver_thread: bool, window: float = WINDOW, executor: str = 'lean')
     from region_tracking.tools.sim_team import robot_command
     server = _timed_emulator()
     env = RosEnv()
-    env.env[EXECUTOR_ENV] = executor   # the main executor (the driver thread's is lean)
+    env.env[EXECUTOR_ENV] = executor
+    sweep = None
     try:
         env.start([os.path.abspath(__file__), '--team'], name='team')
         args = robot_command('robot1', 'global_max', [
             f'bounds:=[0.0, 0.0, {SIZE}, {SIZE}]', f'port:={server.path}',
-            f'driver_thread:={str(driver_thread).lower()}'], sim_time=False)
+            f'driver_process:={str(driver_process).lower()}'], sim_time=False)
         args.insert(args.index('--ros-args'), '--with-driver')
         robot = env.start(args, name='robot1')
         robot.wait_for(rf'{TEAMMATES + 1} robot\(s\)', timeout=180)
+        if beside:
+            sweep = subprocess.Popen(['nice', '-n', '19'] + SWEEP, cwd=ROOT,
+                                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         time.sleep(3.0)
         pid = robot.popen.pid
         first = len(server.command_times)
@@ -210,6 +223,9 @@ def measure(driver_thread: bool, window: float = WINDOW, executor: str = 'lean')
         alive = robot.alive()
         plans = sum(1 for ln in robot.lines if 'planning failed' in ln)
     finally:
+        if sweep is not None:
+            sweep.kill()
+            sweep.wait()
         env.close()
         server.stop()
     period = 1.0 / KEEPALIVE_RATE
@@ -223,33 +239,36 @@ def measure(driver_thread: bool, window: float = WINDOW, executor: str = 'lean')
             'load': os.getloadavg()[0]}
 
 
-#: (driver_thread, main executor, what): the default first, then the alternatives.
-CASES = ((True, 'lean', 'driver on its own executor thread, LeanExecutor for the rest'),
-         (True, 'events', 'alternative: driver thread, EventsExecutor for the rest'),
-         (False, 'lean', 'baseline: one LeanExecutor for every node'))
+#: (driver_process, beside a sweep, what): the default first, then the alternatives.
+CASES = ((True, False, 'driver in a child process of its own, idle machine'),
+         (True, True, 'driver in a child process, a niced batch sweep beside'),
+         (False, False, 'baseline: every node on one executor in one process'))
+
+
+def _row_note(r: dict, what: str) -> str:
+    return (f'{what}; {r["frames"]} frames in {WINDOW:g} s ({r["rate"]:.1f}/s, keepalive '
+            f'{KEEPALIVE_RATE:g} Hz); robot process CPU {r["cpu"]:.0f} % of a core; 1 km x '
+            f'1 km, {TEAMMATES + 1} robots, {TARGETS} targets, update_rate 2 Hz; '
+            f'{os.cpu_count()} CPUs, load average {r["load"]:.1f} (shared machine)')
 
 
 def run() -> list:
-    """Return the rows: the default (driver thread + LeanExecutor) and two alternatives."""
+    """Return the rows: the default (idle and beside a sweep) and the one-process baseline."""
     rows = []
-    for index, (driver_thread, executor, what) in enumerate(CASES):
-        r = measure(driver_thread, executor=executor)
-        default = index == 0
-        note = (f'{what}; {r["frames"]} frames in {WINDOW:g} s ({r["rate"]:.1f}/s, '
-                f'keepalive {KEEPALIVE_RATE:g} Hz); robot process CPU {r["cpu"]:.0f} % of a '
-                f'core; 1 km x 1 km, {TEAMMATES + 1} robots, {TARGETS} targets, update_rate '
-                f'2 Hz; {os.cpu_count()} CPUs, load average {r["load"]:.1f} (shared machine)')
-        met = r['p99_jitter_ms'] <= JITTER_GOAL_MS and r['max_gap_ms'] <= GAP_GOAL_MS
-        suffix = '' if default else f' ({what.split(": ", 1)[-1]})'
+    for driver_process, beside, what in CASES:
+        r = measure(driver_process, beside=beside)
+        default = driver_process
+        suffix = '' if default and not beside else f' ({what.split(": ", 1)[-1]})'
         rows.append({'name': 'keep-alive p99 jitter under 1 km planning' + suffix,
                      'value': r['p99_jitter_ms'], 'unit': 'ms',
                      'goal': f'<= {JITTER_GOAL_MS:g} ms' if default else '',
-                     'met': bool(met) if default else None, 'note': note})
+                     'met': bool(r['p99_jitter_ms'] <= JITTER_GOAL_MS) if default else None,
+                     'note': _row_note(r, what)})
         rows.append({'name': 'keep-alive longest gap under 1 km planning' + suffix,
                      'value': r['max_gap_ms'], 'unit': 'ms',
                      'goal': f'<= {GAP_GOAL_MS:g} ms' if default else '',
                      'met': bool(r['max_gap_ms'] <= GAP_GOAL_MS) if default else None,
-                     'note': note})
+                     'note': _row_note(r, what)})
     return rows
 
 
@@ -259,11 +278,24 @@ def main() -> int:
     parser.add_argument('--team', action='store_true')
     parser.add_argument('--shared', action='store_true', help='only the one-executor baseline')
     parser.add_argument('--window', type=float, default=WINDOW)
-    parser.add_argument('--executor', choices=('lean', 'events'), default='lean')
+    parser.add_argument('--executor', choices=('events', 'single'), default='events')
+    parser.add_argument('--runs', type=int, default=1)
+    parser.add_argument('--beside', action='store_true', help='a batch sweep beside the robot')
     args = parser.parse_args()
     if args.team:
         return probe_team(SIZE, TEAMMATES, TARGETS)
-    print(measure(not args.shared, args.window, args.executor))
+    results = []
+    for index in range(args.runs):
+        r = measure(not args.shared, args.window, args.executor, args.beside)
+        results.append(r)
+        print(f'run {index + 1}: p99 jitter {r["p99_jitter_ms"]:.2f} ms, longest gap '
+              f'{r["max_gap_ms"]:.1f} ms, {r["frames"]} frames, load {r["load"]:.1f}',
+              flush=True)
+    worst = max(r['p99_jitter_ms'] for r in results)
+    print(f'{len(results)} runs: p99 jitter {min(r["p99_jitter_ms"] for r in results):.2f}-'
+          f'{worst:.2f} ms (goal <= {JITTER_GOAL_MS:g} in every run: '
+          f'{"met" if worst <= JITTER_GOAL_MS else "not met"}), longest gap '
+          f'{max(r["max_gap_ms"] for r in results):.1f} ms')
     return 0
 
 

@@ -26,7 +26,7 @@ its busiest subscription (every k-th message), so it adds no timer wake-ups of i
 its CPU is a floor under any rclpy robot process with this traffic, whatever its
 callbacks compute. Both are measured on the chosen executor(s), CPU time from /proc.
 
-    python benchmarks/bench_robot_floor.py [--executor lean|events|both] [--window 20]
+    python benchmarks/bench_robot_floor.py [--executor events|single|both] [--window 20]
 """
 
 from __future__ import annotations
@@ -234,7 +234,7 @@ def measure(window: float, executor: str) -> dict:
     return result
 
 
-def run(window: float = bench_robot.WINDOW, executors=('lean', 'events')) -> list:
+def run(window: float = bench_robot.WINDOW, executors=('events', 'single')) -> list:
     """Return benchmark rows: robot and mirror CPU per executor."""
     rows = []
     for kind in executors:
@@ -265,13 +265,13 @@ def main() -> int:
     parser.add_argument('--survey')
     parser.add_argument('--mirror')
     parser.add_argument('--window', type=float, default=bench_robot.WINDOW)
-    parser.add_argument('--executor', choices=('lean', 'events', 'both'), default='both')
+    parser.add_argument('--executor', choices=('events', 'single', 'both'), default='both')
     args = parser.parse_args()
     if args.survey:
         return survey(args.survey)
     if args.mirror:
         return mirror(args.mirror)
-    kinds = ('lean', 'events') if args.executor == 'both' else (args.executor,)
+    kinds = ('events', 'single') if args.executor == 'both' else (args.executor,)
     run(args.window, kinds)
     return 0
 

@@ -57,6 +57,8 @@ PAIR_DELAYS = (0.0, 0.01, 0.025, 0.05, 0.075, 0.1)
 #: Longest wait for a stop before the harness escalates itself (launch's own SIGTERM comes at
 #: 20 s, its SIGKILL 10 s later: both are inside this).
 STOP_WAIT = 60.0
+#: A stop still running this long after the signal gets its native stacks dumped, s.
+STACKS_AFTER = 6.0
 COUNTERS = ('cycles', 'deadline', 'sigterm_by_launch', 'sigkill_by_launch', 'traceback',
             'nonzero', 'escalated', 'no_plan')
 
@@ -75,9 +77,48 @@ def classify(output: str, code: int, escalated: bool) -> dict:
     }
 
 
-def _stop_group(popen: subprocess.Popen, first: int = signal.SIGINT) -> tuple[int, bool]:
+def _group_pids(group: int) -> list[int]:
+    """Return the pids of the processes in process group `group`."""
+    pids = []
+    for entry in os.listdir('/proc'):
+        if entry.isdigit():
+            try:
+                with open(f'/proc/{entry}/stat', encoding='ascii', errors='replace') as stat:
+                    fields = stat.read().rsplit(')', 1)[1].split()
+            except OSError:
+                continue
+            if int(fields[2]) == group:
+                pids.append(int(entry))
+    return pids
+
+
+def dump_native_stacks(group: int, path: str) -> None:
+    """Append `py-spy dump --native` of every process still in the group to path."""
+    with open(path, 'a', encoding='utf-8') as out:
+        for pid in _group_pids(group):
+            try:
+                with open(f'/proc/{pid}/cmdline', 'rb') as handle:
+                    command = handle.read().replace(b'\0', b' ').decode(errors='replace')
+            except OSError:
+                continue
+            out.write(f'==== pid {pid}: {command}\n')
+            out.flush()
+            try:
+                subprocess.run([os.path.join(os.path.dirname(sys.executable), 'py-spy'), 'dump', '--native', '--pid', str(pid)], stdout=out,
+                               stderr=subprocess.STDOUT, timeout=30)
+            except (OSError, subprocess.TimeoutExpired) as error:
+                out.write(f'py-spy failed: {error}\n')
+
+
+def _stop_group(popen: subprocess.Popen, first: int = signal.SIGINT,
+                stacks: str = '') -> tuple[int, bool]:
     """Signal popen's process group; wait; escalate only if it does not end. (code, escalated)."""
     os.killpg(popen.pid, first)
+    try:
+        return popen.wait(timeout=STACKS_AFTER), False
+    except subprocess.TimeoutExpired:
+        if stacks:
+            dump_native_stacks(popen.pid, stacks)
     try:
         return popen.wait(timeout=STOP_WAIT), False
     except subprocess.TimeoutExpired:
@@ -136,9 +177,9 @@ class Cycles:
             if second:
                 os.killpg(popen.pid, first)
                 time.sleep(delay)
-                code, escalated = _stop_group(popen, second)
+                code, escalated = _stop_group(popen, second, log + '.stacks')
             else:
-                code, escalated = _stop_group(popen, first)
+                code, escalated = _stop_group(popen, first, log + '.stacks')
         with open(log, encoding='utf-8', errors='replace') as handle:
             output = handle.read()
         faults = classify(output, code, escalated)

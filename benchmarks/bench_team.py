@@ -49,7 +49,7 @@ JUMP_PERIOD = 1.5   # s between jumps, plus a random 0-0.5 s
 WORLD = (0.0, 0.0, 50.0, 50.0)
 WORLD_MARGIN = 3.0
 CPU_WARMUP = 6.0    # s after every robot is up
-CPU_WINDOW = 15.0   # s measured
+CPU_WINDOW = 40.0   # s measured
 
 
 def _percentile(values, q):
@@ -180,6 +180,10 @@ def bench_latency(RosEnv):
     ]
 
 
+#: Goal for each robot process of the 3-robot sim team at 1x, % of a core.
+CPU_GOAL_PERCENT = 8.0
+
+
 def bench_cpu(RosEnv):
     """Return the CPU rows."""
     from region_tracking.tools.sim_team import robot_command, robot_names, sim_command
@@ -205,9 +209,10 @@ def bench_cpu(RosEnv):
     note = (f'per process {", ".join(f"{u:.1f}" for u in robot_usage)} %; '
             f'{os.cpu_count()} CPUs, load average {load:.1f} (shared machine)')
     return [
-        {'name': 'CPU per robot process at 1x (mean of 3)', 'value': statistics.mean(
-            robot_usage), 'unit': '% of a core', 'goal': '< 25 %',
-         'met': bool(max(robot_usage) < 25.0), 'note': note},
+        {'name': 'CPU per robot process at 1x in the 3-robot sim team (mean of 3)',
+         'value': statistics.mean(robot_usage), 'unit': '% of a core',
+         'goal': f'<= {CPU_GOAL_PERCENT:g} % each',
+         'met': bool(max(robot_usage) <= CPU_GOAL_PERCENT), 'note': note},
         {'name': 'CPU of sim_world at 1x (3 robots, 12 targets)', 'value': usage[-1],
          'unit': '% of a core', 'goal': '', 'met': None, 'note': ''},
     ]

@@ -75,7 +75,7 @@ class _ITimerSpec(ctypes.Structure):
     _fields_ = [('it_interval', _TimeSpec), ('it_value', _TimeSpec)]
 
 
-#: What must outlive arm(): the message buffer and the timer ids.
+#: What must outlive arm(): the timer ids.
 _KEPT: List[object] = []
 
 
@@ -127,10 +127,14 @@ def arm(seconds: float, message: str, code: int = DEADLINE_EXIT_CODE) -> bool:
         libc.setvbuf(stdout, None, _IONBF, 0)  # puts' line reaches the pipe before _exit
     except (ValueError, AttributeError):
         pass
-    text = ctypes.create_string_buffer(message.encode('utf-8', 'replace'))
-    _KEPT.append(text)
+    # A copy of the C library's own (strdup, never freed): it outlives the interpreter's
+    # finalization, which may be what is still running when the timer fires.
+    libc.strdup.restype = ctypes.c_void_p
+    text = libc.strdup(message.encode('utf-8', 'replace'))
+    if not text:
+        return False
     said = _SigVal()
-    said.sival_ptr = ctypes.cast(text, ctypes.c_void_p).value
+    said.sival_ptr = text
     if not _timer(libc, seconds, 'puts', said):
         return False
     status = _SigVal()

@@ -27,6 +27,14 @@ any executor.
 
 Not caught: BaseException (KeyboardInterrupt, SystemExit) and any error raised after the
 context was shut down, so a normal stop stays a normal stop.
+
+A GuardedNode also creates its publishers and subscriptions without rclpy's default QoS
+event handlers (incompatible QoS, incompatible type), unless the caller passes
+``event_callbacks`` of its own (the public ``use_default_callbacks=False`` switch). On
+rclpy's EventsExecutor each such handler is a middleware listener callback, and destroying
+it while the middleware fires it (other participants leaving at the same moment, as when
+`ros2 launch` stops a whole team) crashed nodes with SIGSEGV at Ctrl-C (ros2/rclpy#1644,
+ros2/rmw_fastrtps#717; docs/reliability.md). ``ros2 topic info -v`` shows a QoS mismatch.
 """
 
 from __future__ import annotations
@@ -37,6 +45,7 @@ import time
 import traceback
 from typing import Callable
 
+from rclpy.event_handler import PublisherEventCallbacks, SubscriptionEventCallbacks
 from rclpy.node import Node
 
 
@@ -150,11 +159,19 @@ class GuardedNode(Node):
         return guarded
 
     def create_subscription(self, msg_type, topic, callback, qos_profile, **kwargs):
-        """Create a subscription whose callback is guarded."""
+        """Create a subscription whose callback is guarded (no default QoS event handlers)."""
         what = f'subscription {topic}'
         guarded = (self._guard(callback, what) if _takes_message_only(callback)
                    else self._guard_with_info(callback, what))
+        if kwargs.get('event_callbacks') is None:
+            kwargs['event_callbacks'] = SubscriptionEventCallbacks(use_default_callbacks=False)
         return super().create_subscription(msg_type, topic, guarded, qos_profile, **kwargs)
+
+    def create_publisher(self, msg_type, topic, qos_profile, **kwargs):
+        """Create a publisher without rclpy's default QoS event handlers (module docstring)."""
+        if kwargs.get('event_callbacks') is None:
+            kwargs['event_callbacks'] = PublisherEventCallbacks(use_default_callbacks=False)
+        return super().create_publisher(msg_type, topic, qos_profile, **kwargs)
 
     def create_timer(self, timer_period_sec, callback, *args, **kwargs):
         """Create a timer whose callback is guarded."""

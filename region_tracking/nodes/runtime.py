@@ -26,7 +26,13 @@ How every process of the package runs: its executor, its stop signals, start-up 
   handler, so no take, publish or callback meets a half shut-down context, and a SIGTERM +
   SIGINT pair is one stop.
 - **Teardown**, in the main thread, in this order: the executor (it lets go of the nodes'
-  handles), each node, then the context.
+  handles), each node (the last one takes the DDS participant with it), then the context.
+  A process's own main() (``main()`` with no arguments: console scripts, ``python -m``)
+  then ends at once with its exit code (:func:`finish`): Python's finalization (module
+  teardown and garbage collection of numpy, scipy and rclpy) holds no ROS resource, and
+  costs about 0.8 s of CPU per process, which with `ros2 launch` stopping 13 processes on
+  2 busy cores took more than the deadline below. Called with arguments (tests, embedding),
+  main() returns the code instead.
 - **Last resort**: a teardown that hangs in the middleware prints every thread's stack after
   :data:`STOP_STACKS_AFTER` s and ends the process after :data:`STOP_EXIT_AFTER` s with exit
   code :data:`~region_tracking.nodes.exit_deadline.DEADLINE_EXIT_CODE`
@@ -184,4 +190,21 @@ def run_node(factory: Callable[[], Node], args: Optional[list] = None) -> int:
         teardown([])
         raise
     spin_nodes([node], stop)
-    return 0
+    return finish(0, args)
+
+
+def finish(code: int, args: Optional[list]) -> int:
+    """
+    Return code, or, for a process's own main() (args None), end the process with it now.
+
+    Only after a complete teardown (the executor, every node and the context are gone): the
+    interpreter's own finalization is skipped, the standard streams are flushed first.
+    """
+    if args is not None:
+        return code
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):
+            pass
+    os._exit(code)
