@@ -25,8 +25,10 @@ How every process of the package runs: its executor, its stop signals, start-up 
   :data:`SPIN_SLICE` later), later ones are ignored. Nothing is shut down from a signal
   handler, so no take, publish or callback meets a half shut-down context, and a SIGTERM +
   SIGINT pair is one stop.
-- **Teardown**, in the main thread, in this order: the executor (it lets go of the nodes'
-  handles), each node (the last one takes the DDS participant with it), then the context.
+- **Teardown**, in the main thread, in this order: the executor is shut down, the nodes
+  are removed from it and it is dropped (an EventsExecutor's queued events hold the nodes'
+  handles: ``destroy_node()`` would wait for them for ever, spinning with the GIL held);
+  then each node (the last one takes the DDS participant with it), then the context.
   A process's own main() (``main()`` with no arguments: console scripts, ``python -m``)
   then ends at once with its exit code (:func:`finish`): Python's finalization (module
   teardown and garbage collection of numpy, scipy and rclpy) holds no ROS resource, and
@@ -143,9 +145,9 @@ def init(args: Optional[list] = None) -> StopRequest:
     return stop
 
 
-def spin_nodes(nodes: Sequence[Node], stop: StopRequest, executor=None) -> None:
-    """Spin nodes on one executor until a stop signal, then destroy them and shut down."""
-    executor = make_executor() if executor is None else executor
+def spin_nodes(nodes: Sequence[Node], stop: StopRequest) -> None:
+    """Spin nodes on a new executor until a stop signal, then destroy them and shut down."""
+    executor = make_executor()
     try:
         if nodes:
             watch_clock(nodes[0])  # one voice per process: its nodes share the /clock topic
@@ -156,15 +158,23 @@ def spin_nodes(nodes: Sequence[Node], stop: StopRequest, executor=None) -> None:
     except ExternalShutdownException:
         pass
     finally:
-        teardown(nodes, executor)
+        ignore_stop_signals()
+        try:
+            executor.shutdown()
+            for node in nodes:
+                executor.remove_node(node)
+        finally:
+            # Drop the last reference before any node is destroyed: an EventsExecutor's
+            # queued events keep the nodes' handles in use until it is gone, and
+            # destroy_node() then waits for them for ever, holding the GIL.
+            del executor
+            teardown(nodes)
 
 
-def teardown(nodes: Sequence[Node], executor=None) -> None:
-    """Shut down the executor, destroy the nodes, shut the context down (main thread)."""
+def teardown(nodes: Sequence[Node]) -> None:
+    """Destroy the nodes (no executor holds them any more), shut the context down."""
     ignore_stop_signals()
     try:
-        if executor is not None:
-            executor.shutdown()
         for node in nodes:
             node.destroy_node()
     finally:
