@@ -57,6 +57,7 @@ PAIR_DELAYS = (0.0, 0.01, 0.025, 0.05, 0.075, 0.1)
 #: Longest wait for a stop before the harness escalates itself (launch's own SIGTERM comes at
 #: 20 s, its SIGKILL 10 s later: both are inside this).
 STOP_WAIT = 60.0
+PY_SPY = os.path.join(os.path.dirname(sys.executable), 'py-spy')
 #: A stop still running this long after the signal gets its native stacks dumped, s.
 STACKS_AFTER = 6.0
 COUNTERS = ('cycles', 'deadline', 'sigterm_by_launch', 'sigkill_by_launch', 'traceback',
@@ -104,7 +105,7 @@ def dump_native_stacks(group: int, path: str) -> None:
             out.write(f'==== pid {pid}: {command}\n')
             out.flush()
             try:
-                subprocess.run([os.path.join(os.path.dirname(sys.executable), 'py-spy'), 'dump', '--native', '--pid', str(pid)], stdout=out,
+                subprocess.run([PY_SPY, 'dump', '--native', '--pid', str(pid)], stdout=out,
                                stderr=subprocess.STDOUT, timeout=30)
             except (OSError, subprocess.TimeoutExpired) as error:
                 out.write(f'py-spy failed: {error}\n')
@@ -207,7 +208,7 @@ def measure(launch: int, sim_team: int, pairs: int, log_dir: str) -> dict:
                    goal, 3)
     for i in range(sim_team):
         cycles.run('sim_team', ['ros2', 'run', 'region_tracking', 'sim_team',
-                                '--duration', '600'], i, goal, 3)
+                                '--duration', '600'], i, r't = +(\d+)\.\d s  Observation', 2)
     index = 0
     for _ in range(pairs):
         for first, second in ((signal.SIGTERM, signal.SIGINT), (signal.SIGINT, signal.SIGTERM)):

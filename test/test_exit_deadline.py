@@ -68,12 +68,12 @@ def test_the_stop_signal_arms_it(monkeypatch):
     monkeypatch.setattr(runtime.exit_deadline, 'arm', lambda after, text: armed.append(
         (after, text)))
     monkeypatch.setattr(runtime.faulthandler, 'dump_traceback_later', lambda *a, **k: None)
-    monkeypatch.setattr(runtime, 'ignore_stop_signals', lambda: None)
     stop = runtime.StopRequest()
     stop._on_signal(2, None)
-    stop._on_signal(15, None)       # a second signal: nothing more
+    assert not stop.repeated.is_set()
+    stop._on_signal(15, None)       # a second signal: noted, nothing more
     runtime.STOPPING.clear()
-    assert stop.requested.is_set()
+    assert stop.requested.is_set() and stop.repeated.is_set()
     assert len(armed) == 1 and armed[0][0] == runtime.STOP_EXIT_AFTER
     assert f'exiting with code {exit_deadline.DEADLINE_EXIT_CODE}' in armed[0][1]
     assert str(os.getpid()) in armed[0][1]

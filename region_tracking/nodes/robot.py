@@ -194,7 +194,7 @@ def main(args: Optional[list[str]] = None) -> int:
     finally:
         if driver is not None:
             driver.stop()
-    return runtime.finish(0, args)
+    return runtime.finish(0, args, stop)
 
 
 def _stop_all(nodes: list[Node], driver: Optional['DriverProcess']) -> None:

@@ -22,7 +22,7 @@ How every process of the package runs: its executor, its stop signals, start-up 
 - **Signals**: rclpy is initialised with ``SignalHandlerOptions.NO`` (its public switch), so
   rclpy installs no C-level handler; :class:`StopRequest` handles SIGINT and SIGTERM from
   the moment rclpy is initialised: the first sets a flag that the spin loop reads (at most
-  :data:`SPIN_SLICE` later), later ones are ignored. Nothing is shut down from a signal
+  :data:`SPIN_SLICE` later), later ones are only noted. Nothing is shut down from a signal
   handler, so no take, publish or callback meets a half shut-down context, and a SIGTERM +
   SIGINT pair is one stop.
 - **Teardown**, in the main thread, in this order: the executor is shut down, the nodes
@@ -75,6 +75,9 @@ STOP_EXIT_MESSAGE = ('[ERROR] [{process}] ' + exit_deadline.EXIT_MARK + ' {after
                      'the stop signal (pid {pid}; a middleware teardown hang, '
                      'docs/reliability.md): exiting with code {code} without it')
 
+#: Under `ros2 launch`, the longest wait after the teardown for launch's own stop signal, s.
+LAUNCH_LINGER = 2.0
+
 #: Set once a stop signal came: threads that outlive the executor, such as the RMP driver's
 #: keep-alive, read it to command zero at once instead of the last command.
 STOPPING = threading.Event()
@@ -99,10 +102,12 @@ def make_executor(context=None):
 
 
 class StopRequest:
-    """SIGINT and SIGTERM as a flag: the first asks the spin loop to stop; later ones: ignored."""
+    """SIGINT and SIGTERM as a flag: the first asks the spin loop to stop; later ones: noted."""
 
     def __init__(self) -> None:
         self.requested = threading.Event()
+        #: Set by a second stop signal (`ros2 launch` forwarding its own, a second Ctrl-C).
+        self.repeated = threading.Event()
 
     def install(self) -> None:
         """Handle SIGINT and SIGTERM from now on (main thread only; elsewhere: no-op)."""
@@ -114,10 +119,10 @@ class StopRequest:
 
     def _on_signal(self, signum, frame) -> None:
         if self.requested.is_set():
+            self.repeated.set()
             return
         self.requested.set()
         STOPPING.set()
-        ignore_stop_signals()
         # A clean-up that hangs prints every thread's stack once, so the cause can be read
         # from the log, and ends the process a little later with its own exit code.
         faulthandler.dump_traceback_later(STOP_STACKS_AFTER, exit=False)
@@ -126,15 +131,6 @@ class StopRequest:
         exit_deadline.arm(STOP_EXIT_AFTER, STOP_EXIT_MESSAGE.format(
             process=os.path.basename(sys.argv[0] or 'python'), pid=os.getpid(),
             after=STOP_EXIT_AFTER, code=exit_deadline.DEADLINE_EXIT_CODE))
-
-
-def ignore_stop_signals() -> None:
-    """Ignore SIGINT and SIGTERM from now on (the process is stopping anyway)."""
-    for sig in (signal.SIGINT, signal.SIGTERM):
-        try:
-            signal.signal(sig, signal.SIG_IGN)
-        except ValueError:  # not the main thread: nothing to do there
-            pass
 
 
 def init(args: Optional[list] = None) -> StopRequest:
@@ -158,7 +154,6 @@ def spin_nodes(nodes: Sequence[Node], stop: StopRequest) -> None:
     except ExternalShutdownException:
         pass
     finally:
-        ignore_stop_signals()
         try:
             executor.shutdown()
             for node in nodes:
@@ -173,7 +168,6 @@ def spin_nodes(nodes: Sequence[Node], stop: StopRequest) -> None:
 
 def teardown(nodes: Sequence[Node]) -> None:
     """Destroy the nodes (no executor holds them any more), shut the context down."""
-    ignore_stop_signals()
     try:
         for node in nodes:
             node.destroy_node()
@@ -200,21 +194,39 @@ def run_node(factory: Callable[[], Node], args: Optional[list] = None) -> int:
         teardown([])
         raise
     spin_nodes([node], stop)
-    return finish(0, args)
+    return finish(0, args, stop)
 
 
-def finish(code: int, args: Optional[list]) -> int:
+def finish(code: int, args: Optional[list], stop: Optional[StopRequest] = None) -> int:
     """
     Return code, or, for a process's own main() (args None), end the process with it now.
 
     Only after a complete teardown (the executor, every node and the context are gone): the
-    interpreter's own finalization is skipped, the standard streams are flushed first.
+    interpreter's own finalization is skipped, the standard streams are flushed first. Under
+    `ros2 launch`, after a single stop signal, the process first waits up to
+    :data:`LAUNCH_LINGER` s for launch's own: launch signals a child it still believes
+    running through ``Popen.send_signal``, whose ``poll()`` reaps a child that has just
+    exited, and asyncio's child watcher then reports "exit code 255" for a clean exit.
     """
     if args is not None:
         return code
+    if stop is not None and stop.requested.is_set() and not stop.repeated.is_set() \
+            and parent_is_launch():
+        stop.repeated.wait(LAUNCH_LINGER)
     for stream in (sys.stdout, sys.stderr):
         try:
             stream.flush()
         except (OSError, ValueError):
             pass
     os._exit(code)
+
+
+def parent_is_launch() -> bool:
+    """Return True if this process's parent is a launch process (`ros2 launch ...`)."""
+    try:
+        with open(f'/proc/{os.getppid()}/cmdline', 'rb') as handle:
+            words = handle.read().split(b'\0')
+    except OSError:
+        return False
+    return b'launch' in words or any(
+        word.endswith((b'.launch.py', b'.launch.xml', b'.launch.yaml')) for word in words)
