@@ -136,6 +136,14 @@ def _stop_group(popen: subprocess.Popen, first: int = signal.SIGINT,
     return popen.wait(), True
 
 
+def _terminal_signals() -> None:
+    """In the child: SIGINT and SIGTERM as a terminal's command has them (default actions)."""
+    # A benchmark started in the background (`nohup ... &`) ignores SIGINT, and an ignored
+    # signal stays ignored across exec: `ros2 launch` then never saw the Ctrl-C.
+    for sig in (signal.SIGINT, signal.SIGTERM):
+        signal.signal(sig, signal.SIG_DFL)
+
+
 def _wait_for(path: str, pattern: re.Pattern, count: int, timeout: float) -> bool:
     """Wait until the file at path has count matches of pattern; True if it did in time."""
     deadline = time.monotonic() + timeout
@@ -173,7 +181,7 @@ class Cycles:
         with open(log, 'w', encoding='utf-8') as out:
             popen = subprocess.Popen(argv, env=env, stdout=out, stderr=subprocess.STDOUT,
                                      stdin=subprocess.DEVNULL, start_new_session=True,
-                                     cwd=env['ROS_HOME'])
+                                     cwd=env['ROS_HOME'], preexec_fn=_terminal_signals)
             planned = _wait_for(log, re.compile(plan_pattern), plans, 90.0)
             if second:
                 os.killpg(popen.pid, first)
