@@ -211,7 +211,8 @@ def test_ros2_run_every_node_with_params_file_and_overrides(ros2, emulator):
         assert re.search(r'Min value', described) and re.search(r'Max value', described), \
             described
         refused = param_set(ros2, planner, 'grid_resolution', '-1')
-        assert 'Setting parameter failed' in refused and 'must be' in refused, refused
+        # refused by rclpy itself for the descriptor's range, in its words (not the type)
+        assert 'Setting parameter failed' in refused and 'out of range' in refused, refused
         assert 'type' not in refused.lower(), refused
         assert 'successful' in param_set(ros2, planner, 'update_rate', '3')
         assert re.search(r'value is: 3(\.0)?$', param_get(ros2, planner, 'update_rate'))
