@@ -19,8 +19,8 @@ Over real DDS, every node executable runs as shipped (its own main(), spin_nodes
 executor, the callbacks guarded by nodes/guard.py's GuardedNode) under
 test/processes/probe_faults.py, which makes every subscription, timer and service callback
 it creates raise on its 1st, 4th, 7th, ... call:
-the sim world, the four nodes of one `robot` process, and the RMP driver in `robot
---with-driver` on the RMP emulator. Each process keeps running, its outputs keep flowing,
+the sim world, the four nodes of one `robot` process, and the RMP driver executable (the
+process `robot --with-driver` starts) on the RMP emulator. Each process keeps running, its outputs keep flowing,
 each node logged its skipped steps (throttled, with a count), and SIGINT still exits 0.
 Without the guard the first injected failure ends the process (and all four nodes with it).
 """
@@ -127,10 +127,11 @@ def test_driver_survives_failing_callbacks(ros_env):
     emulator = ros_env.start_module('region_tracking.tools.rmp_emulator', '--interface',
                                     'serial', name='emulator')
     tty = emulator.wait_for(r'ready on serial (\S+)', timeout=60).group(1)
-    robot = ros_env.start([PROBE, '--fail-every', '3', 'region_tracking.nodes.robot',
-                           '--with-driver', '--ros-args', '-r', '__ns:=/robot1',
-                           '-p', f'port:={tty}'], name='robot1')
-    robot.wait_for(r'robot /robot1 running rmp_driver', timeout=120)
+    # the driver executable as `robot --with-driver` starts it (a process of its own)
+    robot = ros_env.start([PROBE, '--fail-every', '3', 'region_tracking.nodes.rmp_driver_node',
+                           '--ros-args', '-r', '__ns:=/robot1', '-p', f'port:={tty}'],
+                          name='rmp_driver')
+    robot.wait_for(r'\[robot1.rmp_driver\]', timeout=120)
     code, msgs = _echo(ros_env, '/robot1/odom', 'nav_msgs/msg/Odometry', reliable=False)
     assert code == 0 and msgs, robot.output[-3000:]
     robot.wait_for(r'\[robot1.rmp_driver\]: .*callback failed, step skipped', timeout=60)
