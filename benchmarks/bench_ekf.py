@@ -117,7 +117,7 @@ def _accuracy_rows():
                      'note': f'EKF {_rmse(err_ekf):.2f} m vs GPS {_rmse(err_gps):.2f} m, 240 s'})
 
     items, _ = measurements(60.0, SensorModel(imu_orientation=False), seed=5)
-    ekf = UnicycleEkf(EkfConfig(initial_yaw=truth(0.0)[2] + 3.0))
+    ekf = UnicycleEkf(EkfConfig(initial_yaw=wrap_angle(truth(0.0)[2] + 3.0)))
     converged = None
     for m in items:
         ekf.process(m)

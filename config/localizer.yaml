@@ -17,24 +17,8 @@
     # GPS position stddev when the fix says COVARIANCE_TYPE_UNKNOWN. (m, range [0.001,
     #   1000])
     gps_default_stddev: 1.0
-    # Position [x forward, y left] of the GPS antenna on base_link. (m, range [-10, 10], 2
-    #   values)
-    gps_antenna: [0.0, 0.0]
-    # Chi-square threshold on the squared Mahalanobis distance of a GPS innovation (2 dof;
-    #   13.8 = 99.9 %); fixes beyond it are rejected as outliers; 0 = no gate. (range [0,
-    #   1e+06])
-    gps_gate: 13.8
-    # After this long of nothing but rejected fixes the filter re-centres on GPS. (s, range
-    #   [0.1, 3600])
-    gps_reset_timeout: 10.0
     # Use the IMU orientation (yaw).
     use_imu_orientation: true
-    # Chi-square threshold (1 dof; 10.8 = 99.9 %) on an IMU yaw innovation (magnetic
-    #   disturbances); 0 = no gate. The gyro is never gated. (range [0, 1e+06])
-    imu_yaw_gate: 10.8
-    # After this long of nothing but rejected IMU yaw the heading is set to it. (s, range
-    #   [0.1, 3600])
-    imu_reset_timeout: 5.0
     # Use the IMU angular velocity about z.
     use_imu_yaw_rate: true
     # IMU yaw stddev when its orientation covariance is all zeros (unknown). (rad, range
@@ -53,6 +37,12 @@
     # Odometry speed stddev when its twist covariance[0] is 0 (unknown). (m/s, range
     #   [0.0001, 10])
     odom_speed_stddev: 0.05
+    # Measurements stamped more than this ahead of the clock are dropped. (s, range [0,
+    #   60])
+    max_future: 0.5
+    # No odometry/filtered is published when no sensor has spoken for this long. (s, range
+    #   [0.01, 3600])
+    sensor_timeout: 2.0
     # Process noise: white forward acceleration. (m/s^2, range [0.0001, 100])
     accel_stddev: 0.25
     # Process noise: white yaw acceleration. (rad/s^2, range [0.0001, 100])
@@ -62,6 +52,22 @@
     slip_stddev: 0.05
     # Process noise: random walk of the gyro bias. (rad/s/sqrt(s), range [0, 1])
     gyro_bias_walk: 0.0001
+    # Position [x forward, y left] of the GPS antenna on base_link. (m, range [-10, 10], 2
+    #   values)
+    gps_antenna: [0.0, 0.0]
+    # Chi-square threshold on the squared Mahalanobis distance of a GPS innovation (2 dof;
+    #   13.8 = 99.9 %); fixes beyond it are rejected as outliers; 0 = no gate. (range [0,
+    #   1e+06])
+    gps_gate: 13.8
+    # After this long of nothing but rejected fixes the filter re-centres on GPS. (s, range
+    #   [0.1, 3600])
+    gps_reset_timeout: 10.0
+    # Chi-square threshold (1 dof; 10.8 = 99.9 %) on an IMU yaw innovation (magnetic
+    #   disturbances); 0 = no gate. The gyro is never gated. (range [0, 1e+06])
+    imu_yaw_gate: 10.8
+    # After this long of nothing but rejected IMU yaw the heading is set to it. (s, range
+    #   [0.1, 3600])
+    imu_reset_timeout: 5.0
     # Heading at the first fix when no IMU orientation has been seen. (rad, range
     #   [-3.14159, 3.14159])
     initial_yaw: 0.0
@@ -70,12 +76,6 @@
     # Out-of-order window: a measurement up to this much older than the newest is inserted
     #   in order (later ones replayed); older ones are dropped. (s, range [0, 30])
     max_lag: 1.0
-    # Measurements stamped more than this ahead of the clock are dropped. (s, range [0,
-    #   60])
-    max_future: 0.5
-    # No odometry/filtered is published when no sensor has spoken for this long. (s, range
-    #   [0.01, 3600])
-    sensor_timeout: 2.0
     # A measurement this long after the previous one restarts the filter. (s, range [0.01,
     #   3600])
     max_gap: 10.0

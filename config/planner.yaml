@@ -84,16 +84,17 @@
     plus_memory: true
     # region_plus: weak target prior over space not seen lately (exploration).
     plus_prior: true
-    # Target sensor range of every robot (region_plus, horizon_cover). (m, range (0, 1000])
+    # Target sensor range of every robot, for the strategies that model what a robot sees.
+    #   (m, range (0, 1000])
     sensing_range: 8.0
     # region_plus: growth rate of the sigma of a lost target. (m/s, range [0, 50])
-    target_speed: 0.5
+    plus_target_speed: 0.5
     # region_plus: a lost target is forgotten after this long. (s, range (0, 3600])
-    memory_horizon: 30.0
+    plus_memory_horizon: 30.0
     # region_plus: prior density of long-unseen space, fraction of R(0). (range [0, 10])
-    prior_weight: 0.02
+    plus_prior_weight: 0.02
     # region_plus: time for seen space to regain the full prior. (s, range (0, 3600])
-    prior_tau: 30.0
+    plus_prior_tau: 30.0
     # horizon_cover: prediction horizon of the team plan. (s, range [1, 120])
     cover_horizon: 6.0
     # horizon_cover: beyond the horizon, targets count every 5 s for this long more (reach

@@ -75,6 +75,17 @@
     battery_empty_voltage: 60.0
     # Powerbase voltage reported as 100 % charge. (V, range [0, 200])
     battery_full_voltage: 80.0
+    # Diagonal of the odom pose covariance (x, y, z, roll, pitch, yaw); 1e6 = not measured
+    #   (z, roll, pitch of a planar odometry). (m^2 | rad^2, range [0, 1e+09], 6 values)
+    odom_pose_variances: [0.001, 0.001, 1000000.0, 1000000.0, 1000000.0, 0.01]
+    # Diagonal of the odom twist covariance (vx, vy, vz, wx, wy, wz); 1e6 = not measured.
+    #   ((m/s)^2 | (rad/s)^2, range [0, 1e+09], 6 values)
+    odom_twist_variances: [0.001, 0.001, 1000000.0, 1000000.0, 1000000.0, 0.001]
+    # Stddev of the rmp/imu roll and pitch (its yaw is not measured: variance 1e6). (rad,
+    #   range (0, 1])
+    imu_tilt_stddev: 0.008726646259971648
+    # Stddev of each rmp/imu angular velocity. (rad/s, range (0, 10])
+    imu_rate_stddev: 0.017453292519943295
     # The team's shared world frame (REP 105 map): goals, team topics, odometry/filtered.
     #   Never prefixed. (read-only)
     map_frame: map

@@ -20,10 +20,10 @@ from hypothesis import given, settings, strategies as st
 import numpy as np
 import pytest
 
-from region_tracking.core import acmommt
-from region_tracking.core.acmommt import AcmommtConfig
 from region_tracking.core.geometry import Pose2D
 from region_tracking.core.planner import PlannerConfig, RegionPlanner
+from region_tracking.core.strategy import acmommt
+from region_tracking.core.strategy.acmommt import AcmommtConfig
 from region_tracking.core.team import TeamState
 
 CFG = AcmommtConfig(do1=1.0, do2=4.0, do3=8.0, do4=16.0, dr1=4.0, dr2=12.0)

@@ -81,3 +81,27 @@ def test_covariance_builders():
     assert cov[0, 1] == p[0, 1] and cov[5, 0] == p[3, 0] and cov[5, 5] == p[3, 3]
     assert cov[2, 2] == 1e-6 and cov[2, 0] == 0.0 and cov[0, 2] == 0.0
     assert np.array_equal(convert.xy_covariance(list(cov.reshape(-1))), cov[:2, :2])
+
+
+def test_battery_state_says_nan_for_what_is_not_measured():
+    msg = convert.battery_msg(72.0, 60.0, 80.0, Time(sec=1), 'r1/base_link', 'powerbase')
+    assert msg.voltage == 72.0 and math.isclose(msg.percentage, 0.6)
+    for name in ('temperature', 'current', 'charge', 'capacity', 'design_capacity'):
+        assert math.isnan(getattr(msg, name)), name
+    assert convert.battery_msg(90.0, 60.0, 80.0, Time(), 'b', 'p').percentage == 1.0
+    assert convert.battery_msg(50.0, 60.0, 80.0, Time(), 'b', 'p').percentage == 0.0
+    assert msg.header.frame_id == 'r1/base_link' and msg.location == 'powerbase'
+
+
+def test_driver_odometry_and_imu_carry_the_given_covariances():
+    odom = convert.wheel_odometry_msg(Pose2D(1.0, 2.0, 0.5), 0.7, -0.2, Time(sec=2), 'odom',
+                                      'base_link', [1, 2, 3, 4, 5, 6], [6, 5, 4, 3, 2, 1])
+    assert np.array_equal(np.diag(np.reshape(odom.pose.covariance, (6, 6))), [1, 2, 3, 4, 5, 6])
+    assert np.array_equal(np.diag(np.reshape(odom.twist.covariance, (6, 6))), [6, 5, 4, 3, 2, 1])
+    assert (odom.twist.twist.linear.x, odom.twist.twist.angular.z) == (0.7, -0.2)
+    assert (odom.header.frame_id, odom.child_frame_id) == ('odom', 'base_link')
+    imu = convert.tilt_imu_msg(0.0, 0.0, (0.1, 0.2, 0.3), Time(), 'base_link', 0.01, 0.02)
+    assert math.isclose(imu.orientation_covariance[0], 1e-4)
+    assert imu.orientation_covariance[8] == convert.UNMEASURED_VARIANCE
+    assert math.isclose(imu.angular_velocity_covariance[8], 4e-4)
+    assert imu.angular_velocity.z == 0.3 and imu.linear_acceleration_covariance[0] == -1.0

@@ -69,7 +69,7 @@ def test_rmse_clearly_below_raw_gps(model, goal):
 def test_yaw_converges_from_wrong_guess_without_imu_orientation(offset):
     # gyro only: the heading must come from GPS motion (and odometry's speed sign)
     items, _ = measurements(60.0, SensorModel(imu_orientation=False), seed=5)
-    ekf = UnicycleEkf(EkfConfig(initial_yaw=truth(0.0)[2] + offset))
+    ekf = UnicycleEkf(EkfConfig(initial_yaw=wrap_angle(truth(0.0)[2] + offset)))
     errors = []
     for m in items:
         ekf.process(m)
@@ -84,7 +84,7 @@ def test_yaw_converges_from_wrong_guess_without_imu_orientation(offset):
 
 def test_yaw_from_imu_orientation_at_once():
     items, _ = measurements(5.0, SensorModel(), seed=6)
-    ekf = UnicycleEkf(EkfConfig(initial_yaw=truth(0.0)[2] + 3.0))
+    ekf = UnicycleEkf(EkfConfig(initial_yaw=wrap_angle(truth(0.0)[2] + 3.0)))
     for m in items:
         ekf.process(m)
     assert abs(wrap_angle(ekf.x[2] - truth(5.0)[2])) < 0.05

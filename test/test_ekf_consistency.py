@@ -25,8 +25,9 @@ per-step Q) the 99.9 % IMU yaw gate rejected 1.4 % here and the (x, y, yaw) NEES
 
 import numpy as np
 import pytest
-from region_tracking.core.ekf import (EkfConfig, GpsMeasurement, ImuMeasurement, MAX_NOISE,
-                                      process_noise, sensor_of, UnicycleEkf)
+from region_tracking.core import params
+from region_tracking.core.ekf import (EkfConfig, GpsMeasurement, ImuMeasurement, process_noise,
+                                      sensor_of, UnicycleEkf)
 from region_tracking.sim.ekf_consistency import run
 
 
@@ -62,7 +63,8 @@ def test_huge_noise_is_refused_and_the_largest_allowed_never_overflows():
     for name in ('accel_stddev', 'yaw_accel_stddev', 'slip_stddev', 'gyro_bias_walk'):
         with pytest.raises(ValueError):
             EkfConfig(**{name: 1e308})
-    config = EkfConfig(accel_stddev=MAX_NOISE, yaw_accel_stddev=MAX_NOISE,
-                       slip_stddev=MAX_NOISE, gyro_bias_walk=MAX_NOISE)
+    highs = {s.name: s.high for s in params.specs(EkfConfig)}
+    config = EkfConfig(**{name: highs[name] for name in ('accel_stddev', 'yaw_accel_stddev',
+                                                         'slip_stddev', 'gyro_bias_walk')})
     q = process_noise(np.zeros(6), 10.0, config)
     assert np.isfinite(q).all()

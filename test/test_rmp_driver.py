@@ -178,7 +178,9 @@ def test_serial_motion_timeout_garbage_and_bad_input(ros_env, tmp_path):
     battery = echo(ros_env, 'battery', 'sensor_msgs/msg/BatteryState', '--count', '1')
     bat = wait_message(battery, lambda m: True)
     assert bat['voltage'] == 72.0 and abs(bat['percentage'] - 0.6) < 1e-6
-    assert all(math.isfinite(bat[k]) for k in ('current', 'charge', 'capacity', 'temperature'))
+    # sensor_msgs/BatteryState: NaN for what is not measured (the RMP reports only a voltage)
+    unmeasured = ('current', 'charge', 'capacity', 'temperature', 'design_capacity')
+    assert all(math.isnan(bat[k]) for k in unmeasured)
     imu = echo(ros_env, 'rmp/imu', 'sensor_msgs/msg/Imu', '--count', '1')
     m = wait_message(imu, lambda m: True)
     assert m['header']['frame_id'] == 'robot1/base_link'

@@ -80,7 +80,7 @@ def test_goals_stop_two_robots_converging_on_one_peak():
 
 
 def test_memory_keeps_a_lost_target_until_seen_empty_or_too_old():
-    planner = plus(plus_goals=False, plus_prior=False, memory_horizon=30.0)
+    planner = plus(plus_goals=False, plus_prior=False, plus_memory_horizon=30.0)
     team = TeamState(peer_timeout=100.0)
     team.update_pose('me', Pose2D(25.0, 25.0), None, 0.0)
     team.update_targets('me', np.array([[20.0, 25.0]]), 0.0)
@@ -152,9 +152,9 @@ def test_prior_sends_an_idle_robot_to_unseen_space():
     assert not plan.exploring and math.dist((plan.goal.x, plan.goal.y), (45.0, 45.0)) < 3.0
 
 
-@pytest.mark.parametrize('bad', [{'sensing_range': 0.0}, {'memory_horizon': -1.0},
-                                 {'prior_weight': math.nan}, {'plus_goals': 'yes'},
-                                 {'target_speed': -0.1}, {'prior_tau': math.inf}])
+@pytest.mark.parametrize('bad', [{'sensing_range': 0.0}, {'plus_memory_horizon': -1.0},
+                                 {'plus_prior_weight': math.nan}, {'plus_goals': 'yes'},
+                                 {'plus_target_speed': -0.1}, {'plus_prior_tau': math.inf}])
 def test_bad_config_refused(bad):
     with pytest.raises(ValueError):
         PlannerConfig(strategy='region_plus', **bad).validate()

@@ -74,7 +74,7 @@ def wait_goal(proc, timeout=90.0):
 
 def test_region_plus_and_acmommt_plan_over_dds(ros_env):
     planner = start_planner(ros_env, 'strategy:=region_plus', 'plus_prior:=false',
-                            'memory_horizon:=20.0')
+                            'plus_memory_horizon:=20.0')
     goals = ros_env.start_module(TOOL, 'echo', '/r3/goal_pose',
                                  'geometry_msgs/msg/PoseStamped', '--reliable', name='echo')
     start_example_team(ros_env)

@@ -52,6 +52,7 @@ from filterpy.kalman import ExtendedKalmanFilter
 import numpy as np
 
 from region_tracking.core.geometry import wrap_angle, yaw_from_quaternion
+from region_tracking.core.params import param, validate as validate_params
 
 #: State indices.
 X, Y, YAW, V, W, BIAS = range(6)
@@ -75,51 +76,65 @@ RESTARTED = 'restarted'        # after a gap longer than max_gap the filter star
 DIVERGED = 'diverged'          # the update would have made the state non-finite: undone
 
 
-#: Largest process-noise setting EkfConfig accepts (its square must stay finite).
-MAX_NOISE = 1e6
-
-
 @dataclass(frozen=True)
 class EkfConfig:
-    """Noise model and robustness settings of :class:`UnicycleEkf` (SI units)."""
+    """
+    Noise model and robustness settings of :class:`UnicycleEkf` (SI units).
 
-    #: Density of the white forward acceleration (m/s^2/sqrt(Hz)): the speed random-walks by
+    The tuning settings are declared with :func:`~region_tracking.core.params.param`
+    (description, unit, range): they are the localizer node's parameters of the same name
+    (:class:`~region_tracking.core.node_configs.LocalizerConfig` includes every one of them),
+    and the filter refuses a value out of its range. The plain fields after them are the
+    filter's internal limits, not node parameters.
+    """
+
+    #: Density of the white forward acceleration: the speed random-walks by
     #: accel_stddev * sqrt(dt) (continuous white-noise acceleration, see process_noise).
-    accel_stddev: float = 0.25
-    #: Density of the white yaw acceleration (rad/s^2/sqrt(Hz)). 6.0 matches a base that
-    #: changes its turn rate in steps (the navigator's bang-bang turns at 10 Hz, -1.2 to
-    #: +1.2 rad/s in one command; the sim applies them at once): ~0.1 % of IMU yaw gated,
-    #: NIS and NEES at or below their degrees of freedom on the sim's ground truth
+    accel_stddev: float = param(0.25, 'Process noise: white forward acceleration.',
+                                unit='m/s^2', low=1e-4, high=100.0)
+    #: Density of the white yaw acceleration. 6.0 matches a base that changes its turn rate
+    #: in steps (the navigator's bang-bang turns at 10 Hz, -1.2 to +1.2 rad/s in one
+    #: command; the sim applies them at once): ~0.1 % of IMU yaw gated, NIS and NEES at or
+    #: below their degrees of freedom on the sim's ground truth
     #: (region_tracking.sim.ekf_consistency). The former 0.5 in a per-step model made the
     #: filter over-confident in yaw (NEES 13-16 for 3 dof) and its 99.9 % IMU gate reject
     #: 1-7 % of the yaw measurements. The IMU yaw (0.01 rad) still dominates the heading;
     #: the gate still refuses magnetic disturbances beyond ~0.15 rad.
-    yaw_accel_stddev: float = 6.0
-    #: Random walk of the position not explained by the unicycle (slip), m/sqrt(s).
-    slip_stddev: float = 0.05
-    #: Random walk of the gyro bias, rad/s/sqrt(s), and its initial stddev (rad/s).
-    gyro_bias_walk: float = 1e-4
+    yaw_accel_stddev: float = param(6.0, 'Process noise: white yaw acceleration.',
+                                    unit='rad/s^2', low=1e-4, high=100.0)
+    slip_stddev: float = param(0.05, 'Process noise: position random walk not explained by '
+                               'the unicycle.', unit='m/sqrt(s)', low=0.0, high=10.0)
+    gyro_bias_walk: float = param(1e-4, 'Process noise: random walk of the gyro bias.',
+                                  unit='rad/s/sqrt(s)', low=0.0, high=1.0)
+    gps_antenna: tuple = param((0.0, 0.0), 'Position [x forward, y left] of the GPS antenna '
+                               'on base_link.', unit='m', low=-10.0, high=10.0, length=2)
+    gps_gate: float = param(13.8, 'Chi-square threshold on the squared Mahalanobis distance '
+                            'of a GPS innovation (2 dof; 13.8 = 99.9 %); fixes beyond it are '
+                            'rejected as outliers; 0 = no gate.', low=0.0, high=1e6)
+    gps_reset_timeout: float = param(10.0, 'After this long of nothing but rejected fixes the '
+                                     'filter re-centres on GPS.', unit='s', low=0.1,
+                                     high=3600.0)
+    imu_yaw_gate: float = param(10.8, 'Chi-square threshold (1 dof; 10.8 = 99.9 %) on an IMU '
+                                'yaw innovation (magnetic disturbances); 0 = no gate. The gyro '
+                                'is never gated.', low=0.0, high=1e6)
+    imu_reset_timeout: float = param(5.0, 'After this long of nothing but rejected IMU yaw the '
+                                     'heading is set to it.', unit='s', low=0.1, high=3600.0)
+    initial_yaw: float = param(0.0, 'Heading at the first fix when no IMU orientation has '
+                               'been seen.', unit='rad', low=-math.pi, high=math.pi)
+    initial_yaw_stddev: float = param(math.pi, 'Stddev of initial_yaw.', unit='rad', low=0.0,
+                                      high=10.0, low_open=True)
+    max_lag: float = param(1.0, 'Out-of-order window: a measurement up to this much older '
+                           'than the newest is inserted in order (later ones replayed); older '
+                           'ones are dropped.', unit='s', low=0.0, high=30.0)
+    #: Predictions are never taken further than max_gap: dead reckoning over such a gap
+    #: would be a guess.
+    max_gap: float = param(10.0, 'A measurement this long after the previous one restarts '
+                           'the filter.', unit='s', low=0.01, high=3600.0)
+    # -- internal limits (not parameters) --------------------------------------------------
+    #: Initial stddev of the gyro bias (rad/s), speed (m/s) and yaw rate (rad/s).
     initial_gyro_bias_stddev: float = 0.01
-    #: Position of the GPS antenna on the robot (x forward, y left, m).
-    gps_antenna: tuple[float, float] = (0.0, 0.0)
-    #: Chi-square threshold on the squared Mahalanobis distance of a GPS innovation
-    #: (2 dof: 13.8 = 99.9 %); 0 disables the gate.
-    gps_gate: float = 13.8
-    #: Seconds of nothing but rejected GPS fixes after which the filter re-centres on GPS.
-    gps_reset_timeout: float = 10.0
-    #: Chi-square threshold (1 dof: 10.8 = 99.9 %) on an IMU yaw innovation, against
-    #: magnetic disturbances; 0 disables. The gyro is not gated.
-    imu_yaw_gate: float = 10.8
-    #: Seconds of nothing but rejected IMU yaw after which the heading is set to the IMU's.
-    imu_reset_timeout: float = 5.0
-    #: Heading used at start when no IMU orientation has been seen (rad) and its stddev.
-    initial_yaw: float = 0.0
-    initial_yaw_stddev: float = math.pi
-    #: Initial standard deviations of speed (m/s) and yaw rate (rad/s).
     initial_speed_stddev: float = 1.0
     initial_yaw_rate_stddev: float = 0.5
-    #: Out-of-order window (s): later measurements are replayed after an older one.
-    max_lag: float = 1.0
     #: Longest single prediction step (s); longer intervals are integrated in sub-steps.
     max_step: float = 0.1
     #: Floor of every measurement variance, so no sensor is believed absolutely.
@@ -130,31 +145,16 @@ class EkfConfig:
     max_yaw_rate: float = 10.0
     max_position: float = 1e6
     max_variance: float = 1e8
-    #: A measurement this long (s) after the last one restarts the filter: dead reckoning
-    #: over such a gap would be a guess. Predictions are never taken further than this.
-    max_gap: float = 10.0
 
     def __post_init__(self):
-        """Refuse settings that would make the filter meaningless."""
-        antenna = tuple(float(v) for v in self.gps_antenna)
-        if len(antenna) != 2 or not all(math.isfinite(v) and abs(v) <= 10.0 for v in antenna):
-            raise ValueError(f'gps_antenna must be 2 finite numbers within 10 m, '
-                             f'got {self.gps_antenna!r}')
-        object.__setattr__(self, 'gps_antenna', antenna)
-        for name in ('accel_stddev', 'yaw_accel_stddev', 'slip_stddev', 'gyro_bias_walk',
-                     'gps_gate', 'imu_yaw_gate', 'initial_yaw', 'max_lag'):
-            value = getattr(self, name)
-            if not math.isfinite(value) or (name != 'initial_yaw' and value < 0.0):
-                raise ValueError(f'{name} must be finite and >= 0, got {value!r}')
-        # a noise density this large is no model of a robot, and its square (1e308 ** 2)
-        # overflows inside the filter's prediction
-        for name in ('accel_stddev', 'yaw_accel_stddev', 'slip_stddev', 'gyro_bias_walk'):
-            if getattr(self, name) > MAX_NOISE:
-                raise ValueError(f'{name} must be <= {MAX_NOISE:g}, got {getattr(self, name)!r}')
-        for name in ('gps_reset_timeout', 'imu_reset_timeout', 'initial_yaw_stddev',
-                     'initial_speed_stddev', 'initial_yaw_rate_stddev',
+        """Refuse settings that would make the filter meaningless (ValueError naming it)."""
+        if isinstance(self.gps_antenna, (list, tuple)):
+            object.__setattr__(self, 'gps_antenna', tuple(self.gps_antenna))
+        validate_params(self)      # every parameter's own range (its param(...))
+        object.__setattr__(self, 'gps_antenna', tuple(float(v) for v in self.gps_antenna))
+        for name in ('initial_yaw_stddev', 'initial_speed_stddev', 'initial_yaw_rate_stddev',
                      'initial_gyro_bias_stddev', 'max_step', 'min_variance', 'max_speed',
-                     'max_yaw_rate', 'max_position', 'max_variance', 'max_gap'):
+                     'max_yaw_rate', 'max_position', 'max_variance'):
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0.0):
                 raise ValueError(f'{name} must be finite and > 0, got {value!r}')

@@ -36,9 +36,8 @@ from typing import Any
 from region_tracking.core import rmp_protocol as rp
 from region_tracking.core.ekf import EkfConfig
 from region_tracking.core.geodesy import Datum
-from region_tracking.core.params import param, validate as validate_params
+from region_tracking.core.params import include, param, specs, validate as validate_params
 
-_EKF = EkfConfig()
 #: Largest environment side of the tracker_adapter's bounds (the planner's grid limit).
 MAX_BOUNDS_SIDE = 1e5
 
@@ -65,9 +64,13 @@ class PlannerNodeConfig:
 
 # -- localizer ----------------------------------------------------------------------------
 @dataclass
+@include(EkfConfig)
 class LocalizerConfig:
     """
-    The localizer node's parameters; the EKF's are taken to :class:`EkfConfig` by ekf().
+    The localizer node's parameters: its own, then every parameter of :class:`EkfConfig`.
+
+    The EKF's are declared once, in core/ekf.py, and appended here by ``@include``; ekf()
+    takes them back to an EkfConfig.
 
     Its frames (map_frame, odom_frame, base_frame) are core/frames.py's FrameConfig.
     """
@@ -84,22 +87,7 @@ class LocalizerConfig:
     gps_default_stddev: float = param(1.0, 'GPS position stddev when the fix says '
                                       'COVARIANCE_TYPE_UNKNOWN.', unit='m', low=0.001,
                                       high=1000.0)
-    gps_antenna: list = param(list(_EKF.gps_antenna), 'Position [x forward, y left] of the GPS '
-                              'antenna on base_link.', unit='m', low=-10.0, high=10.0,
-                              length=2)
-    gps_gate: float = param(_EKF.gps_gate, 'Chi-square threshold on the squared Mahalanobis '
-                            'distance of a GPS innovation (2 dof; 13.8 = 99.9 %); fixes beyond '
-                            'it are rejected as outliers; 0 = no gate.', low=0.0, high=1e6)
-    gps_reset_timeout: float = param(_EKF.gps_reset_timeout, 'After this long of nothing but '
-                                     'rejected fixes the filter re-centres on GPS.', unit='s',
-                                     low=0.1, high=3600.0)
     use_imu_orientation: bool = param(True, 'Use the IMU orientation (yaw).')
-    imu_yaw_gate: float = param(_EKF.imu_yaw_gate, 'Chi-square threshold (1 dof; 10.8 = '
-                                '99.9 %) on an IMU yaw innovation (magnetic disturbances); 0 = '
-                                'no gate. The gyro is never gated.', low=0.0, high=1e6)
-    imu_reset_timeout: float = param(_EKF.imu_reset_timeout, 'After this long of nothing but '
-                                     'rejected IMU yaw the heading is set to it.', unit='s',
-                                     low=0.1, high=3600.0)
     use_imu_yaw_rate: bool = param(True, 'Use the IMU angular velocity about z.')
     imu_yaw_stddev: float = param(0.05, 'IMU yaw stddev when its orientation covariance is all '
                                   'zeros (unknown).', unit='rad', low=1e-4, high=math.pi)
@@ -116,34 +104,13 @@ class LocalizerConfig:
                            read_only=True)
     odom_speed_stddev: float = param(0.05, 'Odometry speed stddev when its twist covariance[0] '
                                      'is 0 (unknown).', unit='m/s', low=1e-4, high=10.0)
-    accel_stddev: float = param(_EKF.accel_stddev, 'Process noise: white forward '
-                                'acceleration.', unit='m/s^2', low=1e-4, high=100.0)
-    yaw_accel_stddev: float = param(_EKF.yaw_accel_stddev, 'Process noise: white yaw '
-                                    'acceleration.', unit='rad/s^2', low=1e-4, high=100.0)
-    slip_stddev: float = param(_EKF.slip_stddev, 'Process noise: position random walk not '
-                               'explained by the unicycle.', unit='m/sqrt(s)', low=0.0,
-                               high=10.0)
-    gyro_bias_walk: float = param(_EKF.gyro_bias_walk, 'Process noise: random walk of the gyro '
-                                  'bias.', unit='rad/s/sqrt(s)', low=0.0, high=1.0)
-    initial_yaw: float = param(_EKF.initial_yaw, 'Heading at the first fix when no IMU '
-                               'orientation has been seen.', unit='rad', low=-math.pi,
-                               high=math.pi)
-    initial_yaw_stddev: float = param(_EKF.initial_yaw_stddev, 'Stddev of initial_yaw.',
-                                      unit='rad', low=0.0, high=10.0, low_open=True)
-    max_lag: float = param(_EKF.max_lag, 'Out-of-order window: a measurement up to this much '
-                           'older than the newest is inserted in order (later ones replayed); '
-                           'older ones are dropped.', unit='s', low=0.0, high=30.0)
     max_future: float = param(0.5, 'Measurements stamped more than this ahead of the clock are '
                               'dropped.', unit='s', low=0.0, high=60.0)
     sensor_timeout: float = param(2.0, 'No odometry/filtered is published when no sensor has '
                                   'spoken for this long.', unit='s', low=0.01, high=3600.0)
-    max_gap: float = param(_EKF.max_gap, 'A measurement this long after the previous one '
-                           'restarts the filter.', unit='s', low=0.01, high=3600.0)
 
-    #: The fields that are EkfConfig fields of the same name.
-    EKF_FIELDS = ('gps_antenna', 'gps_gate', 'gps_reset_timeout', 'imu_yaw_gate',
-                  'imu_reset_timeout', 'accel_stddev', 'yaw_accel_stddev', 'slip_stddev',
-                  'gyro_bias_walk', 'initial_yaw', 'initial_yaw_stddev', 'max_lag', 'max_gap')
+    #: The fields that are EkfConfig's parameters (included after these, same names).
+    EKF_FIELDS = tuple(spec.name for spec in specs(EkfConfig))
 
     def validate(self) -> None:
         """Raise ValueError for a value out of range, a datum off WGS84 or one the EKF refuses."""
@@ -299,6 +266,20 @@ class RmpDriverConfig:
                                          unit='V', low=0.0, high=200.0)
     battery_full_voltage: float = param(80.0, 'Powerbase voltage reported as 100 % charge.',
                                         unit='V', low=0.0, high=200.0)
+    odom_pose_variances: list = param([1e-3, 1e-3, 1e6, 1e6, 1e6, 1e-2], 'Diagonal of the odom '
+                                      'pose covariance (x, y, z, roll, pitch, yaw); 1e6 = not '
+                                      'measured (z, roll, pitch of a planar odometry).',
+                                      unit='m^2 | rad^2', low=0.0, high=1e9, length=6)
+    odom_twist_variances: list = param([1e-3, 1e-3, 1e6, 1e6, 1e6, 1e-3], 'Diagonal of the odom '
+                                       'twist covariance (vx, vy, vz, wx, wy, wz); 1e6 = not '
+                                       'measured.', unit='(m/s)^2 | (rad/s)^2', low=0.0,
+                                       high=1e9, length=6)
+    imu_tilt_stddev: float = param(math.radians(0.5), 'Stddev of the rmp/imu roll and pitch '
+                                   '(its yaw is not measured: variance 1e6).', unit='rad',
+                                   low=0.0, high=1.0, low_open=True)
+    imu_rate_stddev: float = param(math.radians(1.0), 'Stddev of each rmp/imu angular '
+                                   'velocity.', unit='rad/s', low=0.0, high=10.0,
+                                   low_open=True)
 
     def validate(self) -> None:
         """Raise ValueError for a value out of range or reconnect_initial > reconnect_max."""

@@ -33,7 +33,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, fields, is_dataclass, MISSING
 import math
-from typing import Any, Optional, Sequence
+from typing import Any, Callable, Optional, Sequence
 
 #: Key of the ParamSpec inside a dataclass field's metadata.
 META_KEY = 'region_tracking.param'
@@ -201,3 +201,29 @@ def validate(config: Any) -> None:
         reason = check(spec, getattr(config, spec.name))
         if reason:
             raise ValueError(f'{spec.name} {reason}')
+
+
+def include(source: type) -> Callable[[type], type]:
+    """
+    Return a class decorator (under ``@dataclass``) appending source's param() fields.
+
+    A node's config composes an algorithm's config this way: each parameter stays declared
+    once, where the algorithm lives, and the node declares it under the same name. A name
+    declared by both classes is refused.
+    """
+    def add(cls: type) -> type:
+        annotations = cls.__dict__.get('__annotations__', {})
+        for f in fields(source):
+            if META_KEY not in f.metadata:
+                continue
+            if f.name in annotations:
+                raise ValueError(f'{cls.__name__}.{f.name} is declared by {source.__name__}')
+            annotations[f.name] = f.type if isinstance(f.type, str) else f.type.__name__
+            if f.default is not MISSING:
+                value = field(default=f.default, metadata=f.metadata)
+            else:
+                value = field(default_factory=f.default_factory, metadata=f.metadata)
+            setattr(cls, f.name, value)
+        cls.__annotations__ = annotations
+        return cls
+    return add

@@ -30,10 +30,15 @@ local_gradient     end of a hill climb on the utility from the robot's cell, at 
                    gradient_horizon metres; on a flat (zero) utility, a step of
                    gradient_horizon towards the utility peak; at a local maximum, stay
 cog_following      centre of the targets this robot itself reports (no communication)
-acmommt            A-CMOMMT force law (Parker 2002), see core/acmommt.py
+acmommt            A-CMOMMT force law (Parker 2002), see core/strategy/acmommt.py
 region_plus        Global Max with teammates' goals, lost-target memory and an
-                   exploration prior (each switchable), see core/strategies_plus.py
+                   exploration prior (each switchable), see core/strategy/region_plus.py
+horizon_cover      own goal in this robot's plan of the whole team's coverage over the
+                   next seconds, see core/strategy/horizon_cover.py
 =================  ====================================================================
+
+(The registry, region_tracking/core/strategy/__init__.py, is the list; this table is its
+reading aid.)
 
 Nothing to track (no target known to global_max / local_gradient, none in view for
 cog_following): the robot explores along a closed patrol tour over the bounds (lattice of
@@ -77,7 +82,7 @@ class PlannerConfig:
     @registry.with_parameters, from each strategy's Config (region_tracking/core/strategy/).
     """
 
-    strategy: str = param('global_max', 'Motion strategy (the registry in '
+    strategy: str = param(registry.DEFAULT, 'Motion strategy (the registry in '
                           'region_tracking/core/strategy/ lists and describes them). The '
                           'sim-only oracle is refused.', choices=STRATEGIES)
     robot_model: str = param('gaussian', 'Robot position model: delta (Eq. 2) or gaussian '

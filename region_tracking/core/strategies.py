@@ -25,8 +25,6 @@ Motion strategies over a utility field (paper Section 3.3) and the fall-backs th
   by a return lane), and on it the waypoint after the one nearest the robot. As the robot
   moves the goal only ever advances along the tour, so an idle robot sweeps the whole area
   and never stands still (nor dithers) for ever; the planner's explore fall-back.
-- :func:`explore_goal`: the point of the robot's own Voronoi cell farthest from it (kept
-  for callers that want it; as a per-step goal it can dither between equally far points).
 - :func:`limit_step`: cut a goal back to at most a given distance from the robot.
 
 Everything is deterministic: ties are broken by array order, never at random.
@@ -74,31 +72,6 @@ def centre_of_targets(targets_xy: np.ndarray) -> tuple[float, float]:
     if len(pts) == 0:
         raise ValueError('no targets to take the centre of')
     return float(pts[:, 0].mean()), float(pts[:, 1].mean())
-
-
-def explore_goal(grid: Grid, positions: np.ndarray, self_index: int,
-                 max_cells: int = 200) -> tuple[float, float]:
-    """
-    Return the point of the robot's own Voronoi cell farthest from it.
-
-    positions is (K, 2), robot self_index is this one. The search runs on a grid thinned to
-    at most max_cells per side (the precision an exploration goal needs).
-    """
-    pts = np.asarray(positions, dtype=float).reshape(-1, 2)
-    stride = max(1, int(math.ceil(max(grid.nx, grid.ny) / max_cells)))
-    xs, ys = grid.xs()[::stride], grid.ys()[::stride]
-    me = pts[self_index]
-    d_self = (ys[:, None] - me[1]) ** 2 + (xs[None, :] - me[0]) ** 2
-    d_other = np.full_like(d_self, np.inf)
-    for index, (px, py) in enumerate(pts):
-        if index != self_index:
-            np.minimum(d_other, (ys[:, None] - py) ** 2 + (xs[None, :] - px) ** 2, out=d_other)
-    score = np.where(d_self <= d_other, d_self, -1.0)
-    row, col = divmod(int(np.argmax(score)), score.shape[1])
-    if score[row, col] <= 0.0:
-        # Degenerate (every cell nearer to a teammate at the same spot): farthest point at all.
-        row, col = divmod(int(np.argmax(d_self)), d_self.shape[1])
-    return grid.clamp(xs[col], ys[row])
 
 
 def patrol_tour(grid: Grid, spacing: float) -> np.ndarray:

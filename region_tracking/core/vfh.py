@@ -59,9 +59,9 @@ def _pose_ok(pose: Pose2D) -> bool:
     return pose.is_finite() and abs(pose.x) < MAX_COORDINATE and abs(pose.y) < MAX_COORDINATE
 
 
-def _p(default, description: str, low: float, high: float):
+def _p(default, description: str, low: float, high: float, unit: str = ''):
     """Return a parameter field (region_tracking.core.params) with its [low, high] range."""
-    return param(default, f'VFH+: {description}.', low=low, high=high)
+    return param(default, f'VFH+: {description}.', low=low, high=high, unit=unit)
 
 
 @dataclass
@@ -74,27 +74,27 @@ class VfhParams:
     """
 
     # robot
-    robot_radius: float = _p(0.4, 'robot disc radius (m)', 0.01, 5.0)
-    safety_distance: float = _p(0.2, 'extra clearance added to the radius (m)', 0.0, 5.0)
-    max_speed: float = _p(0.8, 'top forward speed (m/s)', 0.0, 5.0)
-    max_turn_rate: float = _p(1.2, 'top turn rate (rad/s)', 0.01, 10.0)
+    robot_radius: float = _p(0.4, 'robot disc radius', 0.01, 5.0, 'm')
+    safety_distance: float = _p(0.2, 'extra clearance added to the radius', 0.0, 5.0, 'm')
+    max_speed: float = _p(0.8, 'top forward speed', 0.0, 5.0, 'm/s')
+    max_turn_rate: float = _p(1.2, 'top turn rate', 0.01, 10.0, 'rad/s')
     # certainty grid / active window
-    cell_size: float = _p(0.1, 'certainty grid cell size (m)', 0.01, 1.0)
-    window_cells: int = _p(31, 'active window width w_s in cells (odd)', 11, 401)
+    cell_size: float = _p(0.1, 'certainty grid cell size', 0.01, 1.0, 'm')
+    window_cells: int = _p(31, 'active window width w_s (odd)', 11, 401, 'cells')
     certainty_max: int = _p(15, 'largest certainty value c_max of a cell', 1, 1000)
     hit_increment: int = _p(15, 'certainty added to a cell a beam ends in', 1, 1000)
     miss_decrement: int = _p(3, 'certainty removed from a cell a beam passes through', 0, 1000)
-    magnitude_b: float = _p(1.0, 'b of m = c^2 (a - b d^2), a = 1 + b d_max^2 (1/m^2)',
-                            0.0, 1000.0)
+    magnitude_b: float = _p(1.0, 'b of m = c^2 (a - b d^2), a = 1 + b d_max^2',
+                            0.0, 1000.0, '1/m^2')
     # histograms
-    sector_deg: float = _p(5.0, 'sector width alpha (deg); 360 / alpha must be whole',
-                           1.0, 45.0)
+    sector_deg: float = _p(5.0, 'sector width alpha; 360 / alpha must be whole',
+                           1.0, 45.0, 'deg')
     tau_low: float = _p(1500.0, 'binary histogram: a sector below this is free', 0.0, 1e9)
     tau_high: float = _p(3000.0, 'binary histogram: a sector above this is blocked', 0.0, 1e9)
     mask_certainty: int = _p(5, 'cells with certainty >= this block the turning circles',
                              1, 1000)
-    wide_valley_sectors: int = _p(16, 's_max: valleys wider than this are wide (sectors)',
-                                  2, 360)
+    wide_valley_sectors: int = _p(16, 's_max: valleys wider than this are wide',
+                                  2, 360, 'sectors')
     # cost
     mu_target: float = _p(5.0, 'mu1: weight of the deviation from the target direction',
                           0.0, 1000.0)
@@ -105,20 +105,20 @@ class VfhParams:
     # speed
     speed_density_max: float = _p(6000.0, 'h_m: speed is zero at this polar density',
                                   1.0, 1e9)
-    heading_gain: float = _p(2.5, 'turn rate per rad of steering error (1/s)', 0.01, 100.0)
-    turn_in_place_angle: float = _p(1.0, 'no forward motion beyond this steering error (rad)',
-                                    0.05, math.pi)
+    heading_gain: float = _p(2.5, 'turn rate per rad of steering error', 0.01, 100.0, '1/s')
+    turn_in_place_angle: float = _p(1.0, 'no forward motion beyond this steering error',
+                                    0.05, math.pi, 'rad')
     stop_distance: float = _p(0.15, 'no forward motion with an obstacle this close ahead of '
-                              'the robot edge (m)', 0.0, 5.0)
+                              'the robot edge', 0.0, 5.0, 'm')
     # goal and stuck detection
-    goal_tolerance: float = _p(0.3, 'goal reached within this distance (m)', 0.01, 100.0)
-    slow_radius: float = _p(1.0, 'speed falls linearly inside this distance of the goal (m)',
-                            0.0, 100.0)
+    goal_tolerance: float = _p(0.3, 'goal reached within this distance', 0.01, 100.0, 'm')
+    slow_radius: float = _p(1.0, 'speed falls linearly inside this distance of the goal',
+                            0.0, 100.0, 'm')
     stuck_timeout: float = _p(20.0, 'stuck when the best goal distance improved less than '
-                              'stuck_progress in this time (s)', 0.5, 3600.0)
-    stuck_progress: float = _p(0.5, 'progress that resets the stuck timer (m)', 0.01, 100.0)
+                              'stuck_progress in this time', 0.5, 3600.0, 's')
+    stuck_progress: float = _p(0.5, 'progress that resets the stuck timer', 0.01, 100.0, 'm')
     goal_refresh_distance: float = _p(1.0, 'a new goal this close to the current one is a '
-                                      'refresh: the stuck timer keeps running (m)', 0.0, 100.0)
+                                      'refresh: the stuck timer keeps running', 0.0, 100.0, 'm')
 
     def __post_init__(self) -> None:
         """Refuse values out of range or inconsistent with each other."""

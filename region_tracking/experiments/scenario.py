@@ -215,7 +215,7 @@ class Scenario:
             values.update(self.variants[strategy].get('planner', {}))
             strategy = self.variants[strategy]['strategy']
         elif strategy in SIM_STRATEGIES:
-            strategy = 'global_max'     # unused: the runner plans these itself
+            strategy = STRATEGIES[0]    # unused: the runner plans these itself
         values.setdefault('bounds', tuple(float(v) for v in self.world_config().bounds))
         values['bounds'] = tuple(float(v) for v in values['bounds'])
         return PlannerConfig().with_changes(strategy=strategy,

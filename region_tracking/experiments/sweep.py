@@ -36,21 +36,24 @@ import time
 from typing import Callable, Optional
 
 import numpy as np
+from region_tracking.core import strategy as registry
 from region_tracking.experiments.runner import run_job
 from region_tracking.experiments.scenario import dump, parse_range, range_label, Scenario
 from region_tracking.sim.central import CENTRAL
 
-LABELS = {'global_max': 'Global Max', 'local_gradient': 'Local Gradient',
-          'acmommt': 'A-CMOMMT', 'region_plus': 'Region Plus', 'oracle': 'Greedy oracle',
-          'cog_following': 'COG Following', 'upper_bound': 'Upper bound',
-          'horizon_cover': 'Horizon Cover'}
+#: name -> label in tables and plots, of every strategy and centralised planner (their own
+#: ``label``; a variant of a scenario is labelled by its own name).
+LABELS = {**{name: cls.label or name for name, cls in registry.REGISTRY.items()},
+          **{name: cls.label or name for name, cls in CENTRAL.items()}}
 CSV_FIELDS = ['scenario', 'strategy', 'comm_range', 'run', 'seed', 'observation', 'sim_time',
               'wall_time', 'plans', 'exploring', 'isolated', 'overlap', 'max_separation',
               'reused_from']
-#: Strategies whose runs do not depend on the comm range: COG Following uses no
-#: communication (paper Sec. 4.1) and the oracle knows every target. With reuse_range_free
-#: they run once per seed, at the first range, and that run stands for every range.
-RANGE_FREE = ('cog_following',) + tuple(CENTRAL)
+#: Strategies whose runs do not depend on the comm range: those that use no communication
+#: (``communicates = False``, e.g. COG Following, paper Sec. 4.1) and the centralised
+#: planners, which know every target. With reuse_range_free they run once per seed, at the
+#: first range, and that run stands for every range.
+SILENT = tuple(name for name, cls in registry.REGISTRY.items() if not cls.communicates)
+RANGE_FREE = SILENT + tuple(CENTRAL)
 
 
 def jobs(scenario: Scenario) -> list[tuple]:
@@ -139,7 +142,7 @@ def run_sweep(scenario: Scenario, workers: Optional[int] = None, progress: bool 
 
 
 def _cost(job: tuple) -> float:
-    return 0.5 if job[1] == 'cog_following' else 1.0
+    return 0.5 if job[1] in SILENT else 1.0
 
 
 def summarise(rows: list[dict], scenario: Scenario) -> list[dict]:
@@ -229,7 +232,7 @@ def plot(summary: list[dict], scenario: Scenario, path: str) -> None:
     labels = [range_label(c) for c in scenario.comm_ranges]
     xs = np.arange(len(labels))
     fig, ax = plt.subplots(figsize=(6.4, 4.4), dpi=100)
-    markers = {'global_max': 'o', 'local_gradient': 's', 'cog_following': '^'}
+    markers = {name: cls.marker for name, cls in registry.REGISTRY.items()}
     for k, strategy in enumerate(scenario.strategies):
         mean, std = [], []
         for lab in labels:

@@ -18,9 +18,10 @@ Every message <-> core conversion of the nodes, written once.
 Poses (geometry_msgs/Pose <-> :class:`~region_tracking.core.geometry.Pose2D`), stamps
 (builtin_interfaces/Time <-> seconds, "a zero stamp means now"), the row-major 6x6
 covariances of Odometry / PoseWithCovariance (x, y, z, roll, pitch, yaw) and
-TwistWithCovariance (vx, vy, vz, wx, wy, wz), and grids (nav_msgs/OccupancyGrid <->
+TwistWithCovariance (vx, vy, vz, wx, wy, wz), grids (nav_msgs/OccupancyGrid <->
 :class:`~region_tracking.core.grid.Grid` cells and
-:class:`~region_tracking.core.occupancy.OccupancyMap`).
+:class:`~region_tracking.core.occupancy.OccupancyMap`), and the messages of a base driver
+(wheel odometry, a tilt IMU, sensor_msgs/BatteryState with NaN for what is not measured).
 """
 
 from __future__ import annotations
@@ -31,11 +32,13 @@ from typing import Optional, Sequence
 
 from builtin_interfaces.msg import Time
 from geometry_msgs.msg import Pose
-from nav_msgs.msg import OccupancyGrid
+from nav_msgs.msg import OccupancyGrid, Odometry
 import numpy as np
-from region_tracking.core.geometry import Pose2D, quaternion_from_yaw, yaw_from_quaternion
+from region_tracking.core.geometry import (Pose2D, quaternion_from_rpy, quaternion_from_yaw,
+                                           yaw_from_quaternion)
 from region_tracking.core.grid import Grid
 from region_tracking.core.occupancy import OccupancyMap
+from sensor_msgs.msg import BatteryState, Imu
 
 #: A quaternion whose norm is farther than this from 1 is not a usable orientation.
 QUATERNION_TOLERANCE = 0.1
@@ -171,3 +174,77 @@ def occupancy_from_msg(msg: OccupancyGrid) -> OccupancyMap:
     grid = Grid(origin.x, origin.y, origin.x + info.width * info.resolution,
                 origin.y + info.height * info.resolution, info.resolution)
     return OccupancyMap.from_values(grid, np.asarray(msg.data, dtype=np.int8))
+
+
+# -- a base driver's messages -----------------------------------------------------------------
+#: Variance of an Imu orientation axis that is not measured (the tilt IMU's yaw).
+UNMEASURED_VARIANCE = 1e6
+
+
+def wheel_odometry_msg(pose: Pose2D, speed: float, yaw_rate: float, when: Time, frame: str,
+                       child_frame: str, pose_variances: Sequence[float],
+                       twist_variances: Sequence[float]) -> Odometry:
+    """Return nav_msgs/Odometry of a planar base: pose in frame, twist in child_frame."""
+    msg = Odometry()
+    msg.header.stamp = when
+    msg.header.frame_id = frame
+    msg.child_frame_id = child_frame
+    set_pose(msg.pose.pose, pose.x, pose.y, pose.yaw)
+    msg.pose.covariance = diagonal_covariance(pose_variances)
+    msg.twist.twist.linear.x = float(speed)
+    msg.twist.twist.angular.z = float(yaw_rate)
+    msg.twist.covariance = diagonal_covariance(twist_variances)
+    return msg
+
+
+def tilt_imu_msg(roll: float, pitch: float, rates: Sequence[float], when: Time, frame: str,
+                 tilt_stddev: float, rate_stddev: float) -> Imu:
+    """
+    Return sensor_msgs/Imu of an IMU that measures roll, pitch and the three rates.
+
+    Its yaw is not measured (orientation yaw variance UNMEASURED_VARIANCE) and it gives no
+    linear acceleration (covariance element 0 = -1, as the message definition says).
+    """
+    msg = Imu()
+    msg.header.stamp = when
+    msg.header.frame_id = frame
+    q = quaternion_from_rpy(roll, pitch, 0.0)
+    msg.orientation.x, msg.orientation.y, msg.orientation.z, msg.orientation.w = q
+    var = tilt_stddev ** 2
+    msg.orientation_covariance = [var, 0.0, 0.0, 0.0, var, 0.0, 0.0, 0.0, UNMEASURED_VARIANCE]
+    msg.angular_velocity.x, msg.angular_velocity.y, msg.angular_velocity.z = (
+        float(r) for r in rates)
+    rate_var = rate_stddev ** 2
+    msg.angular_velocity_covariance = [rate_var, 0.0, 0.0, 0.0, rate_var, 0.0,
+                                       0.0, 0.0, rate_var]
+    msg.linear_acceleration_covariance = [-1.0] + [0.0] * 8
+    return msg
+
+
+def battery_msg(voltage: float, empty_voltage: float, full_voltage: float, when: Time,
+                frame: str, location: str) -> BatteryState:
+    """
+    Return sensor_msgs/BatteryState of a pack of which only the voltage is measured.
+
+    percentage is the voltage's place between empty_voltage (0) and full_voltage (1),
+    clamped; temperature, current, charge, capacity and design_capacity are NaN (the
+    message's "unmeasured"); status, health and technology are UNKNOWN.
+    """
+    msg = BatteryState()
+    msg.header.stamp = when
+    msg.header.frame_id = frame
+    msg.voltage = float(voltage)
+    span = full_voltage - empty_voltage
+    fraction = (voltage - empty_voltage) / span if span > 0 else 0.0
+    msg.percentage = float(max(0.0, min(1.0, fraction)))
+    msg.temperature = math.nan
+    msg.current = math.nan
+    msg.charge = math.nan
+    msg.capacity = math.nan
+    msg.design_capacity = math.nan
+    msg.power_supply_status = BatteryState.POWER_SUPPLY_STATUS_UNKNOWN
+    msg.power_supply_health = BatteryState.POWER_SUPPLY_HEALTH_UNKNOWN
+    msg.power_supply_technology = BatteryState.POWER_SUPPLY_TECHNOLOGY_UNKNOWN
+    msg.present = True
+    msg.location = location
+    return msg

@@ -17,11 +17,14 @@ rmp_driver: a Segway RMP 50/100/200/400 base over serial (RS-232, FTDI USB) or C
 
 cmd_vel (geometry_msgs/Twist, reliable) becomes 0x0413 command frames re-sent at
 keepalive_rate; when cmd_vel stops for motor_timeout, zero is commanded. Publishes odom
-(nav_msgs/Odometry, sensor QoS), rmp/imu (sensor_msgs/Imu: pitch, roll and rates, sensor
-QoS), battery (sensor_msgs/BatteryState, sensor QoS) and /diagnostics. Services ~/stop
-(Trigger), ~/enable (SetBool) and ~/reset_integrators (Trigger). The protocol lives in
-core/rmp_protocol.py, odometry and command shaping in core/rmp_kinematics.py, the link in
-drivers/; this file is plumbing.
+(nav_msgs/Odometry), rmp/imu (sensor_msgs/Imu: pitch, roll and rates) and battery
+(sensor_msgs/BatteryState: the voltage and the percentage from it; what the base does not
+measure is NaN), all reliable (REP 2003: a driver publishes sensor data with the default
+reliable profile; subscribers choose best effort), covariances from parameters, and
+/diagnostics. Services ~/stop (Trigger), ~/enable (SetBool) and ~/reset_integrators
+(Trigger). The protocol lives in core/rmp_protocol.py, odometry and command shaping in
+core/rmp_kinematics.py, the link in drivers/, the messages in nodes/convert.py; this file is
+plumbing.
 """
 
 from __future__ import annotations
@@ -40,7 +43,6 @@ from nav_msgs.msg import Odometry
 from rclpy.clock import Clock, ClockType
 from region_tracking.core import rmp_protocol as rp
 from region_tracking.core.frames import FrameConfig, Frames
-from region_tracking.core.geometry import quaternion_from_rpy
 from region_tracking.core.node_configs import RmpDriverConfig
 from region_tracking.core.rmp_kinematics import CommandShaper, ShaperPreview, WheelOdometry
 from region_tracking.drivers.can_transport import CanTransport
@@ -440,35 +442,17 @@ class RmpDriverNode(GuardedNode):
         self._publish(self.imu_pub, self._imu_msg(latest, stamp))
 
     def _odometry_msg(self, s: rp.RmpStatus, stamp) -> Odometry:
-        msg = Odometry()
-        msg.header.stamp = stamp
-        msg.header.frame_id = self.frames.odom
-        msg.child_frame_id = self.frames.base
-        pose = self.odometry.pose
-        convert.set_pose(msg.pose.pose, pose.x, pose.y, pose.yaw)
-        big = 1e6
-        msg.pose.covariance = convert.diagonal_covariance((1e-3, 1e-3, big, big, big, 1e-2))
-        msg.twist.twist.linear.x = 0.5 * (s.left_wheel_speed + s.right_wheel_speed)
-        msg.twist.twist.angular.z = s.yaw_rate
-        msg.twist.covariance = convert.diagonal_covariance((1e-3, 1e-3, big, big, big, 1e-3))
-        return msg
+        p = self.params
+        return convert.wheel_odometry_msg(
+            self.odometry.pose, 0.5 * (s.left_wheel_speed + s.right_wheel_speed), s.yaw_rate,
+            stamp, self.frames.odom, self.frames.base, p['odom_pose_variances'],
+            p['odom_twist_variances'])
 
     def _imu_msg(self, s: rp.RmpStatus, stamp) -> Imu:
-        msg = Imu()
-        msg.header.stamp = stamp
-        msg.header.frame_id = self.frames.base
-        q = quaternion_from_rpy(s.roll, s.pitch, 0.0)
-        msg.orientation.x, msg.orientation.y, msg.orientation.z, msg.orientation.w = q
-        var = math.radians(0.5) ** 2
-        msg.orientation_covariance = [var, 0.0, 0.0, 0.0, var, 0.0, 0.0, 0.0, 1e6]
-        msg.angular_velocity.x = s.roll_rate
-        msg.angular_velocity.y = s.pitch_rate
-        msg.angular_velocity.z = s.yaw_rate
-        rate_var = math.radians(1.0) ** 2
-        msg.angular_velocity_covariance = [rate_var, 0.0, 0.0, 0.0, rate_var, 0.0,
-                                           0.0, 0.0, rate_var]
-        msg.linear_acceleration_covariance = [-1.0] + [0.0] * 8
-        return msg
+        p = self.params
+        return convert.tilt_imu_msg(s.roll, s.pitch, (s.roll_rate, s.pitch_rate, s.yaw_rate),
+                                    stamp, self.frames.base, p['imu_tilt_stddev'],
+                                    p['imu_rate_stddev'])
 
     def _on_diagnostics(self) -> None:
         stamp = self.get_clock().now().to_msg()
@@ -537,25 +521,9 @@ class RmpDriverNode(GuardedNode):
 
     def _battery_msg(self, s: rp.RmpStatus, stamp) -> BatteryState:
         p = self.params
-        msg = BatteryState()
-        msg.header.stamp = stamp
-        msg.header.frame_id = self.frames.base
-        msg.voltage = float(s.powerbase_battery_voltage)
-        span = p['battery_full_voltage'] - p['battery_empty_voltage']
-        fraction = (s.powerbase_battery_voltage - p['battery_empty_voltage']) / span \
-            if span > 0 else 0.0
-        msg.percentage = float(max(0.0, min(1.0, fraction)))
-        msg.temperature = 0.0
-        msg.current = 0.0
-        msg.charge = 0.0
-        msg.capacity = 0.0
-        msg.design_capacity = 0.0
-        msg.power_supply_status = BatteryState.POWER_SUPPLY_STATUS_UNKNOWN
-        msg.power_supply_health = BatteryState.POWER_SUPPLY_HEALTH_UNKNOWN
-        msg.power_supply_technology = BatteryState.POWER_SUPPLY_TECHNOLOGY_UNKNOWN
-        msg.present = True
-        msg.location = 'powerbase'
-        return msg
+        return convert.battery_msg(s.powerbase_battery_voltage, p['battery_empty_voltage'],
+                                   p['battery_full_voltage'], stamp, self.frames.base,
+                                   'powerbase')
 
     def destroy_node(self) -> None:
         """Stop the keep-alive, send a zero command, stop the link thread, destroy the node."""

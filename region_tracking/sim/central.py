@@ -48,6 +48,8 @@ class CentralPlanner:
     """Base class: plan(robots_xy, targets_xy, targets_v, now) -> goals (M, 2)."""
 
     name = ''
+    #: Its name in tables and plots.
+    label = ''
 
     def __init__(self, sensing_range: float, bounds: Sequence[float],
                  robot_speed: float) -> None:
@@ -66,6 +68,7 @@ class GreedyOracle(CentralPlanner):
     """Greedy maximum coverage of the instant (the former 'oracle')."""
 
     name = 'oracle'
+    label = 'Greedy oracle'
 
     def plan(self, robots_xy, targets_xy, targets_v, now):
         """Return the greedy cover placement."""
@@ -90,6 +93,7 @@ class UpperBound(CentralPlanner):
     """Receding-horizon coverage with the true target velocities (see the module)."""
 
     name = 'upper_bound'
+    label = 'Upper bound'
     settings = BoundSettings()
 
     def __init__(self, sensing_range, bounds, robot_speed) -> None:

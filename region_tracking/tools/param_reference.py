@@ -62,6 +62,23 @@ def _cell(text: str) -> str:
     return text.replace('|', '\\|').replace('\n', ' ')
 
 
+def strategy_table() -> list[str]:
+    """Return the Markdown table of the planner's strategies, from the registry."""
+    from region_tracking.core import strategy as registry
+    lines = ['## Planner strategies', '',
+             'The values of the planner parameter `strategy` (the registry in',
+             "`region_tracking/core/strategy/`); each strategy's own parameters are planner",
+             'parameters below.', '',
+             '| strategy | label | communication | summary | its parameters |',
+             '|---|---|---|---|---|']
+    for name, cls in registry.REGISTRY.items():
+        own = ', '.join(f'`{flat}`' for flat, _, _ in cls.flat_fields()) or '-'
+        lines.append(f'| `{name}` | {_cell(cls.label or name)} | '
+                     f'{"yes" if cls.communicates else "none"} | {_cell(cls.summary)} | '
+                     f'{own} |')
+    return lines
+
+
 def render() -> str:
     """Return the Markdown reference of every node's parameters."""
     lines = ['# Parameter reference', '',
@@ -72,6 +89,7 @@ def render() -> str:
              'code 2 and the reason) and at run time (refused with the reason). Whole numbers',
              'are accepted for float parameters. Defaults are in `config/<executable>.yaml` too.',
              '']
+    lines += strategy_table() + ['']
     for exe, module_name in NODES:
         lines += [f'## {exe}', '', '| parameter | default | unit | range | description |',
                   '|---|---|---|---|---|']

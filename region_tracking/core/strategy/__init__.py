@@ -17,9 +17,13 @@
 The strategy registry: every motion strategy of the planner, one line each.
 
 Adding a strategy is one new module here (a :class:`~.base.Strategy` subclass with its
-``Config`` and ``STRATEGY = TheClass``) plus its line in ``ENTRIES``. The planner dispatches
-through :data:`REGISTRY`, PlannerConfig grows the strategy's parameters (flat names, see
-base.py), and the planner node, the experiments and the docs take the list from here.
+``Config``, its helpers and ``STRATEGY = TheClass``) plus its line in ``ENTRIES``. The
+planner dispatches through :data:`REGISTRY`, PlannerConfig grows the strategy's parameters
+(flat names, see base.py), and the planner node, the experiments (labels, whether a run
+depends on the radio range) and the docs take the list from here. A strategy module imports
+only shared modules (base.py, paper_fields.py, core/sensing.py, core/coverage.py, ...), never
+another strategy, so removing one module and its line leaves the others working. The first
+entry is the planner's default strategy.
 Simulation-only centralised planners (the oracle, the upper bound) are not here: they live
 in region_tracking/sim/central.py and no node can run them.
 """
@@ -48,6 +52,8 @@ for _entry in ENTRIES:
 
 #: The strategy names, in registry order.
 NAMES = tuple(REGISTRY)
+#: The planner's default strategy: the first entry.
+DEFAULT = NAMES[0]
 
 
 def get(name: str) -> type[Strategy]:
@@ -63,7 +69,7 @@ def describe() -> str:
     return ', '.join(f'{name} ({cls.summary})' for name, cls in REGISTRY.items())
 
 
-__all__ = ['add_strategy_fields', 'Context', 'describe', 'ENTRIES', 'get', 'NAMES',
+__all__ = ['add_strategy_fields', 'Context', 'DEFAULT', 'describe', 'ENTRIES', 'get', 'NAMES',
            'NoConfig', 'Plan', 'REGISTRY', 'Strategy', 'with_parameters']
 
 

@@ -18,13 +18,16 @@ The Strategy interface: what a motion strategy is to the planner, the node and t
 
 A strategy is a class with
 
-- ``name`` (the value of the planner's ``strategy`` parameter) and ``summary`` (one line for
-  the docs and the parameter description);
+- ``name`` (the value of the planner's ``strategy`` parameter), ``summary`` (one line for
+  the docs and the parameter description), ``label`` (its name in tables and plots),
+  ``communicates`` (False: it uses no teammate's message, so its runs do not depend on the
+  radio range and a sweep runs it once per seed) and ``marker`` (its matplotlib marker);
 - ``Config``: a dataclass whose fields are declared with
   :func:`region_tracking.core.params.param` (default, description, unit, range). Each field
   becomes a flat parameter of :class:`~region_tracking.core.planner.PlannerConfig` (and of the
   planner node) named ``prefix + field`` (fields listed in ``unprefixed`` keep their own name,
-  so two strategies may share one, e.g. ``sensing_range``). An optional ``validate()`` method
+  so two strategies may share one declared in a shared module, e.g. ``sensing_range`` of
+  core/sensing.py). An optional ``validate()`` method
   on the Config checks what a range cannot (e.g. do1 < do2);
 - ``plan(ctx) -> Plan``: one goal for the robot ``ctx.view.self_name``. The planner builds one
   strategy object per planner (``settings`` is its Config), so a strategy may keep memory
@@ -38,13 +41,16 @@ a strategy module never imports the planner.
 from __future__ import annotations
 
 from dataclasses import dataclass, field, fields, MISSING, replace
-from typing import Any, ClassVar, Optional
+from typing import Any, ClassVar, Optional, TYPE_CHECKING
 
 import numpy as np
 
 from region_tracking.core import params
 from region_tracking.core.geometry import Pose2D
 from region_tracking.core.team import TeamState, TeamView
+
+if TYPE_CHECKING:   # the planner imports this module; the type is for the checker only
+    from region_tracking.core.planner import RegionPlanner
 
 
 @dataclass
@@ -67,7 +73,7 @@ class Plan:
 class Context:
     """What a strategy plans from: the planner (grid, region, fields), the team, the robot."""
 
-    planner: Any              # the RegionPlanner (grid, region, config, densities, explore)
+    planner: RegionPlanner    # the RegionPlanner (grid, region, config, densities, explore)
     team: TeamState           # scoped to the planner's comm_range, peer_timeout, bounds
     view: TeamView            # what self sees now (teammates in range, merged targets)
     me: Pose2D                # self's pose
@@ -84,6 +90,9 @@ class Strategy:
 
     name: ClassVar[str] = ''
     summary: ClassVar[str] = ''
+    label: ClassVar[str] = ''
+    communicates: ClassVar[bool] = True
+    marker: ClassVar[str] = 'o'
     Config: ClassVar[type] = NoConfig
     prefix: ClassVar[str] = ''
     unprefixed: ClassVar[tuple] = ()

@@ -26,6 +26,9 @@ class CogFollowing(Strategy):
 
     name = 'cog_following'
     summary = 'centre of own targets, no communication'
+    label = 'COG Following'
+    communicates = False
+    marker = '^'
 
     def plan(self, ctx: Context) -> Plan:
         """Return the centre of own targets, or the explore goal when none is in view."""

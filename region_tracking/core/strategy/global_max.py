@@ -17,30 +17,8 @@
 
 from __future__ import annotations
 
-from region_tracking.core import strategies
 from region_tracking.core.strategy.base import Context, Plan, Strategy
-
-
-def utility_plan(ctx: Context, name: str) -> tuple[Plan, object, tuple]:
-    """
-    Return (plan, U, peak) of the paper's fields for ctx: urgency (Eq. 10), utility (Eq. 11).
-
-    When there is nothing to track (no target, or a utility without a positive peak) the plan
-    is already the explore goal (plan.exploring is True); else plan.goal is still the robot's
-    pose and the caller chooses the goal.
-    """
-    planner, view, me = ctx.planner, ctx.view, ctx.me
-    u, d_r, d_t = planner.urgency(view)
-    big_u = planner.utility(u, me)
-    plan = Plan(goal=me, strategy=name, reason='', urgency=u, utility=big_u,
-                robots=len(view.names), targets=len(view.targets_xy),
-                robot_density=d_r, target_density=d_t)
-    peak = strategies.global_max(big_u)
-    if len(view.targets_xy) == 0 or not big_u[peak] > 0.0:
-        goal, plan.reason = planner.explore_goal(me, 'no targets known')
-        plan.exploring = True
-        plan.goal = planner.goal_pose(me, goal)
-    return plan, big_u, peak
+from region_tracking.core.strategy.paper_fields import utility_plan
 
 
 class GlobalMax(Strategy):
@@ -48,6 +26,8 @@ class GlobalMax(Strategy):
 
     name = 'global_max'
     summary = 'peak of utility (Eq. 13)'
+    label = 'Global Max'
+    marker = 'o'
 
     def plan(self, ctx: Context) -> Plan:
         """Return the utility peak, or the explore goal with nothing to track."""

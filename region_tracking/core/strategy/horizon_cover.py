@@ -58,7 +58,7 @@ is kept). Without a map, straight lines, as before.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field
 import math
 from typing import Optional
 
@@ -68,19 +68,16 @@ from region_tracking.core.coverage import HorizonConfig, plan_team
 from region_tracking.core.metrics import observed_mask
 from region_tracking.core.occupancy import PathTravel
 from region_tracking.core.params import param
-from region_tracking.core.strategies_plus import PlusConfig
+from region_tracking.core.sensing import sensing_range_field
 from region_tracking.core.strategy.base import Context, Plan, Strategy
-
-
-_SENSING = {f.name: f for f in fields(PlusConfig)}['sensing_range']
 
 
 @dataclass(frozen=True)
 class HorizonCoverConfig:
     """The parameters of horizon_cover (flat names: cover_* and sensing_range)."""
 
-    #: the same parameter as region_plus's sensing_range (one declaration, shared)
-    sensing_range: float = field(default=_SENSING.default, metadata=_SENSING.metadata)
+    #: the shared planner parameter sensing_range (core/sensing.py)
+    sensing_range: float = sensing_range_field()
     horizon: float = param(6.0, 'horizon_cover: prediction horizon of the team plan.',
                            unit='s', low=1.0, high=120.0)
     tail: float = param(0.0, 'horizon_cover: beyond the horizon, targets count every 5 s '
@@ -159,6 +156,7 @@ class HorizonCover(Strategy):
 
     name = 'horizon_cover'
     summary = 'own team plan of predicted coverage over a horizon (ours)'
+    label = 'Horizon Cover'
     Config = HorizonCoverConfig
     prefix = 'cover_'
     unprefixed = ('sensing_range',)
@@ -210,7 +208,7 @@ class HorizonCover(Strategy):
                     should_see[i, j] = space.clear(robots_xy[j], predicted[i])
                 keep &= ~should_see.any(axis=1)
         else:
-            keep &= False
+            keep = np.zeros(len(predicted), dtype=bool)
         lost_xy, lost_v, lost_stamp = predicted[keep], mem.v[keep], mem.stamp[keep]
         # the tracks: current targets (stamp now) + the lost ones (their own stamps)
         mem.xy = np.vstack([current, mem.xy[keep]])
@@ -255,7 +253,7 @@ class HorizonCover(Strategy):
     @staticmethod
     def _watched(weights: np.ndarray, xy: np.ndarray, their: np.ndarray) -> np.ndarray:
         """Return weights with the tracks within 1 m of a teammate's own reports at 0."""
-        return np.where(observed_mask(their, xy, 1.0), weights * 0.0, weights)
+        return np.where(observed_mask(their, xy, 1.0), 0.0, weights)
 
     def tracks(self, now: float) -> np.ndarray:
         """Return the live tracks of every planned robot at now, seen or remembered, (K, 2)."""

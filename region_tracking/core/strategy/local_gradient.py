@@ -25,7 +25,7 @@ from __future__ import annotations
 
 from region_tracking.core import strategies
 from region_tracking.core.strategy.base import Context, Plan, Strategy
-from region_tracking.core.strategy.global_max import utility_plan
+from region_tracking.core.strategy.paper_fields import utility_plan
 
 
 class LocalGradient(Strategy):
@@ -33,6 +33,8 @@ class LocalGradient(Strategy):
 
     name = 'local_gradient'
     summary = 'hill climb on utility (Eq. 12)'
+    label = 'Local Gradient'
+    marker = 's'
 
     def plan(self, ctx: Context) -> Plan:
         """Return the end of the climb (see the module docstring)."""
