@@ -50,7 +50,7 @@ def test_targets_stay_inside_and_move_at_their_speed(model):
 def test_random_model_keeps_constant_speed_and_reflects():
     world = World(WorldConfig(heading_change_rate=0.0), seed=1)
     tid = world.add_target([49.0, 25.0])
-    world._thead[0] = 0.0  # heading east, into the wall
+    world.targets.heading[0] = 0.0  # heading east, into the wall
     for _ in range(40):
         world.step(0.1)
     (x, y), = world.targets_xy()

@@ -155,7 +155,7 @@ def test_a_new_strategy_is_one_file_and_one_registry_line(tmp_path):
         assert '| Stand Still |' in handle.read()
 
 
-PLAN_WITH_EACH = '''
+PLAN_WITH_EACH = """
 import sys
 import numpy as np
 from region_tracking.core.geometry import Pose2D
@@ -178,7 +178,7 @@ for name in STRATEGIES:
                              strategies=[name], comm_ranges=['inf'])
     assert 0.0 <= run_once(scenario, name, float('inf'), 1).observation <= 100.0
 print('planned with', ' '.join(STRATEGIES))
-'''
+"""
 
 
 @pytest.mark.parametrize('removed', registry.ENTRIES)

@@ -37,6 +37,9 @@ from typing import Sequence
 
 import numpy as np
 
+from region_tracking.core import coverage
+from region_tracking.core.coverage import HorizonConfig
+
 
 @dataclass(frozen=True)
 class OracleConfig:
@@ -73,24 +76,17 @@ class OracleResult:
 
 def candidates(targets_xy: np.ndarray, bounds: Sequence[float], config: OracleConfig
                ) -> np.ndarray:
-    """Return the candidate positions (C, 2): targets, close pairs' midpoints, grid points."""
+    """
+    Return the candidate positions (C, 2): targets, close pairs' midpoints, grid points.
+
+    They are the team planner's (core/coverage.py) for targets of the instant: no robots,
+    no motion (one lead time, 0 s), midpoints of pairs within twice the cover radius, the
+    lattice of grid_step, all clamped into the bounds.
+    """
     pts = np.asarray(targets_xy, dtype=float).reshape(-1, 2)
-    parts = [pts]
-    if len(pts) > 1:
-        i, j = np.triu_indices(len(pts), k=1)
-        d = np.hypot(*(pts[i] - pts[j]).T)
-        close = d <= 2.0 * config.cover_radius
-        parts.append(0.5 * (pts[i[close]] + pts[j[close]]))
-    xmin, ymin, xmax, ymax = (float(v) for v in bounds)
-    if config.grid_step > 0.0:
-        xs = np.arange(xmin + 0.5 * config.grid_step, xmax, config.grid_step)
-        ys = np.arange(ymin + 0.5 * config.grid_step, ymax, config.grid_step)
-        gx, gy = np.meshgrid(xs, ys)
-        parts.append(np.column_stack([gx.ravel(), gy.ravel()]))
-    cand = np.concatenate(parts) if parts else np.zeros((0, 2))
-    cand[:, 0] = np.clip(cand[:, 0], xmin, xmax)
-    cand[:, 1] = np.clip(cand[:, 1], ymin, ymax)
-    return cand
+    instant = HorizonConfig(cover_radius=config.cover_radius, lead_times=(0.0,),
+                            grid_step=config.grid_step)
+    return coverage.candidates(np.zeros((0, 2)), pts, np.zeros_like(pts), bounds, instant)
 
 
 def greedy_cover(robots_xy: np.ndarray, targets_xy: np.ndarray, bounds: Sequence[float],

@@ -20,17 +20,8 @@ acceleration; a robot whose last command is older than ``cmd_timeout`` stops, as
 watchdog makes it. A robot never enters an obstacle or leaves the world: a step that would
 collide is refused (the robot stays put and its speed drops to zero, a bumper).
 
-Targets move by one of three models (the paper gives no speeds; these defaults are ours):
-
-- ``random`` (default): constant speed 0.5 m/s, a new uniformly random heading at random
-  times (Poisson, ``heading_change_rate`` per second), mirror reflection at the walls; a
-  target that would enter an obstacle turns to a new random heading instead.
-- ``waypoints``: each target walks at its speed to a random free point, then picks another.
-- ``groups``: pedestrians walking in groups (Section 4.2): a group's centre follows random
-  waypoints, members keep a slot around it; a group splits at random times
-  (``group_split_rate``); a group that reached its waypoint heads for another group with
-  probability ``group_join_prob``, and two groups whose centres meet
-  (``group_merge_radius``) merge.
+Targets move by one of three models, random, waypoints or groups (sim/targets.py, which
+holds them and their motion).
 
 Robots and targets can be added and removed at any time. Everything random comes from numpy
 generators seeded from ``seed``: the targets' motion has its own stream, so the same seed
@@ -49,8 +40,9 @@ import numpy as np
 from region_tracking.core.geometry import Pose2D, wrap_angle
 from region_tracking.core.metrics import observed_mask
 from region_tracking.sim.obstacles import ObstacleMap
+from region_tracking.sim.targets import disc_blocked, TARGET_MODELS, Targets
 
-TARGET_MODELS = ('random', 'waypoints', 'groups')
+__all__ = ['TARGET_MODELS', 'World', 'WorldConfig']
 
 
 @dataclass(frozen=True)
@@ -113,11 +105,13 @@ class World:
         self.bounds = tuple(float(v) for v in config.bounds)
         self.seed = int(seed)
         streams = np.random.SeedSequence(self.seed).spawn(3)
-        #: Target motion (independent of everything the robots do).
-        self.target_rng = np.random.default_rng(streams[0])
         #: Placement of robots spawned without a pose.
         self.place_rng = np.random.default_rng(streams[1])
-        self._target_place_rng = np.random.default_rng(streams[2])
+        #: The targets: their motion has its own stream (independent of what the robots do)
+        #: and so has their placement.
+        self.targets = Targets(config, self.bounds, self.obstacles,
+                               np.random.default_rng(streams[0]),
+                               np.random.default_rng(streams[2]))
         self.time = 0.0
         # robots
         self._names: list[str] = []
@@ -126,17 +120,6 @@ class World:
         self._cmd = np.zeros((0, 2))          # commanded (v, w)
         self._cmd_time = np.zeros(0)
         self._accel = np.zeros((0, 2))        # body-frame (forward, lateral) m/s^2
-        # targets
-        self._next_target_id = 0
-        self._tid = np.zeros(0, dtype=int)
-        self._txy = np.zeros((0, 2))
-        self._thead = np.zeros(0)
-        self._twaypoint = np.zeros((0, 2))
-        self._tgroup = np.zeros(0, dtype=int)
-        self._toffset = np.zeros((0, 2))
-        # groups (model 'groups'): id -> [centre(2), waypoint(2), merge_after, follow_id]
-        self._groups: dict[int, np.ndarray] = {}
-        self._next_group_id = 0
 
     # -- robots ---------------------------------------------------------------------------
 
@@ -244,34 +227,19 @@ class World:
     @property
     def target_ids(self) -> np.ndarray:
         """Ids of the targets in the world."""
-        return self._tid.copy()
+        return self.targets.ids.copy()
 
     def targets_xy(self) -> np.ndarray:
         """Return the targets' true positions as an (N, 2) array."""
-        return self._txy.copy()
+        return self.targets.xy.copy()
 
     def target_headings(self) -> np.ndarray:
         """Return the targets' headings (rad) as an (N,) array."""
-        return self._thead.copy()
+        return self.targets.heading.copy()
 
     def add_target(self, xy=None) -> int:
         """Add a target (at a random free point when xy is None); return its id."""
-        if xy is None:
-            xy = self._random_free_point(self._target_place_rng, self.config.target_radius)
-        xy = np.asarray(xy, dtype=float).reshape(2)
-        if not np.all(np.isfinite(xy)) or self._target_blocked(xy[None, :])[0]:
-            raise ValueError(f'target position {xy.tolist()} is outside the world or blocked')
-        tid = self._next_target_id
-        self._next_target_id += 1
-        rng = self._target_place_rng
-        self._tid = np.append(self._tid, tid)
-        self._txy = np.vstack([self._txy, xy])
-        self._thead = np.append(self._thead, rng.uniform(-math.pi, math.pi))
-        self._twaypoint = np.vstack(
-            [self._twaypoint, self._random_free_point(rng, self.config.target_radius)])
-        self._toffset = np.vstack([self._toffset, [0.0, 0.0]])
-        self._tgroup = np.append(self._tgroup, self._group_for_new_target(xy))
-        return tid
+        return self.targets.add(xy, self.time)
 
     def add_targets(self, count: int) -> list[int]:
         """Add count targets at random free points; return their ids."""
@@ -279,30 +247,17 @@ class World:
 
     def remove_target(self, tid: int) -> bool:
         """Remove a target by id; return False when there is none."""
-        idx = np.flatnonzero(self._tid == int(tid))
-        if len(idx) == 0:
-            return False
-        i = int(idx[0])
-        group = int(self._tgroup[i])
-        self._tid = np.delete(self._tid, i)
-        self._txy = np.delete(self._txy, i, axis=0)
-        self._thead = np.delete(self._thead, i)
-        self._twaypoint = np.delete(self._twaypoint, i, axis=0)
-        self._toffset = np.delete(self._toffset, i, axis=0)
-        self._tgroup = np.delete(self._tgroup, i)
-        if group in self._groups and not np.any(self._tgroup == group):
-            del self._groups[group]
-        return True
+        return self.targets.remove(tid)
 
     def group_of(self) -> np.ndarray:
         """Return each target's group id (model 'groups'; -1 for the other models)."""
-        return self._tgroup.copy()
+        return self.targets.group.copy()
 
     # -- sensing helpers ------------------------------------------------------------------
 
     def observed_mask(self, sensing_range: float) -> np.ndarray:
         """Return which targets are within sensing_range of at least one robot."""
-        return observed_mask(self._poses[:, :2], self._txy, sensing_range)
+        return observed_mask(self._poses[:, :2], self.targets.xy, sensing_range)
 
     def observed_count(self, sensing_range: float) -> int:
         """Return n(t) of Eq. 1 for sensors of the given range."""
@@ -315,7 +270,7 @@ class World:
         if not (dt > 0.0 and math.isfinite(dt)):
             raise ValueError(f'dt must be finite and > 0, got {dt!r}')
         self._step_robots(dt)
-        self._step_targets(dt)
+        self.targets.step(dt, self.time)
         self.time = round(self.time + dt, 9)  # ns resolution, like ROS time; no drift
 
     def _step_robots(self, dt: float) -> None:
@@ -356,202 +311,11 @@ class World:
         self._poses = new_poses
         self._vel = new_vel
 
-    def _step_targets(self, dt: float) -> None:
-        if len(self._tid) == 0:
-            return
-        model = self.config.target_model
-        if model == 'random':
-            self._step_random(dt)
-        elif model == 'waypoints':
-            self._step_waypoints(dt)
-        else:
-            self._step_groups(dt)
-
-    def _step_random(self, dt: float) -> None:
-        cfg, rng = self.config, self.target_rng
-        n = len(self._tid)
-        change = np.flatnonzero(rng.random(n) < -math.expm1(-cfg.heading_change_rate * dt))
-        if len(change):
-            self._thead = self._thead.copy()
-            self._thead[change] = rng.uniform(-math.pi, math.pi, len(change))
-        step = cfg.target_speed * dt
-        direction = np.empty_like(self._txy)
-        np.cos(self._thead, out=direction[:, 0])
-        np.sin(self._thead, out=direction[:, 1])
-        new = self._txy + step * direction
-        new, self._thead = self._reflect(new, self._thead)
-        if len(self.obstacles.circles) or len(self.obstacles.segments):
-            hit = self.obstacles.inside(new, cfg.target_radius)
-            if np.any(hit):
-                new[hit] = self._txy[hit]
-                self._thead[hit] = rng.uniform(-math.pi, math.pi, int(hit.sum()))
-        self._txy = new
-
-    def _step_waypoints(self, dt: float) -> None:
-        cfg = self.config
-        self._txy, arrived = self._walk(self._txy, self._twaypoint, cfg.target_speed * dt)
-        for i in np.flatnonzero(arrived):
-            self._twaypoint[i] = self._random_free_point(self.target_rng, cfg.target_radius)
-        delta = self._twaypoint - self._txy
-        self._thead = np.arctan2(delta[:, 1], delta[:, 0])
-
-    def _step_groups(self, dt: float) -> None:
-        cfg, rng = self.config, self.target_rng
-        # group centres walk to their waypoints
-        for gid in sorted(self._groups):
-            g = self._groups[gid]
-            leader = self._groups.get(int(g[5]))
-            if leader is not None:
-                g[2:4] = leader[0:2]
-            centre, arrived = self._walk(g[None, 0:2], g[None, 2:4], cfg.target_speed * dt)
-            g[0:2] = centre[0]
-            if arrived[0]:
-                g[2:4] = self._random_free_point(rng, cfg.target_radius)
-                g[5] = -1.0
-                others = [o for o in sorted(self._groups) if o != gid]
-                if others and rng.random() < cfg.group_join_prob:
-                    g[5] = float(others[int(rng.integers(len(others)))])
-        self._split_groups(dt)
-        self._merge_groups()
-        # members walk (a little faster) to their slot around the centre
-        slots = np.array([self._groups[g][0:2] for g in self._tgroup]) + self._toffset
-        slots = self._clip_inside(slots, cfg.target_radius)
-        old = self._txy
-        self._txy, _ = self._walk(self._txy, slots, 1.5 * cfg.target_speed * dt)
-        delta = self._txy - old
-        moving = np.hypot(delta[:, 0], delta[:, 1]) > 1e-9
-        self._thead = np.where(moving, np.arctan2(delta[:, 1], delta[:, 0]), self._thead)
-
-    def _split_groups(self, dt: float) -> None:
-        cfg, rng = self.config, self.target_rng
-        p_split = -math.expm1(-cfg.group_split_rate * dt)
-        for gid in sorted(self._groups):
-            members = np.flatnonzero(self._tgroup == gid)
-            if len(members) < 2 or rng.random() >= p_split:
-                continue
-            count = int(rng.integers(1, len(members)))
-            leaving = rng.choice(members, size=count, replace=False)
-            new_gid = self._new_group(self._txy[leaving].mean(axis=0), rng)
-            self._tgroup[leaving] = new_gid
-            self._groups[gid][4] = self.time + 30.0
-            self._assign_offsets(leaving, rng)
-
-    def _merge_groups(self) -> None:
-        cfg = self.config
-        ids = sorted(self._groups)
-        for a_i, a in enumerate(ids):
-            for b in ids[a_i + 1:]:
-                if a not in self._groups or b not in self._groups:
-                    continue
-                ga, gb = self._groups[a], self._groups[b]
-                if ga[4] > self.time or gb[4] > self.time:
-                    continue
-                if math.hypot(ga[0] - gb[0], ga[1] - gb[1]) > cfg.group_merge_radius:
-                    continue
-                members = np.flatnonzero((self._tgroup == a) | (self._tgroup == b))
-                self._tgroup[members] = a
-                del self._groups[b]
-                self._assign_offsets(members, self.target_rng)
-
-    def _group_for_new_target(self, xy: np.ndarray) -> int:
-        if self.config.target_model != 'groups':
-            return -1
-        rng = self._target_place_rng
-        for gid in sorted(self._groups):
-            if np.count_nonzero(self._tgroup == gid) < self.config.group_size:
-                self._toffset[-1] = self._slot_offset(rng)
-                return gid
-        return self._new_group(xy, rng)
-
-    def _new_group(self, centre: np.ndarray, rng: np.random.Generator) -> int:
-        gid = self._next_group_id
-        self._next_group_id += 1
-        waypoint = self._random_free_point(rng, self.config.target_radius)
-        self._groups[gid] = np.array([centre[0], centre[1], waypoint[0], waypoint[1],
-                                      self.time + 30.0, -1.0])
-        return gid
-
-    def _slot_offset(self, rng: np.random.Generator) -> np.ndarray:
-        spread = self.config.group_spread
-        angle = rng.uniform(-math.pi, math.pi)
-        radius = spread * math.sqrt(rng.random())
-        return np.array([radius * math.cos(angle), radius * math.sin(angle)])
-
-    def _assign_offsets(self, members: np.ndarray, rng: np.random.Generator) -> None:
-        for i in members:
-            self._toffset[i] = self._slot_offset(rng)
-
     # -- geometry helpers -----------------------------------------------------------------
-
-    def _walk(self, xy: np.ndarray, goal: np.ndarray, step: float):
-        """Move points towards goals by at most step; return (new_xy, arrived)."""
-        delta = goal - xy
-        dist = np.hypot(delta[:, 0], delta[:, 1])
-        arrived = dist <= step
-        scale = np.where(arrived, 1.0, step / np.maximum(dist, 1e-12))
-        new = xy + delta * scale[:, None]
-        if len(self.obstacles.circles) or len(self.obstacles.segments):
-            hit = self.obstacles.inside(new, self.config.target_radius)
-            new[hit] = xy[hit]
-            arrived = arrived | hit  # blocked: pick another waypoint
-        return new, arrived
-
-    def _reflect(self, xy: np.ndarray, heading: np.ndarray):
-        """Mirror points that crossed a wall back inside; mirror their headings too."""
-        x0, y0, x1, y1 = self.bounds
-        r = self.config.target_radius
-        lo_x, hi_x, lo_y, hi_y = x0 + r, x1 - r, y0 + r, y1 - r
-        (min_x, min_y), (max_x, max_y) = xy.min(axis=0), xy.max(axis=0)
-        if min_x >= lo_x and max_x <= hi_x and min_y >= lo_y and max_y <= hi_y:
-            return xy, heading
-        x, y = xy[:, 0].copy(), xy[:, 1].copy()
-        heading = heading.copy()
-        over = x > hi_x
-        x[over] = 2.0 * hi_x - x[over]
-        under = x < lo_x
-        x[under] = 2.0 * lo_x - x[under]
-        heading[over | under] = math.pi - heading[over | under]
-        over = y > hi_y
-        y[over] = 2.0 * hi_y - y[over]
-        under = y < lo_y
-        y[under] = 2.0 * lo_y - y[under]
-        heading[over | under] = -heading[over | under]
-        heading = (heading + math.pi) % (2.0 * math.pi) - math.pi
-        return np.column_stack([np.clip(x, lo_x, hi_x), np.clip(y, lo_y, hi_y)]), heading
-
-    def _clip_inside(self, xy: np.ndarray, margin: float) -> np.ndarray:
-        x0, y0, x1, y1 = self.bounds
-        return np.column_stack([np.clip(xy[:, 0], x0 + margin, x1 - margin),
-                                np.clip(xy[:, 1], y0 + margin, y1 - margin)])
-
-    def _outside(self, xy: np.ndarray, margin: float) -> np.ndarray:
-        x0, y0, x1, y1 = self.bounds
-        return ((xy[:, 0] < x0 + margin) | (xy[:, 0] > x1 - margin)
-                | (xy[:, 1] < y0 + margin) | (xy[:, 1] > y1 - margin))
 
     def _collides(self, xy: np.ndarray) -> np.ndarray:
         """Return True where a robot disc centred at xy would hit a wall or obstacle."""
-        r = self.config.robot_radius
-        hit = self._outside(xy, r)
-        if len(self.obstacles.circles) or len(self.obstacles.segments):
-            hit |= self.obstacles.inside(xy, r)
-        return hit
-
-    def _target_blocked(self, xy: np.ndarray) -> np.ndarray:
-        r = self.config.target_radius
-        hit = self._outside(xy, r)
-        if len(self.obstacles.circles) or len(self.obstacles.segments):
-            hit |= self.obstacles.inside(xy, r)
-        return hit
-
-    def _random_free_point(self, rng: np.random.Generator, margin: float) -> np.ndarray:
-        x0, y0, x1, y1 = self.bounds
-        for _ in range(1000):
-            p = np.array([rng.uniform(x0 + margin, x1 - margin),
-                          rng.uniform(y0 + margin, y1 - margin)])
-            if not self._target_blocked(p[None, :])[0]:
-                return p
-        raise RuntimeError('no free point found in the world (obstacles fill it?)')
+        return disc_blocked(xy, self.bounds, self.obstacles, self.config.robot_radius)
 
     def _random_free_pose(self) -> Pose2D:
         x0, y0, x1, y1 = self.bounds
