@@ -12,7 +12,7 @@
 # See the License for the specific language governing permissions and
 # limitations under the License.
 
-"""mypy over region_tracking/core (its configuration: the [mypy] sections of setup.cfg)."""
+"""mypy over the package (core, sim, nodes, tools, experiments, drivers; see setup.cfg)."""
 
 import os
 import subprocess
@@ -24,7 +24,7 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 @pytest.mark.linter
-def test_mypy_core():
+def test_mypy():
     result = subprocess.run([sys.executable, '-m', 'mypy', '--config-file', 'setup.cfg'],
                             cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert result.returncode == 0, result.stdout + result.stderr

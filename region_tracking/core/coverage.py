@@ -219,12 +219,13 @@ def plan_team(robots_xy: np.ndarray, speeds: np.ndarray, targets_xy: np.ndarray,
     # greedy start: fixed robots first, then the biggest gain
     placed = ~movable.copy()
     while not placed.all():
-        best = None
-        for m in np.flatnonzero(~placed):
+        best: Optional[tuple[int, int, float]] = None
+        for m in np.flatnonzero(~placed).tolist():
             values = score_with(m, others_of(m, choice, placed))
             k = int(np.argmax(values))
             if best is None or values[k] > best[2] + 1e-12:
                 best = (m, k, float(values[k]))
+        assert best is not None              # some robot was still unplaced
         m, k, _ = best
         choice[m] = k
         placed[m] = True
@@ -234,7 +235,7 @@ def plan_team(robots_xy: np.ndarray, speeds: np.ndarray, targets_xy: np.ndarray,
     if prev is not None:
         has_previous = np.isfinite(prev).all(axis=1)
     for _ in range(max(1, int(config.rounds))):
-        for m in np.flatnonzero(movable):
+        for m in np.flatnonzero(movable).tolist():
             values = score_with(m, others_of(m, choice, everyone))
             k = int(np.argmax(values))
             margin = config.switch_margin * total if has_previous[m] else 0.0

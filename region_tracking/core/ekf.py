@@ -420,6 +420,11 @@ class UnicycleEkf:
         """Return True once the first GPS fix has set the position."""
         return self.t is not None
 
+    def _time(self) -> float:
+        """Return the filter's time :attr:`t` (s); only called once it is initialized."""
+        assert self.t is not None, 'the filter has no time before its first GPS fix'
+        return self.t
+
     @property
     def x(self) -> np.ndarray:
         """Return the state [x, y, yaw, v, yaw_rate, gyro_bias] at :attr:`t` (a copy, (6,))."""
@@ -441,7 +446,7 @@ class UnicycleEkf:
         kf = self._scratch
         kf.x = self._kf.x.copy()
         kf.P = self._kf.P.copy()
-        self._predict(kf, min(t - self.t, self.config.max_gap))
+        self._predict(kf, min(t - self._time(), self.config.max_gap))
         return kf.x.reshape(-1).copy(), kf.P.copy()
 
     def reset(self) -> None:
@@ -473,13 +478,13 @@ class UnicycleEkf:
     def _process(self, m: Measurement) -> str:
         if not self._valid(m):
             return INVALID
-        if self.initialized and m.t - self.t > self.config.max_gap:
+        if self.initialized and m.t - self._time() > self.config.max_gap:
             self.reset()
             outcome = self._initialize(m)
             return outcome if outcome == INITIALIZED else RESTARTED
         if not self.initialized:
             return self._initialize(m)
-        if m.t >= self.t:
+        if m.t >= self._time():
             outcome = self._apply(m)
             self._remember(m)
             return outcome
@@ -570,9 +575,10 @@ class UnicycleEkf:
         self._rejected_since = dict(snap.rejected_since)
 
     def _remember(self, m: Optional[Measurement]) -> None:
-        self._history.append(_Snapshot(self.t, self._kf.x.copy(), self._kf.P.copy(),
+        now = self._time()
+        self._history.append(_Snapshot(now, self._kf.x.copy(), self._kf.P.copy(),
                                        dict(self._rejected_since), m))
-        cutoff = self.t - self.config.max_lag
+        cutoff = now - self.config.max_lag
         # keep the newest snapshot at or before the cutoff as the replay base
         drop = 0
         while drop + 1 < len(self._history) and self._history[drop + 1].t <= cutoff:
@@ -584,7 +590,7 @@ class UnicycleEkf:
         """Predict to m.t, then update with m; undo the whole step if it went non-finite."""
         saved_x, saved_p = self._kf.x.copy(), self._kf.P.copy()
         saved_t, saved_rejected = self.t, dict(self._rejected_since)
-        self._predict(self._kf, m.t - self.t)
+        self._predict(self._kf, m.t - self._time())
         self.t = m.t
         if isinstance(m, GpsMeasurement):
             outcome = self._update_gps(m)
@@ -657,6 +663,7 @@ class UnicycleEkf:
 
     def _gate_yaw(self, m: ImuMeasurement) -> str:
         """Return ACCEPTED, REJECTED or RESET (heading set to the IMU's) for m's yaw."""
+        assert m.yaw is not None, 'only an IMU measurement with a yaw is gated'
         cfg = self.config
         variance = max(m.yaw_variance, cfg.min_variance)
         innovation = wrap_angle(m.yaw - float(self._kf.x[YAW, 0]))
@@ -678,7 +685,10 @@ class UnicycleEkf:
 
     def _update_imu(self, m: ImuMeasurement) -> str:
         floor = self.config.min_variance
-        values, rows, variances, angles = [], [], [], []
+        values: list[float] = []
+        rows: list[np.ndarray] = []
+        variances: list[float] = []
+        angles: list[int] = []
         outcome = ACCEPTED
         if m.yaw is not None:
             outcome = self._gate_yaw(m)

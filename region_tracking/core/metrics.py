@@ -27,6 +27,7 @@ averaged over time.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 
 def observed_mask(robots_xy: np.ndarray, targets_xy: np.ndarray,
@@ -98,7 +99,7 @@ class ObservationMeter:
         return 100.0 * self._weighted / self._time if self._time > 0.0 else 0.0
 
 
-def observation(fractions: np.ndarray, durations: np.ndarray | float | None = None) -> float:
+def observation(fractions: ArrayLike, durations: ArrayLike | float | None = None) -> float:
     """Return Eq. 1 (percent) from per-step n(t)/N fractions and optional step durations."""
     frac = np.asarray(fractions, dtype=float).reshape(-1)
     if len(frac) == 0:

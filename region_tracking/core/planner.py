@@ -202,8 +202,9 @@ class RegionPlanner:
             return self.region.radius
         return min(self.config.gaussian_cutoff, 3.0) * self.region.sigma
 
-    def _line_of_sight(self) -> bool:
-        return self.free_space is not None and bool(self.config.line_of_sight)
+    def _line_of_sight(self) -> Optional[FreeSpace]:
+        """Return the map to cut the regions with (line_of_sight on and a map), else None."""
+        return self.free_space if self.config.line_of_sight else None
 
     def utility(self, urgency_field: np.ndarray, me: Pose2D) -> np.ndarray:
         """
@@ -223,9 +224,10 @@ class RegionPlanner:
     # Fields --------------------------------------------------------------------------------
     def robot_density(self, view: TeamView) -> np.ndarray:
         """Return Dr for the robots of view (Eq. 2 or 3, convolved with R by Eq. 8)."""
-        if self._line_of_sight():
-            return self.free_space.line_of_sight_density(view.positions, self.region,
-                                                         self._region_reach())
+        space = self._line_of_sight()
+        if space is not None:
+            return space.line_of_sight_density(view.positions, self.region,
+                                               self._region_reach())
         covs = None
         if self.config.robot_model == 'gaussian':
             default = np.eye(2) * self.config.robot_sigma ** 2
@@ -235,9 +237,9 @@ class RegionPlanner:
 
     def target_density(self, targets_xy: np.ndarray) -> np.ndarray:
         """Return Dt for targets (Eq. 4 or 5, convolved with R by Eq. 9)."""
-        if self._line_of_sight():
-            return self.free_space.line_of_sight_density(targets_xy, self.region,
-                                                         self._region_reach())
+        space = self._line_of_sight()
+        if space is not None:
+            return space.line_of_sight_density(targets_xy, self.region, self._region_reach())
         covs = None
         if self.config.target_model == 'gaussian':
             covs = np.eye(2) * self.config.target_sigma ** 2
@@ -287,6 +289,7 @@ class RegionPlanner:
         scoped.entries = team.entries
         view = scoped.view(self_name, now)
         me = team.entries[self_name].pose
+        assert me is not None          # view() found a fresh pose of self_name
         return self.strategy.plan(Context(self, scoped, view, me, now))
 
     # Shared by the strategies --------------------------------------------------------------

@@ -16,6 +16,8 @@
 
 from __future__ import annotations
 
+from typing import Optional
+
 import can
 from region_tracking.core.rmp_protocol import CanMessage
 from region_tracking.drivers.transport import RmpTransport, TransportError
@@ -32,7 +34,7 @@ class CanTransport(RmpTransport):
         self.bitrate = bitrate
         self.bus_kwargs = bus_kwargs
         self.description = f'CAN {interface}:{channel} @ {bitrate} bit/s'
-        self._bus = None
+        self._bus: Optional[can.BusABC] = None
         self._counts = {'frames': 0, 'ignored': 0, 'bad_frames': 0}
 
     def connect(self) -> None:

@@ -57,7 +57,8 @@ def fields() -> dict:
     team = picture()
     gm = RegionPlanner(PlannerConfig(strategy='global_max'))
     plan = gm.plan('r1', team, 0.0)
-    hc = RegionPlanner(PlannerConfig(strategy='horizon_cover', cover_explore=False))
+    hc = RegionPlanner(PlannerConfig().with_changes(strategy='horizon_cover',
+                                                    cover_explore=False))
     hc_goal = hc.plan('r1', team, 0.0).goal
     grid = gm.grid
     xs, ys = grid.xs(), grid.ys()

@@ -137,7 +137,8 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
     sensing = sensor.max_range
     occluded = bool(sensor.occlusion and cluttered)
     memory = float(scenario.track_memory)
-    last_seen = {n: {} for n in names}   # track_memory: target id -> (time, xy)
+    # track_memory: target id -> (time, xy)
+    last_seen: dict[str, dict[int, tuple[float, np.ndarray]]] = {n: {} for n in names}
     before = world.targets_xy()          # targets one world step ago (central velocities)
     for k in range(steps):
         if k % plan_every == 0:

@@ -29,14 +29,16 @@ import datetime
 import json
 import math
 import multiprocessing
+from multiprocessing.pool import Pool
 import os
 import platform
 import resource
 import time
-from typing import Callable, Optional
+from typing import Callable, Iterable, Optional, Union
 
 import numpy as np
 from region_tracking.core import strategy as registry
+from region_tracking.experiments.cluster import DaskPool
 from region_tracking.experiments.runner import run_job
 from region_tracking.experiments.scenario import dump, parse_range, range_label, Scenario
 from region_tracking.sim.central import CENTRAL
@@ -94,10 +96,9 @@ def run_sweep(scenario: Scenario, workers: Optional[int] = None, progress: bool 
     if progress:
         from tqdm import tqdm
         bar = tqdm(total=len(todo), desc=scenario.name, unit='run', smoothing=0.1)
-    pool = None
+    pool: Optional[Union[DaskPool, Pool]] = None
     try:
         if scheduler:       # a dask.distributed cluster (experiments/cluster.py)
-            from region_tracking.experiments.cluster import DaskPool
             pool = DaskPool(scheduler, workers)
         elif workers > 1:
             pool = multiprocessing.get_context('fork').Pool(workers)
@@ -112,6 +113,7 @@ def run_sweep(scenario: Scenario, workers: Optional[int] = None, progress: bool 
                         bar.update(1)
                 else:
                     run_now.append(job)
+            results: Iterable[dict]
             if pool is None:
                 results = map(run_job, run_now)
             else:

@@ -82,8 +82,8 @@ class NavigatorNode(GuardedNode):
         self.vfh = VfhPlus(vfh_params)
         self._pose: Optional[Pose2D] = None
         self._speed = 0.0
-        self._pose_time = None
-        self._scan_time = None
+        self._pose_time: Optional[float] = None
+        self._scan_time: Optional[float] = None
         self._last_linear = 0.0
         self._status = ''
         stamped = bool(self.params['use_stamped'])
@@ -187,7 +187,7 @@ class NavigatorNode(GuardedNode):
         linear, angular = 0.0, 0.0
         if self.vfh.goal is None:
             status = self.vfh.status
-        elif not self._fresh(self._pose_time, 'pose_timeout'):
+        elif self._pose is None or not self._fresh(self._pose_time, 'pose_timeout'):
             status = STALE
             self._warn('no fresh odometry/filtered pose: zero velocity')
         elif not self._fresh(self._scan_time, 'scan_timeout'):

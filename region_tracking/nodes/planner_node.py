@@ -36,13 +36,17 @@ from __future__ import annotations
 import dataclasses
 import math
 import re
+from typing import Optional
 
 from geometry_msgs.msg import PoseArray, PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import OccupancyGrid, Odometry
 import numpy as np
+from rclpy.subscription import Subscription
+from rclpy.timer import Timer
 from region_tracking.core.frames import FrameConfig
 from region_tracking.core.node_configs import PlannerNodeConfig
-from region_tracking.core.planner import PlannerConfig, RegionPlanner
+from region_tracking.core.occupancy import OccupancyMap
+from region_tracking.core.planner import Plan, PlannerConfig, RegionPlanner
 from region_tracking.core.team import TeamState, valid_covariance
 from region_tracking.nodes import convert
 from region_tracking.nodes.common import (add_combination_check, declare_parameters, MAP_QOS,
@@ -81,7 +85,7 @@ class PlannerNode(GuardedNode):
             raise ParameterError(str(error)) from error
         self.planner = RegionPlanner(config)
         #: The last accepted map (nav_msgs/OccupancyGrid on `map`), or None: open space.
-        self.occupancy = None
+        self.occupancy: Optional[OccupancyMap] = None
         self.team = self._team(config)
         ns = self.get_namespace()
         self.self_name = ns if ns else '/'
@@ -91,15 +95,17 @@ class PlannerNode(GuardedNode):
         self.utility_pub = self.create_publisher(OccupancyGrid, 'planner/utility', MAP_QOS)
         self.create_subscription(Odometry, 'odometry/filtered', self._on_odometry, SENSOR_QOS)
         self.create_subscription(OccupancyGrid, 'map', self._on_map, MAP_QOS)
-        self.team_subs: dict[str, object] = {}
+        self.team_subs: dict[str, Subscription] = {}
         self.heard: set[str] = set()
         self._warn = ThrottledWarnings(self.get_logger(), WARN_PERIOD)
-        self.last_plan = None
-        self.last_reason = None
+        self.last_plan: Optional[Plan] = None
+        self.last_reason: Optional[tuple] = None
         #: Each robot's last target set that was news, and the replan token bucket.
         self._known_targets: dict[str, np.ndarray] = {}
         self._tokens, self._tokens_at = float(REPLAN_BURST), -math.inf
-        self.plan_timer = self.map_timer = self.replan_timer = None
+        self.plan_timer: Optional[Timer] = None
+        self.map_timer: Optional[Timer] = None
+        self.replan_timer: Optional[Timer] = None
         self._start_timers()
         self.discovery_timer = self.create_timer(self.params['discovery_period'],
                                                  self._discover)
@@ -184,13 +190,14 @@ class PlannerNode(GuardedNode):
         if not all(math.isfinite(v) for v in values):
             self._warn(f'dropped {source} of {name}: non-finite pose')
             return
-        cov = convert.xy_covariance(covariance)
-        if not np.isfinite(cov).all():
+        xy_cov = convert.xy_covariance(covariance)
+        if not np.isfinite(xy_cov).all():
             self._warn(f'dropped {source} of {name}: non-finite covariance')
             return
-        if not cov.any():
+        cov: Optional[np.ndarray] = xy_cov
+        if not xy_cov.any():
             cov = None          # an all-zero covariance means "not given" (REP 145 style)
-        elif not valid_covariance(cov):
+        elif not valid_covariance(xy_cov):
             self._warn(f'dropped {source} of {name}: xy covariance is not symmetric positive '
                        f'semi-definite')
             return
@@ -292,7 +299,8 @@ class PlannerNode(GuardedNode):
             self.replan_timer.reset()       # fires once, 1 / max_replan_rate from now
 
     def _on_replan_timer(self) -> None:
-        self.replan_timer.cancel()
+        if self.replan_timer is not None:
+            self.replan_timer.cancel()
         if not self._take_token():
             self._tokens = 0.0              # it waited 1 / max_replan_rate: spend the refill
         self._tick()
@@ -385,7 +393,8 @@ class PlannerNode(GuardedNode):
 
     def _publish_maps(self) -> None:
         plan = self.last_plan
-        if plan is None or plan.urgency is None or plan.urgency.shape != self.planner.grid.shape:
+        if (plan is None or plan.urgency is None or plan.utility is None
+                or plan.urgency.shape != self.planner.grid.shape):
             return
         self.urgency_pub.publish(self._grid_msg(plan.urgency))
         self.utility_pub.publish(self._grid_msg(plan.utility))

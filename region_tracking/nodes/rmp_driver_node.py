@@ -274,6 +274,7 @@ class RmpDriverNode(GuardedNode):
                 frame = self._take_prepared_locked(deadline, now)
                 if frame is None:
                     shaped, config = self._shape_locked(now)
+            msg: Optional[rp.CanMessage]
             if frame is not None:
                 msg, config = frame.msg, frame.config
             elif shaped is None or isinstance(shaped, rp.CanMessage):

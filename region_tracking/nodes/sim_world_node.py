@@ -164,7 +164,8 @@ class SimWorldNode(GuardedNode):
         bounds = self.sim.world.bounds
         resolution = self.params['map_resolution']
         occupied = self.sim.world.obstacles.occupancy(bounds, resolution)
-        msg = convert.grid_msg(Grid(*bounds, resolution), occupied.astype(np.int8) * 100, 'map',
+        msg = convert.grid_msg(Grid.from_bounds(bounds, resolution),
+                               occupied.astype(np.int8) * 100, 'map',
                                self.get_clock().now().to_msg())
         self._pub_map.publish(msg)
 

@@ -130,7 +130,8 @@ def render_yaml(exe: str, module_name: str, current: Optional[str] = None) -> st
 
     current is the file's present text (None: no header, default values).
     """
-    header, values = [], {}
+    header: list[str] = []
+    values: dict = {}
     if current:
         for line in current.splitlines():
             if not line.startswith('#'):

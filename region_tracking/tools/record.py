@@ -184,11 +184,16 @@ class Recorder(Node):
 
     def _subscribe(self, topic: str) -> None:
         """Subscribe raw to topic with the QoS its publishers offer."""
-        events = SubscriptionEventCallbacks(
-            incompatible_qos=lambda _info, t=topic: self._on_incompatible(t))
+        def on_incompatible(_info: object) -> None:
+            self._on_incompatible(topic)
+
+        def on_data(data: bytes) -> None:
+            self._write(topic, data)
+
+        events = SubscriptionEventCallbacks(incompatible_qos=on_incompatible)
         self.subscriptions_by_topic[topic] = self.create_subscription(
-            self.classes[topic], topic, lambda data, t=topic: self._write(t, data),
-            self._qos_for(topic), raw=True, event_callbacks=events)
+            self.classes[topic], topic, on_data, self._qos_for(topic), raw=True,
+            event_callbacks=events)
 
     def _on_incompatible(self, topic: str) -> None:
         """Note a publisher this subscription cannot match; re-subscribe in _discover."""

@@ -48,7 +48,7 @@ ROBOT_SUFFIXES = {
     'team/pose': 'pose', 'odometry/filtered': 'odom', 'goal_pose': 'goal',
     'team/targets': 'tracked', 'planner/urgency': 'urgency',
 }
-COLOURS = plt.get_cmap('tab10').colors
+COLOURS = tuple(plt.get_cmap('tab10')(i) for i in range(10))
 
 
 @dataclass
@@ -246,7 +246,7 @@ def draw_trajectories(run: TeamRun, out: str) -> str:
             ax.scatter(goals[:, 1], goals[:, 2], color=colour, marker='x', s=25, alpha=0.7,
                        zorder=3, label=f'{name} goals')
         if robot.tracked:
-            seen = np.concatenate([xy for _, xy in robot.tracked]) if robot.tracked else []
+            seen = np.concatenate([xy for _, xy in robot.tracked])
             if len(seen):
                 ax.scatter(seen[:, 0], seen[:, 1], color=colour, marker='.', s=4, alpha=0.25,
                            zorder=2)

@@ -214,7 +214,7 @@ class CanEmulator(EmulatorServer):
 
     def read_messages(self) -> list[rp.CanMessage]:
         """Drain the bus; keep standard-id 8-byte data frames."""
-        out = []
+        out: list[rp.CanMessage] = []
         while True:
             frame = self.bus.recv(0.0)
             if frame is None:

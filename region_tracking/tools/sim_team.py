@@ -35,6 +35,7 @@ from __future__ import annotations
 
 import argparse
 import datetime
+import functools
 import json
 import math
 import os
@@ -241,7 +242,14 @@ class Monitor(Node):
         self.create_subscription(PoseArray, '/sim/targets', self._on_targets, SENSOR_QOS)
         for name in names:
             self.create_subscription(PoseWithCovarianceStamped, f'/{name}/team/pose',
-                                     lambda _msg, n=name: self.seen.add(n), RELIABLE_QOS)
+                                     functools.partial(self._on_pose, name), RELIABLE_QOS)
+
+    def _on_pose(self, name: str, _msg: PoseWithCovarianceStamped) -> None:
+        self.seen.add(name)
+
+    def sim_time(self) -> float:
+        """Return the last /clock (s), -inf before the first."""
+        return -math.inf if self.clock is None else self.clock
 
     def _on_clock(self, msg: Clock) -> None:
         self.clock = msg.clock.sec + msg.clock.nanosec * 1e-9
@@ -367,10 +375,12 @@ def run(args: argparse.Namespace) -> dict:
                                    ''.join(f'--- {c.name}\n{c.tail()}' for c in children
                                            if c.name in dead or c.name in missing))
         start = monitor.clock
+        if start is None:                # rclpy shut down before the first /clock
+            raise RuntimeError('start-up interrupted before the sim clock started')
         monitor.begin(start)
         print(f'sim_team: all {len(names)} robots up at sim t = {start:.1f} s', flush=True)
         last_print = start
-        while rclpy.ok() and monitor.clock < start + args.duration:
+        while rclpy.ok() and monitor.sim_time() < start + args.duration:
             spin(0.2)
             if not sim.alive():
                 raise RuntimeError('sim_world exited\n' + sim.tail())
@@ -379,10 +389,10 @@ def run(args: argparse.Namespace) -> dict:
                     result['lost'].append(name)
                     print(f'sim_team: {name} exited with {child.popen.returncode}\n'
                           f'{child.tail()}', flush=True)
-            if monitor.clock - last_print >= 10.0:
-                last_print = monitor.clock
+            if monitor.sim_time() - last_print >= 10.0:
+                last_print = monitor.sim_time()
                 obs = monitor.observation_since(start)
-                print(f'  t = {monitor.clock - start:6.1f} s  Observation so far '
+                print(f'  t = {last_print - start:6.1f} s  Observation so far '
                       f'{obs if obs is not None else float("nan"):5.1f} %', flush=True)
         result['observation'] = monitor.observation_since(start)
         result['sim_observation'] = monitor.sim_observation

@@ -204,8 +204,9 @@ class HorizonCover(Strategy):
                 near = np.hypot(*(predicted[:, None, :] - robots_xy[None]).transpose(2, 0, 1))
                 should_see = near < s.sensing_range - GATE
                 if space is not None and should_see.any():
-                    i, j = np.nonzero(should_see)
-                    should_see[i, j] = space.clear(robots_xy[j], predicted[i])
+                    seen_i, seen_j = np.nonzero(should_see)
+                    should_see[seen_i, seen_j] = space.clear(robots_xy[seen_j],
+                                                             predicted[seen_i])
                 keep &= ~should_see.any(axis=1)
         else:
             keep = np.zeros(len(predicted), dtype=bool)
@@ -281,7 +282,7 @@ class HorizonCover(Strategy):
         if s.plan_radius > 0.0 and len(names) > 1:
             far = np.hypot(*(positions - positions[view.self_index]).T) > s.plan_radius
             active[0] = ~far
-            for k in np.flatnonzero(far):
+            for k in np.flatnonzero(far).tolist():
                 weights = self._watched(weights, xy, ctx.team.targets_of(names[k], now))
         if s.teammates:
             for name, (stamp, pos, their) in sorted(mem.mates.items()):

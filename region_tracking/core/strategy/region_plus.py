@@ -191,7 +191,7 @@ def place_team(grid: Grid, target_field: np.ndarray, robot_fields: list, goal_fi
     unplaced = list(range(len(positions)))
     base = np.sum(robot_fields, axis=0)
     while True:
-        best = None
+        best: Optional[tuple] = None
         u = urgency(target_field, base + placed, region_peak, regularisation)
         for k in unplaced:
             if distances is None:
@@ -203,6 +203,7 @@ def place_team(grid: Grid, target_field: np.ndarray, robot_fields: list, goal_fi
             value = float(big_u[cell])
             if best is None or value > best[2]:
                 best = (k, cell, value, u, big_u)
+        assert best is not None           # self_index is still unplaced
         k, cell, _, u, big_u = best
         goal = grid.centre(*cell)
         if k == self_index:
@@ -214,7 +215,7 @@ def place_team(grid: Grid, target_field: np.ndarray, robot_fields: list, goal_fi
 def robot_fields(grid: Grid, region: Region, view: TeamView, robot_model: str,
                  robot_sigma: float, cutoff: float):
     """Return (per-robot density fields at the positions, goal_fields(k, xy) function)."""
-    covs = []
+    covs: list[Optional[np.ndarray]] = []
     for cov in view.covariances:
         if robot_model != 'gaussian':
             covs.append(None)
@@ -222,8 +223,9 @@ def robot_fields(grid: Grid, region: Region, view: TeamView, robot_model: str,
             covs.append(np.eye(2) * robot_sigma ** 2 if cov is None else cov)
 
     def at(k: int, xy) -> np.ndarray:
+        cov = covs[k]
         return density(grid, np.asarray(xy, dtype=float).reshape(1, 2), region,
-                       None if covs[k] is None else covs[k][None], cutoff)
+                       None if cov is None else cov[None], cutoff)
 
     return [at(k, view.positions[k]) for k in range(len(view.positions))], at
 
