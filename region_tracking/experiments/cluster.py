@@ -22,12 +22,12 @@ try it. A run is a pure function of its job (scenario, strategy, range, run, see
 rows are those of the local pool, whatever worker ran them; the sweep's own logic (range-free
 reuse, identical-range waves, the order of the rows) stays in this process.
 
-Pointing it at a cluster (docs/experiments.md): start ``dask scheduler`` on one machine and
-``dask worker tcp://SCHEDULER:8786 --nthreads 1 --nworkers N`` on each machine that should
-work; every worker needs this package and its Python dependencies importable (the same
-version: pip install the checkout, or run the workers from it with PYTHONPATH), numpy and
-scipy at the pinned versions for bit-identical results. dask and distributed are pinned in
-requirements-ros.txt.
+Pointing it at a cluster (docs/performance.md, "Sweeps on a cluster"): start ``dask
+scheduler`` on one machine and ``dask worker tcp://SCHEDULER:8786 --nthreads 1 --nworkers N``
+on each machine that should work. The scheduler and every worker need this package and its
+Python dependencies importable (the scheduler unpacks the task graph, whose functions are this
+package's): the same version, pip installed or on PYTHONPATH, numpy and scipy at the pinned
+versions for bit-identical results. dask and distributed are pinned in requirements-ros.txt.
 """
 
 from __future__ import annotations

@@ -16,7 +16,7 @@
 """
 Goal tables of a sweep: our strategy against the baselines and the bound, paired by seed.
 
-    python -m region_tracking.experiments.compare docs/results/beyond_fig3_report \
+    python -m region_tracking.experiments.compare docs/results/beyond_fig3_report_c \
         [--ours horizon_cover] [--bound upper_bound]
 
 Reads runs.csv and scenario.yaml of a sweep and writes ``compare.md`` next to them:

@@ -17,13 +17,18 @@ An experiment scenario: the world, the team, the sweep; read from and written to
 
 A scenario file (config/experiments/<name>.yaml) looks like::
 
-    name: fig3
+    name: fig3          # and description: output names
     world: {bounds: [0, 0, 50, 50], target_model: random, target_speed: 0.5, ...}
+                        # any sim.world.WorldConfig field (waypoints / groups models too)
     obstacles: {circles: [], rectangles: [], polygons: []}
-    robots: 3
+                        # [[x, y, r]], [[x0, y0, x1, y1]], [[[x, y], ...]]
+    robots: 3           # placed at random free points, as the targets
     targets: 12
     sensor: {max_range: 8.0, noise_std: 0.0, miss_prob: 0.0, false_alarm_rate: 0.0}
-    planner: {grid_resolution: 1.0}      # any PlannerConfig field but strategy/comm_range
+                        # any sim.sensors.TargetSensor field (occlusion too); the range is
+                        # also the Observation's
+    planner: {grid_resolution: 1.0}      # any PlannerConfig field but strategy/comm_range;
+                                         # bounds default to the world's
     strategies: [global_max, local_gradient, cog_following]
     comm_ranges: [inf, 48, 40, 32, 24, 16, 8]   # m; inf (or -1) = unlimited
     variants:           # optional: named strategy variants usable in strategies
@@ -35,8 +40,10 @@ A scenario file (config/experiments/<name>.yaml) looks like::
     seed: 1000          # run i uses seed + i, the same for every strategy and range
     workers: 2
     track_memory: 0.0   # s a robot keeps reporting a target it lost (0 = only what it sees)
-    reuse_range_free: true  # COG Following / oracle: run once per seed, reuse for every range
-    reuse_identical_ranges: true  # reuse a run where every teammate stayed in range
+    reuse_range_free: true  # strategies without communication (COG Following) and the
+                            # centralised planners: run once per seed, reuse at every range
+    reuse_identical_ranges: true  # ranges in waves, largest first; reuse a run in which no
+                            # two robots were ever farther apart than a smaller range
     navigation: direct  # or vfh: drive with the VFH+ navigator core on simulated scans
     planner_map: false  # true: planners know the obstacles (map-aware utility)
 
