@@ -203,6 +203,16 @@ def _add(run: TeamRun, topic: str, msgtype: str, t: float, msg) -> None:
                                          float(info.resolution)))
 
 
+def _save(fig, ax, legend: str, path: str, dpi: int = 100) -> str:
+    """Add ax's legend (at legend) when it has labelled artists, write fig to path, close it."""
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(loc=legend, fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+    return path
+
+
 def _colour(index: int):
     return COLOURS[index % len(COLOURS)]
 
@@ -255,13 +265,7 @@ def draw_trajectories(run: TeamRun, out: str) -> str:
     ax.set_ylabel('y (m, map, north)')
     ax.set_title('Trajectories: robots (o start, ^ end), goals (x), targets (grey)')
     ax.grid(True, alpha=0.3)
-    if ax.get_legend_handles_labels()[0]:
-        ax.legend(loc='best', fontsize=8)
-    path = os.path.join(out, 'trajectories.png')
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return _save(fig, ax, 'best', os.path.join(out, 'trajectories.png'))
 
 
 def draw_observation(run: TeamRun, out: str) -> str:
@@ -288,13 +292,7 @@ def draw_observation(run: TeamRun, out: str) -> str:
     bottom.set_xlabel('time since start of recording (s)')
     bottom.set_ylabel('targets reported tracked')
     bottom.grid(True, alpha=0.3)
-    if bottom.get_legend_handles_labels()[0]:
-        bottom.legend(loc='upper right', fontsize=8)
-    path = os.path.join(out, 'observation.png')
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return _save(fig, bottom, 'upper right', os.path.join(out, 'observation.png'))
 
 
 def snapshot_times(run: TeamRun, count: int) -> list[float]:
