@@ -59,6 +59,11 @@ def json_lines(proc):
     return proc.messages()
 
 
+def m_x(odom: dict) -> float:
+    """Return the x position of an echoed nav_msgs/Odometry."""
+    return odom['pose']['pose']['position']['x']
+
+
 def wait_message(proc, predicate, timeout=60.0, after=0):
     """Wait for an echoed message (index >= after) satisfying predicate; return it."""
     return proc.first_message(predicate, timeout, start=after)[1]
@@ -220,11 +225,14 @@ def test_services_parameters_and_reconnect(ros_env, tmp_path):
     wait_message(odom, lambda m: m['twist']['twist']['linear']['x'] > 0.79, after=seen)
 
     # ~/reset_integrators: the RMP gets config 50 (0x0F) and odometry restarts near zero.
+    # (Counted before the call: the driver restarts its pose at once, and under load the
+    # emulator's log line can come after the pose has driven past 0.5 m again.)
+    wait_message(odom, lambda m: m_x(m) > 1.0)          # it has driven away from zero
+    seen = len(json_lines(odom))
     res = probe(ros_env, 'trigger', f'{NS}/rmp_driver/reset_integrators')
     assert res['success'], res
     emu.wait_for(r'config: reset integrators 0x0f', timeout=60)
-    seen = len(json_lines(odom))
-    wait_message(odom, lambda m: m['pose']['pose']['position']['x'] < 0.5, after=seen)
+    wait_message(odom, lambda m: m_x(m) < 0.5, after=seen)
 
     # The port closes (emulator gone) and comes back on the same path: recovered.
     assert emu.stop() == 0
