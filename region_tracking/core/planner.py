@@ -30,10 +30,15 @@ local_gradient     end of a hill climb on the utility from the robot's cell, at 
                    gradient_horizon metres; on a flat (zero) utility, a step of
                    gradient_horizon towards the utility peak; at a local maximum, stay
 cog_following      centre of the targets this robot itself reports (no communication)
-acmommt            A-CMOMMT force law (Parker 2002), see core/acmommt.py
+acmommt            A-CMOMMT force law (Parker 2002), see core/strategy/acmommt.py
 region_plus        Global Max with teammates' goals, lost-target memory and an
-                   exploration prior (each switchable), see core/strategies_plus.py
+                   exploration prior (each switchable), see core/strategy/region_plus.py
+horizon_cover      own goal in this robot's plan of the whole team's coverage over the
+                   next seconds, see core/strategy/horizon_cover.py
 =================  ====================================================================
+
+(The registry, region_tracking/core/strategy/__init__.py, is the list; this table is its
+reading aid.)
 
 Nothing to track (no target known to global_max / local_gradient, none in view for
 cog_following): the robot explores along a closed patrol tour over the bounds (lattice of
@@ -77,7 +82,7 @@ class PlannerConfig:
     @registry.with_parameters, from each strategy's Config (region_tracking/core/strategy/).
     """
 
-    strategy: str = param('global_max', 'Motion strategy (the registry in '
+    strategy: str = param(registry.DEFAULT, 'Motion strategy (the registry in '
                           'region_tracking/core/strategy/ lists and describes them). The '
                           'sim-only oracle is refused.', choices=STRATEGIES)
     robot_model: str = param('gaussian', 'Robot position model: delta (Eq. 2) or gaussian '
@@ -197,8 +202,9 @@ class RegionPlanner:
             return self.region.radius
         return min(self.config.gaussian_cutoff, 3.0) * self.region.sigma
 
-    def _line_of_sight(self) -> bool:
-        return self.free_space is not None and bool(self.config.line_of_sight)
+    def _line_of_sight(self) -> Optional[FreeSpace]:
+        """Return the map to cut the regions with (line_of_sight on and a map), else None."""
+        return self.free_space if self.config.line_of_sight else None
 
     def utility(self, urgency_field: np.ndarray, me: Pose2D) -> np.ndarray:
         """
@@ -218,9 +224,10 @@ class RegionPlanner:
     # Fields --------------------------------------------------------------------------------
     def robot_density(self, view: TeamView) -> np.ndarray:
         """Return Dr for the robots of view (Eq. 2 or 3, convolved with R by Eq. 8)."""
-        if self._line_of_sight():
-            return self.free_space.line_of_sight_density(view.positions, self.region,
-                                                         self._region_reach())
+        space = self._line_of_sight()
+        if space is not None:
+            return space.line_of_sight_density(view.positions, self.region,
+                                               self._region_reach())
         covs = None
         if self.config.robot_model == 'gaussian':
             default = np.eye(2) * self.config.robot_sigma ** 2
@@ -230,9 +237,9 @@ class RegionPlanner:
 
     def target_density(self, targets_xy: np.ndarray) -> np.ndarray:
         """Return Dt for targets (Eq. 4 or 5, convolved with R by Eq. 9)."""
-        if self._line_of_sight():
-            return self.free_space.line_of_sight_density(targets_xy, self.region,
-                                                         self._region_reach())
+        space = self._line_of_sight()
+        if space is not None:
+            return space.line_of_sight_density(targets_xy, self.region, self._region_reach())
         covs = None
         if self.config.target_model == 'gaussian':
             covs = np.eye(2) * self.config.target_sigma ** 2
@@ -282,6 +289,7 @@ class RegionPlanner:
         scoped.entries = team.entries
         view = scoped.view(self_name, now)
         me = team.entries[self_name].pose
+        assert me is not None          # view() found a fresh pose of self_name
         return self.strategy.plan(Context(self, scoped, view, me, now))
 
     # Shared by the strategies --------------------------------------------------------------

@@ -48,7 +48,7 @@ ROBOT_SUFFIXES = {
     'team/pose': 'pose', 'odometry/filtered': 'odom', 'goal_pose': 'goal',
     'team/targets': 'tracked', 'planner/urgency': 'urgency',
 }
-COLOURS = plt.get_cmap('tab10').colors
+COLOURS = tuple(plt.get_cmap('tab10')(i) for i in range(10))
 
 
 @dataclass
@@ -203,6 +203,16 @@ def _add(run: TeamRun, topic: str, msgtype: str, t: float, msg) -> None:
                                          float(info.resolution)))
 
 
+def _save(fig, ax, legend: str, path: str, dpi: int = 100) -> str:
+    """Add ax's legend (at legend) when it has labelled artists, write fig to path, close it."""
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(loc=legend, fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+    return path
+
+
 def _colour(index: int):
     return COLOURS[index % len(COLOURS)]
 
@@ -246,7 +256,7 @@ def draw_trajectories(run: TeamRun, out: str) -> str:
             ax.scatter(goals[:, 1], goals[:, 2], color=colour, marker='x', s=25, alpha=0.7,
                        zorder=3, label=f'{name} goals')
         if robot.tracked:
-            seen = np.concatenate([xy for _, xy in robot.tracked]) if robot.tracked else []
+            seen = np.concatenate([xy for _, xy in robot.tracked])
             if len(seen):
                 ax.scatter(seen[:, 0], seen[:, 1], color=colour, marker='.', s=4, alpha=0.25,
                            zorder=2)
@@ -255,13 +265,7 @@ def draw_trajectories(run: TeamRun, out: str) -> str:
     ax.set_ylabel('y (m, map, north)')
     ax.set_title('Trajectories: robots (o start, ^ end), goals (x), targets (grey)')
     ax.grid(True, alpha=0.3)
-    if ax.get_legend_handles_labels()[0]:
-        ax.legend(loc='best', fontsize=8)
-    path = os.path.join(out, 'trajectories.png')
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return _save(fig, ax, 'best', os.path.join(out, 'trajectories.png'))
 
 
 def draw_observation(run: TeamRun, out: str) -> str:
@@ -288,13 +292,7 @@ def draw_observation(run: TeamRun, out: str) -> str:
     bottom.set_xlabel('time since start of recording (s)')
     bottom.set_ylabel('targets reported tracked')
     bottom.grid(True, alpha=0.3)
-    if bottom.get_legend_handles_labels()[0]:
-        bottom.legend(loc='upper right', fontsize=8)
-    path = os.path.join(out, 'observation.png')
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return path
+    return _save(fig, bottom, 'upper right', os.path.join(out, 'observation.png'))
 
 
 def snapshot_times(run: TeamRun, count: int) -> list[float]:
