@@ -59,7 +59,7 @@ PAIR_DELAYS = (0.0, 0.01, 0.025, 0.05, 0.075, 0.1)
 STOP_WAIT = 60.0
 PY_SPY = os.path.join(os.path.dirname(sys.executable), 'py-spy')
 #: A stop still running this long after the signal gets its native stacks dumped, s.
-STACKS_AFTER = 6.0
+STACKS_AFTER = 5.0
 COUNTERS = ('cycles', 'deadline', 'sigterm_by_launch', 'sigkill_by_launch', 'traceback',
             'nonzero', 'escalated', 'no_plan')
 
@@ -105,10 +105,16 @@ def dump_native_stacks(group: int, path: str) -> None:
             out.write(f'==== pid {pid}: {command}\n')
             out.flush()
             try:
-                subprocess.run([PY_SPY, 'dump', '--native', '--pid', str(pid)], stdout=out,
-                               stderr=subprocess.STDOUT, timeout=30)
+                spy = subprocess.run([PY_SPY, 'dump', '--native', '--pid', str(pid)],
+                                     capture_output=True, text=True, timeout=30)
+                out.write(spy.stdout + spy.stderr)
+                if 'destroy' in spy.stdout:     # a teardown still running: every native stack
+                    out.flush()
+                    subprocess.run(['gdb', '-p', str(pid), '-batch', '-nx', '-ex',
+                                    'thread apply all bt'], stdout=out,
+                                   stderr=subprocess.STDOUT, timeout=30)
             except (OSError, subprocess.TimeoutExpired) as error:
-                out.write(f'py-spy failed: {error}\n')
+                out.write(f'stack dump failed: {error}\n')
 
 
 def _stop_group(popen: subprocess.Popen, first: int = signal.SIGINT,

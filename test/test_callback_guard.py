@@ -20,8 +20,9 @@ executor, the callbacks guarded by nodes/guard.py's GuardedNode) under
 test/processes/probe_faults.py, which makes every subscription, timer and service callback
 it creates raise on its 1st, 4th, 7th, ... call:
 the sim world, the four nodes of one `robot` process, and the RMP driver executable (the
-process `robot --with-driver` starts) on the RMP emulator. Each process keeps running, its outputs keep flowing,
-each node logged its skipped steps (throttled, with a count), and SIGINT still exits 0.
+process `robot --with-driver` starts) on the RMP emulator. Each process keeps running, its
+outputs keep flowing, each node logged its skipped steps (throttled, with a count), and
+SIGINT still exits 0.
 Without the guard the first injected failure ends the process (and all four nodes with it).
 """
 

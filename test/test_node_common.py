@@ -12,7 +12,7 @@
 # See the License for the specific language governing permissions and
 # limitations under the License.
 
-"""nodes/common.py helpers that need no running ROS: value checks and throttled warnings."""
+"""Node helpers that need no running ROS: value checks and throttled warnings."""
 
 import math
 

@@ -17,6 +17,8 @@
 
 from __future__ import annotations
 
+from typing import Optional
+
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 
@@ -32,18 +34,19 @@ def watch_clock(node: Node, period: float = CLOCK_WARN_PERIOD) -> None:
     symptoms (no fresh pose, nothing to publish), if anything.
     """
     steady = Clock(clock_type=ClockType.STEADY_TIME)
-    state = {'value': None, 'since': steady.now().nanoseconds * 1e-9}
+    last_value: list[Optional[int]] = [None]     # the node clock's last value, ns
+    since = [steady.now().nanoseconds * 1e-9]     # steady time it has had that value since, s
 
     def check() -> None:
         if not node.get_parameter('use_sim_time').value:
             return
         now = node.get_clock().now().nanoseconds
         wall = steady.now().nanoseconds * 1e-9
-        if now != state['value']:
-            state['value'], state['since'] = now, wall
+        if now != last_value[0]:
+            last_value[0], since[0] = now, wall
             if now != 0:
                 return
-        waited = wall - state['since']
+        waited = wall - since[0]
         if waited < period:
             return
         if now == 0:

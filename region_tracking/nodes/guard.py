@@ -140,7 +140,7 @@ class GuardedNode(Node):
             except Exception as error:  # noqa: B902 - logged and skipped, see above
                 self._report(error, what)
             return fallback(*args)
-        guarded.__wrapped__ = callback
+        setattr(guarded, '__wrapped__', callback)
         return guarded
 
     def _guard_with_info(self, callback: Callable, what: str) -> Callable:
@@ -155,7 +155,7 @@ class GuardedNode(Node):
                 self._report(error, what)
             return None
         # rclpy picks the callback type from the signature: keep the two-argument one
-        guarded.__signature__ = inspect.signature(callback)
+        setattr(guarded, '__signature__', inspect.signature(callback))
         return guarded
 
     def create_subscription(self, msg_type, topic, callback, qos_profile, **kwargs):

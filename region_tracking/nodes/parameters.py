@@ -28,7 +28,7 @@ import array
 from dataclasses import fields, is_dataclass
 import math
 import sys
-from typing import Any, Callable, Optional, Sequence, Union
+from typing import Any, Callable, cast, Optional, Sequence, Union
 
 from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
                                 SetParametersResult)
@@ -55,7 +55,8 @@ def param_specs(*sources: Source) -> list[ParamSpec]:
     """
     result: dict[str, ParamSpec] = {}
     for source in sources:
-        for spec in specs(source) if is_dataclass(source) else list(source):
+        for spec in specs(source) if is_dataclass(source) else list(
+                cast(Sequence[ParamSpec], source)):
             result[spec.name] = spec
     return list(result.values())
 

@@ -170,8 +170,8 @@ def main(args: Optional[list[str]] = None) -> int:
     nodes: list[Node] = []
     driver = None
     try:
-        nodes.append(RobotNode())
-        robot = nodes[0]
+        robot = RobotNode()
+        nodes.append(robot)
         with_driver = options.with_driver or bool(robot.params['with_driver'])
         in_process = with_driver and not robot.params['driver_process']
         if with_driver and not in_process:
