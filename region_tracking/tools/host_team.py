@@ -35,6 +35,7 @@ from __future__ import annotations
 import argparse
 import os
 import re
+import signal
 import sys
 import tempfile
 import time
@@ -172,12 +173,27 @@ class HostTeam:
         """Stop one process (SIGINT first); return its exit code."""
         return self.processes[name].stop()
 
-    def stop_all(self) -> dict[str, Optional[int]]:
-        """Stop every process (robots first, the sim last); return their exit codes."""
-        codes = {}
-        for name in sorted(self.processes, key=lambda n: n == 'sim'):
-            codes[name] = self.processes[name].stop()
-        return codes
+    def stop_all(self, grace: float = 10.0) -> dict[str, Optional[int]]:
+        """
+        Stop every process at once: SIGINT, then SIGTERM, then SIGKILL; return exit codes.
+
+        All of them get each signal together (one after the other, a team takes a grace
+        period per process); those still running after grace s get the next one.
+        """
+        procs = list(self.processes.values())
+        for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGKILL):
+            running = [p for p in procs if p.alive()]
+            if not running:
+                break
+            for proc in running:
+                try:
+                    proc.popen.send_signal(sig)
+                except OSError:
+                    pass
+            deadline = time.monotonic() + grace
+            while time.monotonic() < deadline and any(p.alive() for p in running):
+                time.sleep(0.1)
+        return {name: proc.popen.poll() for name, proc in self.processes.items()}
 
 
 def rates(before: dict, after: dict, seconds: float) -> dict:

@@ -32,9 +32,9 @@ leaves them, and IPv6 is off in them (DDS here is UDPv4). Every link egress has 
 class 1:1 is the link (:meth:`Hosts.limit` sets its rate) with three leaves that count what
 crosses it, by UDP destination port: 1:20 RTPS discovery (the metatraffic ports, even
 offsets of the RTPS port formula 7400 + 250 domain + offset), 1:30 RTPS user data (odd
-offsets), 1:10 anything else (:meth:`Hosts.radio_counts`). Class 1:99 runs at 8 bit/s with a
-1-packet queue and receives, once :meth:`Hosts.drop_multicast` adds a u32 filter for
-224.0.0.0/4, every multicast packet (this kernel has no tc drop action, and
+offsets), 1:10 anything else (:meth:`Hosts.radio_counts`). Class 1:99 (8 bit/s, a pfifo of
+limit 0 that drops whatever it is given) receives, once :meth:`Hosts.drop_multicast` adds a
+u32 filter for 224.0.0.0/4, every multicast packet (this kernel has no tc drop action, and
 ``ip link ... multicast off`` does not stop Fast DDS). :meth:`Host.popen` starts a program on
 a host; :meth:`Hosts.environment` gives it ROS_AUTOMATIC_DISCOVERY_RANGE=SUBNET (and
 ROS_STATIC_PEERS). :meth:`Hosts.close` (also a context manager exit and an atexit hook)
@@ -118,13 +118,12 @@ def parse_rate(rate: str) -> float:
 
 
 def _alive(pid: int) -> bool:
+    """Return True while pid runs (a zombie, killed but not yet reaped, counts as gone)."""
     try:
-        os.kill(pid, 0)
-        return True
-    except ProcessLookupError:
+        with open(f'/proc/{pid}/stat', encoding='ascii', errors='replace') as stat:
+            return stat.read().rsplit(')', 1)[1].split()[0] not in ('Z', 'X')
+    except (OSError, IndexError):
         return False
-    except PermissionError:
-        return True
 
 
 def _netns_pids(ns: str) -> list[int]:
@@ -190,7 +189,7 @@ class Host:
 
     def kill_all(self) -> int:
         """Kill every process of this host (a power cut); return how many were killed."""
-        pids = [p for p in self.pids()]
+        pids = list(self.pids())
         for pid in pids:
             try:
                 os.kill(pid, signal.SIGKILL)
@@ -289,7 +288,7 @@ class Hosts:
         _run(*tc, 'class', 'add', 'dev', dev, 'parent', '1:', 'classid', '1:99', 'htb',
              'rate', '8bit', 'ceil', '8bit', 'burst', '1', 'cburst', '1', 'quantum', '1500')
         _run(*tc, 'qdisc', 'add', 'dev', dev, 'parent', '1:99', 'handle', '99:', 'pfifo',
-             'limit', '1')
+             'limit', '0')
         # RTPS ports (7400 + 250 domain + offset): metatraffic (discovery) offsets are even,
         # user data offsets odd, whatever the domain and participant id.
         for parity, leaf in ((0, DISCOVERY), (1, DATA)):
