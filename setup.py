@@ -44,6 +44,7 @@ console_scripts = [
     'report = region_tracking.tools.report:main',
     'robot = region_tracking.nodes.robot:main',
     'sim_team = region_tracking.tools.sim_team:main',
+    'host_team = region_tracking.tools.host_team:main',
     'live_view = region_tracking.tools.live_view:main',
     'sim_world = region_tracking.nodes.sim_world_node:main',
     'experiment = region_tracking.experiments.cli:main',

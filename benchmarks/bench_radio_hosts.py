@@ -116,6 +116,17 @@ def one_run(size: int, variant: str, limit: str, heal: bool, window: float,
             for name in names[:-1]:
                 team.start_robot(name)
             team.start_sim()
+            # The observers (on the sim host) start with the sim: a participant that appears
+            # later makes every robot announce itself again, on the radio too.
+            count = LoggedProcess('observed', hosts['sim'], [
+                sys.executable, '-m', 'region_tracking.tools.topic', 'echo',
+                '/sim/observed_count', 'std_msgs/msg/Int32', '--reliable'],
+                hosts.environment('sim', env), os.path.join(log_dir, 'observed.log'))
+            clock = LoggedProcess('clock', hosts['sim'], [
+                sys.executable, '-m', 'region_tracking.tools.topic', 'echo', '/clock',
+                'rosgraph_msgs/msg/Clock'], hosts.environment('sim', env),
+                os.path.join(log_dir, 'clock.log'))
+            team.processes['observed'], team.processes['clock'] = count, clock
             t0 = time.monotonic()
             team.wait_heard(300.0, names[:-1])
             result['startup_s'] = round(time.monotonic() - t0, 1)
@@ -128,16 +139,7 @@ def one_run(size: int, variant: str, limit: str, heal: bool, window: float,
             result['joiner_hears_all_s'] = round(max(
                 joiner.wait_for(f'teammate /{n} heard', 10.0)[1] for n in names[:-1])
                 - started, 2) if size > 1 else None
-            count = LoggedProcess('observed', hosts['sim'], [
-                sys.executable, '-m', 'region_tracking.tools.topic', 'echo',
-                '/sim/observed_count', 'std_msgs/msg/Int32', '--reliable'],
-                hosts.environment('sim', env), os.path.join(log_dir, 'observed.log'))
-            clock = LoggedProcess('clock', hosts['sim'], [
-                sys.executable, '-m', 'region_tracking.tools.topic', 'echo', '/clock',
-                'rosgraph_msgs/msg/Clock'], hosts.environment('sim', env),
-                os.path.join(log_dir, 'clock.log'))
-            team.processes['observed'], team.processes['clock'] = count, clock
-            time.sleep(5.0)
+            time.sleep(10.0)
             marks = {n: len(team.processes[n].lines()) for n in names}
             before = {n: hosts.radio_counts(n) for n in names}
             obs0, clk0, w0 = len(observed(count)), sim_seconds(clock), time.monotonic()
@@ -146,7 +148,13 @@ def one_run(size: int, variant: str, limit: str, heal: bool, window: float,
             seconds = time.monotonic() - w0
             clk1 = sim_seconds(clock)
             if clk0 and clk1:
-                result['real_time_factor'] = round((clk1[-1] - clk0[-1]) / seconds, 2)
+                rtf = (clk1[-1] - clk0[-1]) / seconds
+                result['real_time_factor'] = round(rtf, 2)
+                if rtf > 0.0:       # the team's reports follow sim time, discovery wall time
+                    result['sent_data_per_sim_s'] = round(
+                        statistics.mean((counts_total(after[n], 'sent', 'data') -
+                                         counts_total(before[n], 'sent', 'data'))
+                                        for n in names) / seconds / rtf)
             obs = observed(count)[obs0:]
             result['observation_pct'] = round(100.0 * statistics.mean(obs) / 12.0, 1) \
                 if obs else None

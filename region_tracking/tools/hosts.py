@@ -372,17 +372,21 @@ class Hosts:
         return sent, dropped
 
     def limit(self, rate: Optional[str], names: Optional[Sequence[str]] = None,
-              queue: float = 0.4) -> None:
+              queue: float = 0.4, received: bool = False) -> None:
         """
-        Limit each robot's radio both ways to rate ('256kbit'; None lifts the limit).
+        Limit what each robot sends on its radio to rate ('256kbit'; None lifts the limit).
 
-        The link class 1:1 and its leaves get rate as their ceiling: an htb token bucket
-        (burst of 8 kB), with a byte FIFO per leaf of queue seconds at that rate (at least
-        4 packets), as a radio's transmit buffer; what overflows it is dropped.
+        A robot's share of the radio's airtime: the egress of its eth0, and with received
+        also what its bridge port delivers to it. The link class 1:1 and its leaves get rate
+        as their ceiling: an htb token bucket (burst of 8 kB), with a byte FIFO per leaf of
+        queue seconds at that rate (at least 4 packets), as a radio's transmit buffer; what
+        overflows it is dropped (counted in :meth:`radio_counts`).
         """
         for name in names or self.robots:
             host = self.hosts[name]
-            for ns, dev in ((host.netns, 'eth0'), (self.radio_ns, host.radio_port)):
+            links = [(host.netns, 'eth0')] + ([(self.radio_ns, host.radio_port)]
+                                              if received else [])
+            for ns, dev in links:
                 tc = ('tc', '-n', ns)
                 ceil = rate or UNLIMITED
                 _run(*tc, 'class', 'change', 'dev', dev, 'parent', '1:', 'classid', '1:1',
