@@ -20,8 +20,10 @@ host per robot on a bridge (the radio), the sim world on a host of its own wired
 robot apart (its sensor stream is not radio traffic, and not counted). Per run:
 
 - the team of N minus its last robot starts; once everyone heard everyone, the last robot
-  starts: its **join time** is from its "robot ... running" log line to the last teammate's
-  "teammate /robotN heard" (log stamps, one clock);
+  starts: its **join time** is from its "robot ... running" log line (its nodes are built;
+  its DDS participant has existed since the first of them) to the last teammate's
+  "teammate /robotN heard" (log stamps, one clock), and from its process start (Python
+  start-up and imports included) to the same;
 - then, over --window wall seconds, the bytes/s each robot sends (egress of its radio link)
   and receives (egress of its bridge port), split by the htb counters into RTPS discovery
   (metatraffic ports) and RTPS user data; mean and max over the robots;
@@ -32,12 +34,13 @@ robot apart (its sensor stream is not radio traffic, and not counted). Per run:
   every robot still plan for the whole team, the Observation over the window (the sim's
   /sim/observed_count / 12 targets, averaged), packets the link dropped, teammates forgotten.
 
-Variants: ``before`` (defaults), ``multicast`` (team topics by multicast:
-nodes/team_transport.py), ``multicast+2.5Hz`` (also tracker_adapter broadcast_rate 2.5 Hz:
+Variants: ``before`` (unicast, tracker_adapter broadcast_rate 5 Hz, the defaults before this
+benchmark), ``multicast`` (team topics by multicast: nodes/team_transport.py),
+``multicast+2.5Hz`` (also broadcast_rate 2.5 Hz, config/tracker_adapter.yaml's value now:
 the timer then only fills silences of the 5 Hz detections instead of adding reports).
 
     sudo python benchmarks/bench_radio_hosts.py [--sizes 2 4 6 9] [--variants before multicast]
-        [--limits ''] [--heal] [--window 20] [--out benchmarks/radio_hosts.json]
+        [--limits ''] [--heal] [--window 20] [--out benchmarks/radio_hosts.json] [--table]
 
 Results are appended to --out (JSON lines) and the table printed (markdown). Not CI; heavy:
 run with nice on a quiet machine; numbers depend on the sim running at real time (the run
@@ -60,9 +63,11 @@ from region_tracking.tools import hosts as hostlib  # noqa: E402
 from region_tracking.tools.host_team import HostTeam, LoggedProcess  # noqa: E402
 from region_tracking.tools.sim_team import robot_names  # noqa: E402
 
+#: name: (robot parameters, team topics by multicast). broadcast_rate is given explicitly:
+#: 5 Hz was the default before, 2.5 Hz is now config/tracker_adapter.yaml's value.
 VARIANTS = {
-    'before': ([], False),
-    'multicast': ([], True),
+    'before': (['broadcast_rate:=5.0'], False),
+    'multicast': (['broadcast_rate:=5.0'], True),
     'multicast+2.5Hz': (['broadcast_rate:=2.5'], True),
 }
 PEER_TIMEOUT = 3.0
@@ -135,6 +140,8 @@ def one_run(size: int, variant: str, limit: str, heal: bool, window: float,
             heard = [team.processes[n].wait_for(f'teammate /{names[-1]} heard', 120.0)[1]
                      for n in names[:-1]]
             result['join_s'] = round(max(heard) - started, 2) if heard else None
+            result['join_from_start_s'] = round(max(heard) - joiner.started, 2) \
+                if heard else None
             team.wait_heard(120.0)
             result['joiner_hears_all_s'] = round(max(
                 joiner.wait_for(f'teammate /{n} heard', 10.0)[1] for n in names[:-1])
@@ -202,20 +209,24 @@ def one_run(size: int, variant: str, limit: str, heal: bool, window: float,
 
 def table(rows: list) -> str:
     """Return the rows as a markdown table."""
-    head = ('| robots | variant | limit | sent B/s (disc. / data) mean, max | received B/s '
-            'mean | join s | re-merge s | plans for team | Observation % | rtf |')
-    lines = [head, '|' + '---|' * 10]
+    head = ('| robots | variant | limit | sent B/s mean (discovery / data), max | data sent '
+            'per sim s | received B/s mean | join s (from process start) | re-merge s | all '
+            'plan for the team | forgotten | dropped pkts | Observation % | rtf |')
+    lines = [head, '|' + '---|' * 13]
     for r in rows:
         if 'error' in r:
             lines.append(f"| {r['robots']} | {r['variant']} | {r['limit']} | failed: "
-                         f"{r['error'][:80]} | | | | | | |")
+                         f"{r['error'][:80]} |" + ' |' * 9)
             continue
         lines.append(
             f"| {r['robots']} | {r['variant']} | {r['limit']} | {r['sent_mean']} "
             f"({r['sent_discovery_mean']} / {r['sent_data_mean']}), {r['sent_max']} | "
-            f"{r['received_mean']} | {r.get('join_s')} | {r.get('remerge_s', '')} | "
-            f"{'yes' if r.get('all_plan_for_team') else 'no'} | {r.get('observation_pct')} | "
-            f"{r.get('real_time_factor')} |")
+            f"{r.get('sent_data_per_sim_s', '')} | {r['received_mean']} | {r.get('join_s')}"
+            + (f" ({r['join_from_start_s']})" if 'join_from_start_s' in r else '') +
+            f" | {r.get('remerge_s', '')} | "
+            f"{'yes' if r.get('all_plan_for_team') else 'no'} | "
+            f"{r.get('forgotten_in_window')} | {r.get('dropped_packets')} | "
+            f"{r.get('observation_pct')} | {r.get('real_time_factor')} |")
     return '\n'.join(lines)
 
 
@@ -232,7 +243,13 @@ def main() -> int:
     parser.add_argument('--window', type=float, default=20.0)
     parser.add_argument('--domain', type=int, default=173)
     parser.add_argument('--out', default=os.path.join(HERE, 'radio_hosts.json'))
+    parser.add_argument('--table', action='store_true',
+                        help='only print the table of every result in --out')
     args = parser.parse_args()
+    if args.table:
+        with open(args.out, encoding='utf-8') as results:
+            print(table([json.loads(line) for line in results if line.strip()]))
+        return 0
     reason = hostlib.unavailable_reason()
     if reason:
         print(f'cannot run: {reason}', file=sys.stderr)

@@ -7,7 +7,7 @@
   ros__parameters:
     # Rate of team/pose and team/targets while no detections arrive (each detections
     #   message is broadcast at once). (Hz, range [0.1, 100])
-    broadcast_rate: 5.0
+    broadcast_rate: 2.5
     # Environment [xmin, ymin, xmax, ymax] in the map frame; targets outside are dropped
     #   (default: the sim world); xmin < xmax, ymin < ymax, each side at most 100000 m. (m,
     #   range [-1e+06, 1e+06], 4 values)

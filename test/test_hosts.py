@@ -33,6 +33,7 @@ import sys
 import time
 
 import pytest
+from region_tracking.nodes.team_transport import write_profile
 from region_tracking.tools import hosts as hostlib
 from region_tracking.tools.host_team import HostTeam, LoggedProcess
 
@@ -181,7 +182,7 @@ def test_robot_host_reboots_and_rejoins(team_on_hosts):
     mark = len(robot1.lines())
     killed = hosts['robot2'].kill_all()      # power cut: the robot process and all else
     assert killed >= 2, killed               # the robot and the host's /dev/shm holder
-    assert not team.processes['robot2'].alive()
+    assert team.processes['robot2'].popen.wait(timeout=10) == -9     # SIGKILL
     robot1.wait_for('forgot /robot2: silent', 30.0, mark)
     plans_for(robot1, 1, mark)
     hosts['robot2'].boot()                   # back on, with an empty /dev/shm
@@ -245,6 +246,29 @@ def test_discovery_without_multicast_through_static_peers(team_on_hosts):
     sent, dropped = hosts.multicast_counts()
     # Fast DDS did try multicast (SPDP announcements), and not one packet got through.
     assert dropped > 0 and sent == 0, (sent, dropped)
+
+
+def test_team_topics_by_multicast_leave_a_robot_once(team_on_hosts, tmp_path):
+    names = ['robot1', 'robot2', 'robot3']
+    hosts, team = team_on_hosts(names)
+    team.team_profile = write_profile(str(tmp_path / 'team_profile.xml'), names,
+                                      int(team.env['ROS_DOMAIN_ID']))
+    team.start()
+    team.wait_heard(START_TIMEOUT)
+    for name in names:
+        plans_for(team.processes[name], 3)
+    before = {n: hosts.radio_counts(n) for n in names}
+    time.sleep(6.0)
+    after = {n: hosts.radio_counts(n) for n in names}
+
+    def data(name, way):
+        return after[name][way]['data'][0] - before[name][way]['data'][0]
+
+    # Unicast would send each report twice (once per teammate) and receive two teammates'
+    # reports once each: sent ~ received. By multicast each report leaves once.
+    for name in names:
+        assert 0 < data(name, 'sent') < 0.75 * data(name, 'received'), (
+            name, data(name, 'sent'), data(name, 'received'))
 
 
 def test_no_namespace_left():

@@ -58,6 +58,7 @@ class LoggedProcess:
         self.name = name
         self.host = host
         self.log_path = log_path
+        self.started = time.time()      # wall clock, as the log stamps
         with open(log_path, 'w', encoding='utf-8') as out:
             self.popen = host.popen(argv, env, cwd=ROOT, stdout=out, stderr=out)
 

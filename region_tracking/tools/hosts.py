@@ -19,11 +19,13 @@ Several computers on one radio, on this machine: Linux network namespaces (root 
 
 - **the radio**: a Linux bridge in a namespace of its own; every robot (and the ``base``
   station, if named) has one veth link ``eth0`` on it, address ``10.199.27.<11+k>/24``.
-- **the sim wire** (``sim=True``): the sim world is a host of its own, wired to each robot by
-  a point-to-point veth (``eth1`` on the robot, ``10.199.<100+k>.2/30``; the sim's end
-  ``.1``). It stands in for a real robot's local sensors, so the sensor stream never crosses
-  the radio, radio faults leave it alone and it is counted apart. Robots cannot reach each
-  other through it (no forwarding, no routes).
+- **the sim wire** (``sim=True``): the sim world is a host of its own, wired to the robots by
+  a second bridge (``wire0`` on the sim, ``10.199.100.1/24``; ``eth1`` on each robot,
+  ``10.199.100.<11+k>``) whose robot ports are isolated: a robot reaches the sim there, never
+  another robot. It stands in for a real robot's local sensors, so the sensor stream never
+  crosses the radio, radio faults leave it alone and it is counted apart. (One address for
+  the sim: Fast DDS keeps at most 4 unicast locators of a remote participant, so a sim with
+  one address per robot was unreachable from the fifth robot on.)
 - a private ``/dev/shm`` per host: a tmpfs in a mount namespace kept by a small holder
   process, so Fast DDS between hosts must use UDP, while processes of one host share memory.
 
@@ -54,6 +56,7 @@ from typing import Iterable, Optional, Sequence
 
 PREFIX = 'rthost'
 RADIO_NET = '10.199.27'
+WIRE_NET = '10.199.100'
 #: The rate of a link nobody limited.
 UNLIMITED = '10gbit'
 #: htb leaves: other traffic, RTPS discovery (metatraffic ports), RTPS user data.
@@ -163,7 +166,9 @@ class Host:
         self.radio_address: Optional[str] = None     # robots and the base station
         self.wire_addresses: dict[str, str] = {}     # peer host -> own address on that wire
         self.holder: Optional[subprocess.Popen] = None
-        self.links: list[str] = []                   # own interface names (eth0, eth1 / sN)
+        self.links: list[str] = []                   # own interfaces (eth0, eth1 / wire0)
+        self.radio_port: Optional[str] = None        # its ports on the bridges
+        self.wire_port: Optional[str] = None
 
     def boot(self) -> None:
         """Start the holder: a fresh mount namespace with a fresh tmpfs on /dev/shm."""
@@ -314,18 +319,27 @@ class Hosts:
             _ip('-n', host.netns, 'route', 'add', '224.0.0.0/4', 'dev', 'eth0')
         if sim:
             world = self._add_host('sim')
+            _ip('-n', self.radio_ns, 'link', 'add', 'br1', 'type', 'bridge')
+            _ip('-n', self.radio_ns, 'link', 'set', 'br1', 'up')
+            self._veth(world.netns, 'wire0', self.radio_ns, 'wsim')
+            _ip('-n', self.radio_ns, 'link', 'set', 'wsim', 'master', 'br1')
+            world.wire_port = 'wsim'
+            world.links.append('wire0')
+            _ip('-n', world.netns, 'addr', 'add', f'{WIRE_NET}.1/24', 'dev', 'wire0')
+            _ip('-n', world.netns, 'route', 'add', '224.0.0.0/4', 'dev', 'wire0')
             for k, name in enumerate(self.robots):
                 robot = self.hosts[name]
-                net = f'10.199.{100 + k}'
-                self._veth(world.netns, f's{k}', robot.netns, 'eth1')
-                world.links.append(f's{k}')
+                port = f'w{k}'
+                self._veth(robot.netns, 'eth1', self.radio_ns, port)
+                _ip('-n', self.radio_ns, 'link', 'set', port, 'master', 'br1')
+                # an isolated port reaches the sim's port only, never another robot's
+                _ip('-n', self.radio_ns, 'link', 'set', 'dev', port, 'type', 'bridge_slave',
+                    'isolated', 'on')
+                robot.wire_port = port
                 robot.links.append('eth1')
-                world.wire_addresses[name] = f'{net}.1'
-                robot.wire_addresses['sim'] = f'{net}.2'
-                _ip('-n', world.netns, 'addr', 'add', f'{net}.1/30', 'dev', f's{k}')
-                _ip('-n', robot.netns, 'addr', 'add', f'{net}.2/30', 'dev', 'eth1')
-            if self.robots:     # multicast from the sim leaves on its first wire, as
-                _ip('-n', world.netns, 'route', 'add', '224.0.0.0/4', 'dev', 's0')
+                world.wire_addresses[name] = f'{WIRE_NET}.1'
+                robot.wire_addresses['sim'] = f'{WIRE_NET}.{11 + k}'
+                _ip('-n', robot.netns, 'addr', 'add', f'{WIRE_NET}.{11 + k}/24', 'dev', 'eth1')
         for host in self.hosts.values():
             host.boot()
 
@@ -342,7 +356,7 @@ class Hosts:
             if dev != 'eth0':
                 _ip('-n', host.netns, 'link', 'set', dev, 'up' if up else 'down')
         if name == 'sim' and up:
-            _ip('-n', host.netns, 'route', 'replace', '224.0.0.0/4', 'dev', 's0')
+            _ip('-n', host.netns, 'route', 'replace', '224.0.0.0/4', 'dev', 'wire0')
 
     def _egresses(self, radio_only: bool) -> Iterable[tuple[str, str]]:
         for host in self.hosts.values():
@@ -352,6 +366,8 @@ class Hosts:
         for host in self.hosts.values():
             if host.radio_address:
                 yield self.radio_ns, host.radio_port
+            if host.wire_port and not radio_only:
+                yield self.radio_ns, host.wire_port
 
     def drop_multicast(self, radio_only: bool = False) -> None:
         """Send every multicast packet on every link (or the radio only) to the 8 bit/s class."""
