@@ -214,7 +214,7 @@ def table(rows: list) -> str:
             'plan for the team | forgotten | dropped pkts | Observation % | rtf |')
     lines = [head, '|' + '---|' * 13]
     for r in rows:
-        if 'error' in r:
+        if 'error' in r and 'sent_mean' not in r:
             lines.append(f"| {r['robots']} | {r['variant']} | {r['limit']} | failed: "
                          f"{r['error'][:80]} |" + ' |' * 9)
             continue
@@ -223,7 +223,7 @@ def table(rows: list) -> str:
             f"({r['sent_discovery_mean']} / {r['sent_data_mean']}), {r['sent_max']} | "
             f"{r.get('sent_data_per_sim_s', '')} | {r['received_mean']} | {r.get('join_s')}"
             + (f" ({r['join_from_start_s']})" if 'join_from_start_s' in r else '') +
-            f" | {r.get('remerge_s', '')} | "
+            f" | {r.get('remerge_s', '') if 'error' not in r else 'failed: ' + r['error'][:70]} | "
             f"{'yes' if r.get('all_plan_for_team') else 'no'} | "
             f"{r.get('forgotten_in_window')} | {r.get('dropped_packets')} | "
             f"{r.get('observation_pct')} | {r.get('real_time_factor')} |")
