@@ -69,6 +69,13 @@ class HostsUnavailable(RuntimeError):
     """Network namespaces cannot be made here (not root, no ip/tc/nsenter/unshare, ...)."""
 
 
+def _port(port: Optional[str], host: str) -> str:
+    """Return a host's bridge port name; raise if the host has none (not wired yet)."""
+    if port is None:
+        raise HostsUnavailable(f'{host} has no port on the bridge')
+    return port
+
+
 def _run(*args: str, check: bool = True) -> subprocess.CompletedProcess:
     return subprocess.run(list(args), check=check, capture_output=True, text=True, timeout=30)
 
@@ -179,12 +186,15 @@ class Host:
              '&& exec sleep 86400'],
             stdout=subprocess.PIPE, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
             text=True)
+        assert self.holder.stdout is not None    # stdout=PIPE
         line = self.holder.stdout.readline().strip()
         if line != 'ready':
             raise HostsUnavailable(f'private /dev/shm for {self.name} failed: {line}')
 
     def prefix(self, cwd: Optional[str] = None) -> list[str]:
         """Return the command prefix that runs a program on this host."""
+        if self.holder is None:
+            raise HostsUnavailable(f'{self.name} is not booted')
         return ['nsenter', '-t', str(self.holder.pid), '-n', '-m',
                 f'--wd={cwd or os.getcwd()}', '--']
 
@@ -205,7 +215,8 @@ class Host:
             time.sleep(0.05)
         if self.holder is not None:
             self.holder.wait(timeout=10)
-            self.holder.stdout.close()
+            if self.holder.stdout is not None:
+                self.holder.stdout.close()
             self.holder = None
         return len(pids)
 
@@ -347,7 +358,8 @@ class Hosts:
     def radio_link(self, name: str, up: bool) -> None:
         """Bring robot name's radio link down (out of range) or up again, at the bridge."""
         host = self.hosts[name]
-        _ip('-n', self.radio_ns, 'link', 'set', host.radio_port, 'up' if up else 'down')
+        _ip('-n', self.radio_ns, 'link', 'set', _port(host.radio_port, name),
+            'up' if up else 'down')
 
     def wire_links(self, name: str, up: bool) -> None:
         """Bring every sim wire of host name (the sim or a robot) down or up."""
@@ -365,7 +377,7 @@ class Hosts:
                     yield host.netns, dev
         for host in self.hosts.values():
             if host.radio_address:
-                yield self.radio_ns, host.radio_port
+                yield self.radio_ns, _port(host.radio_port, host.name)
             if host.wire_port and not radio_only:
                 yield self.radio_ns, host.wire_port
 
@@ -400,7 +412,7 @@ class Hosts:
         """
         for name in names or self.robots:
             host = self.hosts[name]
-            links = [(host.netns, 'eth0')] + ([(self.radio_ns, host.radio_port)]
+            links = [(host.netns, 'eth0')] + ([(self.radio_ns, _port(host.radio_port, name))]
                                               if received else [])
             for ns, dev in links:
                 tc = ('tc', '-n', ns)
@@ -443,7 +455,7 @@ class Hosts:
         kinds = {OTHER: 'other', DISCOVERY: 'discovery', DATA: 'data'}
         result = {}
         for way, (ns, dev) in (('sent', (host.netns, 'eth0')),
-                               ('received', (self.radio_ns, host.radio_port))):
+                               ('received', (self.radio_ns, _port(host.radio_port, name)))):
             counts = self.class_counts(ns, dev)
             result[way] = {kind: counts.get(leaf, (0, 0, 0)) for leaf, kind in kinds.items()}
         return result
