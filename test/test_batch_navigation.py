@@ -90,3 +90,40 @@ def test_observation_of_an_occluding_sensor_is_cut_by_walls():
     robots = np.array([[18.0, 20.0]])
     targets = np.array([[24.0, 20.0], [18.0, 25.0], [40.0, 20.0]])
     assert observed_in_sight(robots, targets, 8.0, obstacles).tolist() == [False, True, False]
+
+
+def test_a_scenario_with_obstacles_drives_vfh_unless_go_to_goal_is_named(tmp_path):
+    import warnings
+
+    import pytest
+    from region_tracking.experiments.runner import run_once
+    from region_tracking.experiments.scenario import dump, load, Scenario
+    wall = {'rectangles': [[20.0, 5.0, 22.0, 45.0]]}
+    small = {'robots': 2, 'targets': 4, 'duration': 15.0, 'comm_ranges': ['inf'],
+             'strategies': ['global_max'], 'seed': 3}
+    with warnings.catch_warnings():
+        warnings.simplefilter('error')          # the default among obstacles does not warn
+        cluttered = Scenario(obstacles=wall, **small)
+        open_world = Scenario(**small)
+    assert cluttered.navigation == 'vfh' and open_world.navigation == 'direct'
+    with pytest.warns(UserWarning, match='rankings of strategies among obstacles are not '
+                      'meaningful'):
+        direct = Scenario(obstacles=wall, navigation='direct', **small)
+    assert direct.navigation == 'direct'
+    with warnings.catch_warnings():
+        warnings.simplefilter('error')          # named vfh, or go-to-goal in the open: quiet
+        Scenario(obstacles=wall, navigation='vfh', **small)
+        Scenario(navigation='direct', **small)
+    # what ran is written down: the dumped scenario says vfh
+    dump(cluttered, str(tmp_path / 'cluttered.yaml'))
+    assert load(str(tmp_path / 'cluttered.yaml')).navigation == 'vfh'
+    # and the run is the VFH+ run, not the go-to-goal one (the robots' paths differ)
+    paths = {}
+    for label, scenario in (('auto', cluttered),
+                            ('vfh', Scenario(obstacles=wall, navigation='vfh', **small)),
+                            ('direct', direct)):
+        trace = []
+        run_once(scenario, 'global_max', float('inf'), 3, trace=trace)
+        paths[label] = np.array([t['robots'] for t in trace])
+    assert np.array_equal(paths['auto'], paths['vfh'])
+    assert not np.allclose(paths['auto'], paths['direct'])

@@ -37,7 +37,7 @@ A scenario file (config/experiments/<name>.yaml) looks like::
     track_memory: 0.0   # s a robot keeps reporting a target it lost (0 = only what it sees)
     reuse_range_free: true  # COG Following / oracle: run once per seed, reuse for every range
     reuse_identical_ranges: true  # reuse a run where every teammate stayed in range
-    navigation: direct  # or vfh: drive with the VFH+ navigator core on simulated scans
+    navigation: auto    # vfh with obstacles, direct (go-to-goal) without; or name one
     planner_map: false  # true: planners know the obstacles (map-aware utility)
 
 Every key is optional (defaults: the paper's Section 4.1 study). Unknown keys are refused,
@@ -52,6 +52,7 @@ from dataclasses import asdict, dataclass, field, fields
 import math
 import os
 from typing import Optional
+import warnings
 
 from region_tracking.core.planner import PlannerConfig, STRATEGIES
 from region_tracking.sim.central import CENTRAL
@@ -66,8 +67,15 @@ PAPER_STRATEGIES = ('global_max', 'local_gradient', 'cog_following')
 #: Strategies only the simulation can run (not planner strategies).
 SIM_STRATEGIES = tuple(CENTRAL)
 
-#: How batch robots drive: go-to-goal, or the VFH+ navigator core on simulated scans.
-NAVIGATION = ('direct', 'vfh')
+#: How batch robots drive: go-to-goal, or the VFH+ navigator core on simulated scans;
+#: 'auto' (the default) is 'vfh' in a world with obstacles and 'direct' in an open one.
+NAVIGATION = ('auto', 'direct', 'vfh')
+
+#: The warning of a scenario that asks for go-to-goal driving among obstacles.
+DIRECT_AMONG_OBSTACLES = (
+    'navigation "direct" (go-to-goal) in a world with obstacles: robots stall against walls '
+    'instead of driving round them as the VFH+ navigator does over DDS, so rankings of '
+    'strategies among obstacles are not meaningful; leave navigation out (auto) or say vfh')
 
 #: Where the scenario files live in the source tree (config/experiments/).
 SOURCE_DIR = os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(
@@ -113,9 +121,10 @@ class Scenario:
     reuse_identical_ranges: bool = True
     #: label -> {'strategy': a planner strategy, 'planner': {PlannerConfig fields}}.
     variants: dict = field(default_factory=dict)
-    #: How robots drive to their goals: 'direct' (go-to-goal, fast; fine in open worlds) or
-    #: 'vfh' (the navigator's VFH+ core on simulated scans, as over DDS; ~10x slower).
-    navigation: str = 'direct'
+    #: How robots drive to their goals: 'direct' (go-to-goal, fast; fine in open worlds),
+    #: 'vfh' (the navigator's VFH+ core on simulated scans, as over DDS; ~10x slower) or
+    #: 'auto': vfh when the world has obstacles, else direct (resolved on construction).
+    navigation: str = 'auto'
     #: True: every planner knows the obstacles (RegionPlanner.set_map), as the node does with
     #: a map topic. False: the planner plans in open space (the paper).
     planner_map: bool = False
@@ -124,6 +133,12 @@ class Scenario:
         """Normalise the ranges (inf / -1 / 'inf' = unlimited) and validate everything."""
         self.comm_ranges = [parse_range(r) for r in self.comm_ranges]
         self.validate()
+        obstacles = self.obstacle_map()
+        cluttered = bool(len(obstacles.circles) or len(obstacles.segments))
+        if self.navigation == 'auto':
+            self.navigation = 'vfh' if cluttered else 'direct'
+        elif self.navigation == 'direct' and cluttered:
+            warnings.warn(f'{self.name}: {DIRECT_AMONG_OBSTACLES}', stacklevel=3)
 
     def validate(self) -> None:
         """Raise ValueError with a clear reason when the scenario cannot run."""
