@@ -58,6 +58,37 @@ def test_path_travel_distances_are_the_geodesic_ones_and_walls_are_unreachable()
     assert math.isclose(distance[3], 10.0)
 
 
+def test_path_travel_computes_a_robots_paths_only_when_asked_and_rows_pick_robots():
+    grid, occupied = _wall_world()
+    space = FreeSpace(grid, occupied)
+    robots = np.array([[20.5, 10.5], [40.5, 30.5], [10.5, 40.5]])
+    travel = PathTravel(space, robots)
+    points = np.array([[30.5, 10.5], [25.5, 40.5], [20.5, 10.5]])
+    reach = np.array([[1.0, 4.0, 9.0]])
+    part = travel.positions(points, reach, np.array([2]))
+    assert [tree is None for tree in travel._trees] == [True, True, False]
+    whole = PathTravel(space, robots)
+    assert np.array_equal(part[0], whole.positions(points, np.repeat(reach, 3, 0))[2])
+    assert np.array_equal(travel.distance(points, np.array([2, 0])),
+                          whole.distance(points)[[2, 0]])
+
+
+def test_fixed_robots_are_scored_at_their_goal_only_and_the_plan_is_unchanged():
+    # a robot held at its goal (inactive) gets the same plan for the others whether or not
+    # its coverage of every other candidate is computed (plan_team computes only its goal)
+    config = HorizonConfig(cover_radius=7.5, horizon=6.0, lead_times=(0.0, 3.0, 6.0))
+    robots = np.array([[10.0, 10.0], [14.0, 10.0], [40.0, 40.0]])
+    targets = np.array([[12.0, 11.0], [30.0, 35.0], [45.0, 44.0]])
+    v = np.array([[0.5, 0.0], [0.0, -0.5], [0.0, 0.0]])
+    previous = np.array([[np.nan, np.nan], [np.nan, np.nan], [40.5, 40.0]])
+    held = np.array([True, True, False])
+    goals, _ = plan_team(robots, np.ones(3), targets, v, (0.0, 0.0, 50.0, 50.0), config,
+                         previous, active=held)
+    assert np.array_equal(goals[2], previous[2])
+    # the robot held next to the third target covers it: nobody else drives there
+    assert all(np.hypot(*(g - targets[2])) > 7.5 for g in goals[:2])
+
+
 def test_positions_on_the_way_follow_the_path_around_the_wall():
     grid, occupied = _wall_world()
     space = FreeSpace(grid, occupied)

@@ -117,20 +117,21 @@ def candidates(robots_xy: np.ndarray, targets_xy: np.ndarray, targets_v: np.ndar
 
 
 def coverage(robots_xy: np.ndarray, speeds: np.ndarray, cand: np.ndarray, pred: np.ndarray,
-             times: np.ndarray, radius: float, travel=None) -> np.ndarray:
+             times: np.ndarray, radius: float, travel=None,
+             rows: Optional[np.ndarray] = None) -> np.ndarray:
     """
     Return cov (M, K, H, N): robot m driving to candidate k sees target n at step h.
 
     Without travel, robots drive in a straight line; travel (e.g. a
     :class:`~region_tracking.core.occupancy.PathTravel` from these robots) gives their
-    positions on the way instead: ``travel.positions(cand, reach (M, H))`` -> (M, K, H, 2),
-    and when its ``sees(a, b)`` is not None a target counts only if the line to it is clear.
+    positions on the way instead: ``travel.positions(cand, reach (M, H), rows)`` ->
+    (M, K, H, 2), and when its ``sees(a, b)`` is not None a target counts only if the line to
+    it is clear. rows: which of travel's robots robots_xy are (indices; None: all of them).
     """
     if travel is not None:
         reach = np.asarray(speeds, dtype=float).reshape(-1, 1) * times[None, :]
-        pos = travel.positions(cand, reach)
-        d2 = ((pos[:, :, :, None, :] - pred[None, None, :, :, :]) ** 2).sum(axis=-1)
-        cov = d2 <= radius * radius
+        pos = travel.positions(cand, reach, rows)
+        cov = _within(pos, pred, radius)
         sees = getattr(travel, 'sees', None)
         if sees is not None:                  # walls hide targets: keep the pairs in sight
             m, k, h, n = np.nonzero(cov)
@@ -142,8 +143,14 @@ def coverage(robots_xy: np.ndarray, speeds: np.ndarray, cand: np.ndarray, pred: 
     reach = np.asarray(speeds, dtype=float).reshape(-1, 1, 1, 1) * times[None, None, :, None]
     frac = np.minimum(1.0, reach / np.maximum(dist, 1e-9))        # (M, K, H, 1)
     pos = robots + frac * delta                                   # (M, K, H, 2)
-    d2 = ((pos[:, :, :, None, :] - pred[None, None, :, :, :]) ** 2).sum(axis=-1)
-    return d2 <= radius * radius
+    return _within(pos, pred, radius)
+
+
+def _within(pos: np.ndarray, pred: np.ndarray, radius: float) -> np.ndarray:
+    """Return (M, K, H, N): position pos[m, k, h] within radius of target n at step h."""
+    dx = pos[:, :, :, None, 0] - pred[None, None, :, :, 0]
+    dy = pos[:, :, :, None, 1] - pred[None, None, :, :, 1]
+    return dx * dx + dy * dy <= radius * radius
 
 
 def plan_team(robots_xy: np.ndarray, speeds: np.ndarray, targets_xy: np.ndarray,
@@ -160,11 +167,12 @@ def plan_team(robots_xy: np.ndarray, speeds: np.ndarray, targets_xy: np.ndarray,
     unreachable (inf: in a wall, or no path), so no goal falls inside a building.
 
     previous (M, 2) are last goals (NaN rows: none); weights (N,) the worth of each target
-    (e.g. lower for a stale one); bonus(cand) -> (K,) an extra worth per candidate; active
-    (M,) False for robots whose goal is fixed to their previous goal (they are only
-    predicted, e.g. teammates heard of long ago); bonus may also return (M, K), a worth per
-    robot and candidate. Robots with nothing to gain stay on their
-    previous goal (or where they are) unless the bonus moves them.
+    (e.g. lower for a stale one); bonus(cand, rows) -> (K,) an extra worth per candidate, or
+    (len(rows), K) a worth per candidate for each robot of rows (the indices of the movable
+    robots); active (M,) False for robots whose goal is fixed to their previous goal (they
+    are only predicted, e.g. teammates heard of long ago, and their coverage is computed at
+    that goal only). Robots with nothing to gain stay on their previous goal (or where they
+    are) unless the bonus moves them.
     """
     robots = np.asarray(robots_xy, dtype=float).reshape(-1, 2)
     m_count = len(robots)
@@ -183,37 +191,51 @@ def plan_team(robots_xy: np.ndarray, speeds: np.ndarray, targets_xy: np.ndarray,
     pred = predict(xy, vel, times, bounds)
     w_t = np.ones(len(xy)) if weights is None else np.asarray(weights, dtype=float)
     worth = (config.durations() * config.discount ** times)[:, None] * w_t[None, :]
-    cov = coverage(robots, speeds, cand, pred, times, config.cover_radius, travel)
-    extra_worth = np.zeros((m_count, k_count))
-    if bonus is not None:
-        extra_worth = np.broadcast_to(np.asarray(bonus(cand), dtype=float), (m_count, k_count))
-    if travel is not None:
-        # a candidate a robot cannot reach is never its choice (staying is always reachable)
-        blocked = ~np.isfinite(travel.distance(cand))
-        extra_worth = np.where(blocked, -math.inf, extra_worth)
+    movable = np.ones(m_count, dtype=bool) if active is None else np.asarray(active, bool)
+    moving = np.flatnonzero(movable)
     # index of each robot's previous goal (and own position) among the candidates
     keep = np.arange(m_count)                                     # own position: stay
     if prev is not None:
         finite = np.flatnonzero(np.isfinite(prev).all(axis=1))
         keep[finite] = m_count + np.arange(len(finite))
-    movable = np.ones(m_count, dtype=bool) if active is None else np.asarray(active, bool)
+    # what each robot would see: every candidate for the movable robots, only the goal they
+    # keep for the fixed ones (they never choose)
+    cov = coverage(robots[moving], np.asarray(speeds, dtype=float)[moving], cand, pred, times,
+                   config.cover_radius, travel, moving)
+    fixed_cov = {int(j): coverage(robots[j:j + 1], np.asarray(speeds, dtype=float)[j:j + 1],
+                                  cand[keep[j]:keep[j] + 1], pred, times, config.cover_radius,
+                                  travel, np.array([j]))[0, 0]
+                 for j in np.flatnonzero(~movable)}
+    row_of = {int(m): r for r, m in enumerate(moving)}
+    extra_worth = np.zeros((len(moving), k_count))
+    if bonus is not None:
+        extra_worth = np.broadcast_to(np.asarray(bonus(cand, moving), dtype=float),
+                                      (len(moving), k_count))
+    if travel is not None and len(moving):
+        # a candidate a robot cannot reach is never its choice (staying is always reachable)
+        blocked = ~np.isfinite(travel.distance(cand, moving))
+        extra_worth = np.where(blocked, -math.inf, extra_worth)
     choice = keep.copy()
     total = float(worth.sum()) or 1.0
 
-    flat = cov.reshape(m_count, k_count, -1).astype(np.float64)  # (M, K, H*N)
+    flat = cov.reshape(len(moving), k_count, len(times) * len(xy)).astype(np.float64)
     worth_flat = worth.ravel()
 
     def score_with(m: int, others: np.ndarray) -> np.ndarray:
         # worth of the union = worth of the others + worth of what only m would add
         seen = others.ravel()
         base = float(worth_flat[seen].sum())
-        return base + flat[m] @ np.where(seen, 0.0, worth_flat) + extra_worth[m]
+        r = row_of[m]
+        return base + flat[r] @ np.where(seen, 0.0, worth_flat) + extra_worth[r]
+
+    def sees(j: int, k: int) -> np.ndarray:
+        return fixed_cov[j] if j in fixed_cov else cov[row_of[j], k]
 
     def others_of(m: int, picks: np.ndarray, placed: np.ndarray) -> np.ndarray:
         seen = np.zeros((len(times), len(xy)), dtype=bool)
         for j in np.flatnonzero(placed):
             if j != m:
-                seen |= cov[j, picks[j]]
+                seen |= sees(int(j), picks[j])
         return seen
 
     # greedy start: fixed robots first, then the biggest gain
@@ -234,7 +256,7 @@ def plan_team(robots_xy: np.ndarray, speeds: np.ndarray, targets_xy: np.ndarray,
     if prev is not None:
         has_previous = np.isfinite(prev).all(axis=1)
     for _ in range(max(1, int(config.rounds))):
-        for m in np.flatnonzero(movable):
+        for m in moving:
             values = score_with(m, others_of(m, choice, everyone))
             k = int(np.argmax(values))
             margin = config.switch_margin * total if has_previous[m] else 0.0

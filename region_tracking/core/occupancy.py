@@ -275,16 +275,42 @@ class PathTravel:
 
     def __init__(self, space: FreeSpace, robots_xy: np.ndarray,
                  line_of_sight: bool = False) -> None:
-        """Compute the shortest paths from every robot (robots_xy (M, 2))."""
+        """Keep the robots (robots_xy (M, 2)); each one's shortest paths on first use."""
         self.space = space
         self.sees = space.clear if line_of_sight else None
         self.robots = np.asarray(robots_xy, dtype=float).reshape(-1, 2)
         grid = space.grid
-        trees = [space.shortest_paths(float(x), float(y)) for x, y in self.robots]
-        self._dist = [d.ravel() for d, _ in trees]
-        self._pred = [p.ravel() for _, p in trees]
+        self._trees: list = [None] * len(self.robots)
+        self._chain: list = [None] * len(self.robots)
         self._cx = np.tile(grid.xs(), grid.ny)
         self._cy = np.repeat(grid.ys(), grid.nx)
+
+    def _tree(self, m: int) -> tuple[np.ndarray, np.ndarray]:
+        """Return robot m's (distance, predecessor), flat; one Dijkstra the first time."""
+        if self._trees[m] is None:
+            dist, pred = self.space.shortest_paths(*(float(c) for c in self.robots[m]))
+            self._trees[m] = (dist.ravel(), pred.ravel())
+        return self._trees[m]
+
+    def _chains(self, m: int) -> tuple:
+        """
+        Return robot m's tree with a sentinel cell (index = cell count) standing for itself.
+
+        (up: each cell's predecessor, the start cell and the sentinel -> the sentinel; path
+        length, x and y of each cell, the sentinel at the robot with length 0); kept.
+        """
+        if self._chain[m] is None:
+            dist, pred = self._tree(m)
+            size = len(self._cx)
+            rx, ry = self.robots[m]
+            self._chain[m] = (np.append(np.where(pred >= 0, pred, size), size),
+                              np.append(dist, 0.0), np.append(self._cx, rx),
+                              np.append(self._cy, ry))
+        return self._chain[m]
+
+    def _rows(self, rows: Optional[np.ndarray]) -> np.ndarray:
+        return (np.arange(len(self.robots)) if rows is None
+                else np.asarray(rows, dtype=int).reshape(-1))
 
     def _cells(self, points: np.ndarray) -> np.ndarray:
         g = self.space.grid
@@ -294,39 +320,48 @@ class PathTravel:
                        g.ny - 1)
         return rows * g.nx + cols
 
-    def _at_robot(self, points: np.ndarray) -> np.ndarray:
-        """Return (M, K): point k is robot m's own position."""
-        return np.hypot(points[None, :, 0] - self.robots[:, None, 0],
-                        points[None, :, 1] - self.robots[:, None, 1]) <= 1e-3
+    def _at_robot(self, points: np.ndarray, rows: np.ndarray) -> np.ndarray:
+        """Return (len(rows), K): point k is robot rows[i]'s own position."""
+        robots = self.robots[rows]
+        return np.hypot(points[None, :, 0] - robots[:, None, 0],
+                        points[None, :, 1] - robots[:, None, 1]) <= 1e-3
 
-    def distance(self, points: np.ndarray) -> np.ndarray:
-        """Return (M, K) path lengths from each robot to each point (inf: unreachable)."""
+    def distance(self, points: np.ndarray, rows: Optional[np.ndarray] = None) -> np.ndarray:
+        """
+        Return (M, K) path lengths from each robot to each point (inf: unreachable).
+
+        rows: only these robots (indices), (len(rows), K); None: every robot.
+        """
+        rows = self._rows(rows)
         pts = np.asarray(points, dtype=float).reshape(-1, 2)
         cells = self._cells(pts)
         last = np.hypot(pts[:, 0] - self._cx[cells], pts[:, 1] - self._cy[cells])
-        out = np.array([d[cells] + last for d in self._dist]).reshape(len(self.robots), -1)
-        out[self._at_robot(pts)] = 0.0
+        out = np.array([self._tree(int(m))[0][cells] + last for m in rows]).reshape(
+            len(rows), -1)
+        out[self._at_robot(pts, rows)] = 0.0
         return out
 
-    def positions(self, points: np.ndarray, reach: np.ndarray) -> np.ndarray:
+    def positions(self, points: np.ndarray, reach: np.ndarray,
+                  rows: Optional[np.ndarray] = None) -> np.ndarray:
         """
         Return (M, K, H, 2): robot m after driving reach[m, h] metres along its path to point k.
 
         The path runs robot -> its start cell -> cell centres -> the point's cell -> the point,
         straight between them; a robot that arrives stops at the point, one that cannot reach
-        the point stays where it is.
+        the point stays where it is. rows: only these robots (indices; reach then has a row
+        per robot of rows); None: every robot.
         """
+        rows = self._rows(rows)
         pts = np.asarray(points, dtype=float).reshape(-1, 2)
-        reach = np.asarray(reach, dtype=float).reshape(len(self.robots), -1)
+        reach = np.asarray(reach, dtype=float).reshape(len(rows), -1)
         cells = self._cells(pts)
-        total = self.distance(pts)
+        total = self.distance(pts, rows)
         size = len(self._cx)                    # the sentinel index: the robot itself
         k = np.arange(len(pts))[:, None]
-        out = np.empty((len(self.robots), len(pts), reach.shape[1], 2))
-        for m, (dist, pred) in enumerate(zip(self._dist, self._pred)):
-            rx, ry = self.robots[m]
-            up = np.append(np.where(pred >= 0, pred, size), size)       # sentinel -> itself
-            ok = np.isfinite(total[m]) & (total[m] > 0.0)
+        out = np.empty((len(rows), len(pts), reach.shape[1], 2))
+        for i, m in enumerate(rows):
+            up, cd_of, cx_of, cy_of = self._chains(int(m))
+            ok = np.isfinite(total[i]) & (total[i] > 0.0)
             node = np.where(ok, cells, size)
             # the path backwards as cell indices: the point's cell, ..., the start cell
             chain: list[np.ndarray] = []
@@ -335,11 +370,11 @@ class PathTravel:
                 node = up[node]
             chain.append(node)
             nodes = np.array(chain)                                           # (L, K)
-            cx = np.vstack([pts[:, 0], np.append(self._cx, rx)[nodes]])       # (L + 1, K)
-            cy = np.vstack([pts[:, 1], np.append(self._cy, ry)[nodes]])
-            cd = np.vstack([np.where(ok, total[m], 0.0), np.append(dist, 0.0)[nodes]])
+            cx = np.vstack([pts[:, 0], cx_of[nodes]])                         # (L + 1, K)
+            cy = np.vstack([pts[:, 1], cy_of[nodes]])
+            cd = np.vstack([np.where(ok, total[i], 0.0), cd_of[nodes]])
             # first chain point (from the far end) no farther than the reach, and the one before
-            r = reach[m][None, None, :]                                          # (1, 1, H)
+            r = reach[i][None, None, :]                                          # (1, 1, H)
             idx = np.argmax(cd[:, :, None] <= r + 1e-12, axis=0)                 # (K, H)
             before = np.maximum(idx - 1, 0)
             d0, d1 = cd[idx, k], cd[before, k]
@@ -347,9 +382,9 @@ class PathTravel:
             wide = span > 1e-12
             frac = np.clip(np.where(wide, (r[0] - d0) / np.where(wide, span, 1.0), 0.0),
                            0.0, 1.0)
-            out[m, :, :, 0] = cx[idx, k] + frac * (cx[before, k] - cx[idx, k])
-            out[m, :, :, 1] = cy[idx, k] + frac * (cy[before, k] - cy[idx, k])
-            out[m, ~ok] = self.robots[m]
+            out[i, :, :, 0] = cx[idx, k] + frac * (cx[before, k] - cx[idx, k])
+            out[i, :, :, 1] = cy[idx, k] + frac * (cy[before, k] - cy[idx, k])
+            out[i, ~ok] = self.robots[m]
         return out
 
 

@@ -239,15 +239,16 @@ class HorizonCover(Strategy):
             mem.seen[(ys[:, None] - y) ** 2 + (xs[None, :] - x) ** 2 <= s.sensing_range ** 2] = now
         worth = s.explore_weight * np.clip((now - mem.seen) / s.explore_tau, 0.0, 1.0)
 
-        def bonus(cand: np.ndarray) -> np.ndarray:
-            """Worth (M, K) of each candidate's cell, discounted by each robot's travel."""
+        def bonus(cand: np.ndarray, rows: np.ndarray) -> np.ndarray:
+            """Worth (len(rows), K) of each candidate's cell, discounted by each robot's travel."""
             col = np.clip(((cand[:, 0] - xmin) / cell).astype(int), 0, nx - 1)
             row = np.clip(((cand[:, 1] - ymin) / cell).astype(int), 0, ny - 1)
             if travel is None:
-                distance = np.hypot(cand[None, :, 0] - plan_xy[:, None, 0],
-                                    cand[None, :, 1] - plan_xy[:, None, 1])
+                at = plan_xy[rows]
+                distance = np.hypot(cand[None, :, 0] - at[:, None, 0],
+                                    cand[None, :, 1] - at[:, None, 1])
             else:
-                distance = travel.distance(cand)          # inf (unreachable): worth 0
+                distance = travel.distance(cand, rows)    # inf (unreachable): worth 0
             return worth[row, col][None, :] * s.discount ** (distance / s.robot_speed)
 
         return bonus
