@@ -128,6 +128,10 @@
     #   position, and a lost track a wall hides is not dropped (no effect without a map;
     #   about doubles the plan time).
     cover_line_of_sight: false
+    # horizon_cover: with a map, a lost track a wall hides from the robots near it is kept
+    #   (remembered, fading) instead of dropped as missed, even without cover_line_of_sight
+    #   (no effect without a map).
+    cover_keep_hidden: false
     # horizon_cover: worth of space not seen lately.
     cover_explore: true
     # horizon_cover: worth of a long-unseen candidate, target-seconds. (range [0, 100])

@@ -53,7 +53,8 @@ free-space path (:class:`~region_tracking.core.occupancy.PathTravel`, one Dijkst
 per plan): travel times, the positions on the way and the exploration discount use the path
 length, and candidates in a wall or out of reach are never chosen; with ``cover_line_of_sight``
 a target behind a wall does not count as seen (and a lost track a wall hides from the robots
-is kept). Without a map, straight lines, as before.
+is kept; ``cover_keep_hidden`` keeps such tracks without the line-of-sight coverage).
+Without a map, straight lines, as before.
 """
 
 from __future__ import annotations
@@ -114,6 +115,10 @@ class HorizonCoverConfig:
                                 'does not count as seen from a position, and a lost track a '
                                 'wall hides is not dropped (no effect without a map; about '
                                 'doubles the plan time).')
+    keep_hidden: bool = param(False, 'horizon_cover: with a map, a lost track a wall hides '
+                              'from the robots near it is kept (remembered, fading) instead '
+                              'of dropped as missed, even without cover_line_of_sight (no '
+                              'effect without a map).')
     explore: bool = param(True, 'horizon_cover: worth of space not seen lately.')
     explore_weight: float = param(5.0, 'horizon_cover: worth of a long-unseen candidate, '
                                   'target-seconds.', low=0.0, high=100.0)
@@ -278,7 +283,7 @@ class HorizonCover(Strategy):
         for k, name in enumerate(names):
             if name != view.self_name:
                 mem.mates[name] = (now, positions[k].copy(), ctx.team.targets_of(name, now))
-        space = planner.free_space if s.line_of_sight else None
+        space = planner.free_space if (s.line_of_sight or s.keep_hidden) else None
         xy, v, weights = self._tracks(mem, current, positions, now, space)
         robots, active, plan_names = [positions], [np.ones(len(names), dtype=bool)], names[:]
         if s.plan_radius > 0.0 and len(names) > 1:
