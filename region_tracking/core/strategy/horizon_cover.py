@@ -53,7 +53,8 @@ free-space path (:class:`~region_tracking.core.occupancy.PathTravel`, one Dijkst
 per plan): travel times, the positions on the way and the exploration discount use the path
 length, and candidates in a wall or out of reach are never chosen; with ``cover_line_of_sight``
 a target behind a wall does not count as seen (and a lost track a wall hides from the robots
-is kept). Without a map, straight lines, as before.
+is kept; ``cover_keep_hidden`` keeps such tracks without the line-of-sight coverage).
+Without a map, straight lines, as before.
 """
 
 from __future__ import annotations
@@ -111,6 +112,10 @@ class HorizonCoverConfig:
                                 'does not count as seen from a position, and a lost track a '
                                 'wall hides is not dropped (no effect without a map; about '
                                 'doubles the plan time).')
+    keep_hidden: bool = param(False, 'horizon_cover: with a map, a lost track a wall hides '
+                              'from the robots near it is kept (remembered, fading) instead '
+                              'of dropped as missed, even without cover_line_of_sight (no '
+                              'effect without a map).')
     explore: bool = param(True, 'horizon_cover: worth of space not seen lately.')
     explore_weight: float = param(5.0, 'horizon_cover: worth of a long-unseen candidate, '
                                   'target-seconds.', low=0.0, high=100.0)
@@ -238,15 +243,16 @@ class HorizonCover(Strategy):
             mem.seen[(ys[:, None] - y) ** 2 + (xs[None, :] - x) ** 2 <= s.sensing_range ** 2] = now
         worth = s.explore_weight * np.clip((now - mem.seen) / s.explore_tau, 0.0, 1.0)
 
-        def bonus(cand: np.ndarray) -> np.ndarray:
-            """Worth (M, K) of each candidate's cell, discounted by each robot's travel."""
+        def bonus(cand: np.ndarray, rows: np.ndarray) -> np.ndarray:
+            """Worth (len(rows), K) of each candidate's cell, discounted by each robot's travel."""
             col = np.clip(((cand[:, 0] - xmin) / cell).astype(int), 0, nx - 1)
             row = np.clip(((cand[:, 1] - ymin) / cell).astype(int), 0, ny - 1)
             if travel is None:
-                distance = np.hypot(cand[None, :, 0] - plan_xy[:, None, 0],
-                                    cand[None, :, 1] - plan_xy[:, None, 1])
+                at = plan_xy[rows]
+                distance = np.hypot(cand[None, :, 0] - at[:, None, 0],
+                                    cand[None, :, 1] - at[:, None, 1])
             else:
-                distance = travel.distance(cand)          # inf (unreachable): worth 0
+                distance = travel.distance(cand, rows)    # inf (unreachable): worth 0
             return worth[row, col][None, :] * s.discount ** (distance / s.robot_speed)
 
         return bonus
@@ -276,7 +282,7 @@ class HorizonCover(Strategy):
         for k, name in enumerate(names):
             if name != view.self_name:
                 mem.mates[name] = (now, positions[k].copy(), ctx.team.targets_of(name, now))
-        space = planner.free_space if s.line_of_sight else None
+        space = planner.free_space if (s.line_of_sight or s.keep_hidden) else None
         xy, v, weights = self._tracks(mem, current, positions, now, space)
         robots, active, plan_names = [positions], [np.ones(len(names), dtype=bool)], names[:]
         if s.plan_radius > 0.0 and len(names) > 1:
