@@ -22,8 +22,9 @@ Three kinds of cycle, each on a fresh ROS domain of its own:
   to the process group, as a terminal sends it);
 - ``sim_team``: `ros2 run region_tracking sim_team` (its own process tree, 3 robots), SIGINT
   to the group mid-run;
-- ``pairs``: one `robot` process sent SIGTERM and SIGINT (either order) 0-100 ms apart,
-  as `timeout`, systemd or a terminal plus a supervisor deliver them.
+- ``pairs``: one `robot` process (the installed executable, no `ros2 run` around it) sent
+  SIGTERM and SIGINT (either order) 0-100 ms apart, as `timeout`, systemd or a terminal plus
+  a supervisor deliver them.
 
 Counted per cycle: exits by the stop deadline (nodes/exit_deadline.py's message), SIGKILLs or
 SIGTERMs sent by launch, tracebacks, non-zero exit codes (of launch, and of every node launch
@@ -118,9 +119,9 @@ def dump_native_stacks(group: int, path: str) -> None:
 
 
 def _stop_group(popen: subprocess.Popen, first: int = signal.SIGINT,
-                stacks: str = '') -> tuple[int, bool]:
-    """Signal popen's process group; wait; escalate only if it does not end. (code, escalated)."""
-    os.killpg(popen.pid, first)
+                stacks: str = '', group: bool = True) -> tuple[int, bool]:
+    """Signal popen's process group (or popen); wait; escalate only if it does not end."""
+    (os.killpg if group else os.kill)(popen.pid, first)
     try:
         return popen.wait(timeout=STACKS_AFTER), False
     except subprocess.TimeoutExpired:
@@ -189,10 +190,10 @@ class Cycles:
                                      stdin=subprocess.DEVNULL, start_new_session=True,
                                      cwd=env['ROS_HOME'], preexec_fn=_terminal_signals)
             planned = _wait_for(log, re.compile(plan_pattern), plans, 90.0)
-            if second:
-                os.killpg(popen.pid, first)
+            if second:          # a pair, as `timeout` or systemd send it: to the process
+                os.kill(popen.pid, first)
                 time.sleep(delay)
-                code, escalated = _stop_group(popen, second, log + '.stacks')
+                code, escalated = _stop_group(popen, second, log + '.stacks', group=False)
             else:
                 code, escalated = _stop_group(popen, first, log + '.stacks')
         with open(log, encoding='utf-8', errors='replace') as handle:
@@ -224,12 +225,13 @@ def measure(launch: int, sim_team: int, pairs: int, log_dir: str) -> dict:
         cycles.run('sim_team', ['ros2', 'run', 'region_tracking', 'sim_team',
                                 '--duration', '600'], i, r't = +(\d+)\.\d s  Observation', 2)
     index = 0
+    robot = os.path.join(install, 'region_tracking', 'lib', 'region_tracking', 'robot')
     for _ in range(pairs):
         for first, second in ((signal.SIGTERM, signal.SIGINT), (signal.SIGINT, signal.SIGTERM)):
             for delay in PAIR_DELAYS:
-                cycles.run('pairs', ['ros2', 'run', 'region_tracking', 'robot', '--ros-args',
-                                     '-r', '__ns:=/robot1'], index, r'robot /robot1 running',
-                           1, first=first, second=second, delay=delay)
+                cycles.run('pairs', [robot, '--ros-args', '-r', '__ns:=/robot1'], index,
+                           r'robot /robot1 (running)', 1, first=first, second=second,
+                           delay=delay)
                 index += 1
     return {'origin': origin, 'counts': {k: dict(v) for k, v in cycles.counts.items()},
             'faulty_logs': dict(cycles.examples)}

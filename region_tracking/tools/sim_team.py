@@ -46,10 +46,10 @@ from typing import Optional, Sequence
 
 from geometry_msgs.msg import PoseArray, PoseWithCovarianceStamped
 import rclpy
-from rclpy.executors import ExternalShutdownException
-from rclpy.node import Node
 from region_tracking.core.metrics import observation
 from region_tracking.core.planner import STRATEGIES
+from region_tracking.nodes import runtime
+from region_tracking.nodes.guard import GuardedNode
 from region_tracking.nodes.qos import RELIABLE_QOS, SENSOR_QOS
 from region_tracking.tools.processes import stop_process
 from rosgraph_msgs.msg import Clock
@@ -226,7 +226,7 @@ class RunningObservation:
             if self._duration > 0.0 else 0.0
 
 
-class Monitor(Node):
+class Monitor(GuardedNode):
     """Watch /clock, the sim's Observation, the true target count and every robot's pose."""
 
     def __init__(self, names: Sequence[str]) -> None:
@@ -325,15 +325,19 @@ def run(args: argparse.Namespace) -> dict:
               'seed': args.seed, 'duration': args.duration, 'observation': None,
               'sim_observation': None, 'bag': None, 'report': None, 'output': output,
               'lost': []}
-    rclpy.init(args=['sim_team'])
+    stop = runtime.init(['sim_team'])
     monitor = Monitor(names)
-    executor = rclpy.executors.SingleThreadedExecutor()
+    executor = runtime.make_executor()
     executor.add_node(monitor)
     children: list[Child] = []
+    start: Optional[float] = None
+
+    def running() -> bool:
+        return rclpy.ok() and not stop.requested.is_set()
 
     def spin(seconds: float) -> None:
         end = time.monotonic() + seconds
-        while rclpy.ok() and time.monotonic() < end:
+        while running() and time.monotonic() < end:
             executor.spin_once(timeout_sec=0.05)
 
     try:
@@ -365,7 +369,7 @@ def run(args: argparse.Namespace) -> dict:
             print(f"sim_team: live view on {result['live']} "
                   '(Foxglove app or web: Open connection -> Foxglove WebSocket)', flush=True)
         deadline = time.monotonic() + args.startup_timeout
-        while rclpy.ok() and (monitor.clock is None or len(monitor.seen) < len(names)):
+        while running() and (monitor.clock is None or len(monitor.seen) < len(names)):
             spin(0.2)
             dead = [c.name for c in children if not c.alive()]
             if dead or time.monotonic() > deadline:
@@ -374,13 +378,15 @@ def run(args: argparse.Namespace) -> dict:
                 raise RuntimeError(f'start-up failed: {why}\n' +
                                    ''.join(f'--- {c.name}\n{c.tail()}' for c in children
                                            if c.name in dead or c.name in missing))
+        if not running():
+            raise RuntimeError('start-up interrupted')
         start = monitor.clock
         if start is None:                # rclpy shut down before the first /clock
             raise RuntimeError('start-up interrupted before the sim clock started')
         monitor.begin(start)
         print(f'sim_team: all {len(names)} robots up at sim t = {start:.1f} s', flush=True)
         last_print = start
-        while rclpy.ok() and monitor.sim_time() < start + args.duration:
+        while running() and monitor.sim_time() < start + args.duration:
             spin(0.2)
             if not sim.alive():
                 raise RuntimeError('sim_world exited\n' + sim.tail())
@@ -394,18 +400,17 @@ def run(args: argparse.Namespace) -> dict:
                 obs = monitor.observation_since(start)
                 print(f'  t = {last_print - start:6.1f} s  Observation so far '
                       f'{obs if obs is not None else float("nan"):5.1f} %', flush=True)
+        if not running():
+            print('sim_team: interrupted: the Observation so far', flush=True)
         result['observation'] = monitor.observation_since(start)
         result['sim_observation'] = monitor.sim_observation
-    except (KeyboardInterrupt, ExternalShutdownException):
-        result['observation'] = monitor.observation_since(monitor.clock or 0.0) \
-            if monitor.clock is not None else None
-        print('sim_team: interrupted', flush=True)
     finally:
         for child in children:           # recorder first, so the bag ends with the run
             child.stop()
-        monitor.destroy_node()
         executor.shutdown()
-        rclpy.try_shutdown()
+        executor.remove_node(monitor)
+        executor = None                  # dropped before the node: runtime.spin_nodes says why
+        runtime.teardown([monitor])
     if not args.no_record and os.path.isfile(os.path.join(bag, 'metadata.yaml')):
         result['bag'] = bag
         if not args.no_report:
