@@ -104,7 +104,9 @@ def make_executor(context=None):
 class StopRequest:
     """SIGINT and SIGTERM as a flag: the first asks the spin loop to stop; later ones: noted."""
 
-    def __init__(self) -> None:
+    def __init__(self, deadline: bool = True) -> None:
+        """Make the flag; deadline False: no stacks at 4 s and no exit at 10 s (supervisors)."""
+        self.deadline = deadline
         self.requested = threading.Event()
         #: Set by a second stop signal (`ros2 launch` forwarding its own, a second Ctrl-C).
         self.repeated = threading.Event()
@@ -123,6 +125,8 @@ class StopRequest:
             return
         self.requested.set()
         STOPPING.set()
+        if not self.deadline:
+            return
         # A clean-up that hangs prints every thread's stack once, so the cause can be read
         # from the log, and ends the process a little later with its own exit code.
         faulthandler.dump_traceback_later(STOP_STACKS_AFTER, exit=False)
@@ -133,9 +137,14 @@ class StopRequest:
             after=STOP_EXIT_AFTER, code=exit_deadline.DEADLINE_EXIT_CODE))
 
 
-def init(args: Optional[list] = None) -> StopRequest:
-    """Initialise rclpy without its signal handlers; return the installed StopRequest."""
-    stop = StopRequest()
+def init(args: Optional[list] = None, deadline: bool = True) -> StopRequest:
+    """
+    Initialise rclpy without its signal handlers; return the installed StopRequest.
+
+    deadline False is for a supervisor of processes with deadlines of their own (sim_team):
+    its stop waits for them, and may write a report after.
+    """
+    stop = StopRequest(deadline)
     stop.install()
     rclpy.init(args=args, signal_handler_options=SignalHandlerOptions.NO)
     return stop

@@ -325,7 +325,7 @@ def run(args: argparse.Namespace) -> dict:
               'seed': args.seed, 'duration': args.duration, 'observation': None,
               'sim_observation': None, 'bag': None, 'report': None, 'output': output,
               'lost': []}
-    stop = runtime.init(['sim_team'])
+    stop = runtime.init(['sim_team'], deadline=False)   # its children have theirs
     monitor = Monitor(names)
     executor = runtime.make_executor()
     executor.add_node(monitor)
