@@ -486,7 +486,7 @@ def test_readme_shows_the_lines_these_tests_run():
 # -- without the tools -----------------------------------------------------------------------
 
 def test_without_tf2_msgs_a_process_says_so_once(ros_env):
-    """A venv from PyPI alone has no tf2_msgs: the robot runs without TF and says so once."""
+    """A venv from PyPI alone has no tf2_msgs: each process runs without TF, says so once."""
     try:
         import tf2_msgs  # noqa: F401
         pytest.skip('tf2_msgs is importable in this interpreter')
@@ -495,8 +495,11 @@ def test_without_tf2_msgs_a_process_says_so_once(ros_env):
     robot = ros_env.start_module('region_tracking.nodes.robot', '--with-driver', '--ros-args',
                                  '-r', '__ns:=/r9', '-p', 'port:=/nonexistent/tty')
     robot.wait_for(r'planner of /r9', timeout=90)
+    robot.wait_for(r'RMP not reachable', timeout=90)
     time.sleep(1.0)
-    assert robot.output.count('tf2_msgs cannot be imported') == 1, robot.output[-3000:]
+    # two processes: the robot's (its localizer says it) and the driver's own
+    said = re.findall(r'\[r9\.(\w+)\]: tf2_msgs cannot be imported', robot.output)
+    assert sorted(said) == ['localizer', 'rmp_driver'], robot.output[-3000:]
     assert robot.stop() == 0 and 'Traceback' not in robot.output, robot.output[-3000:]
 
 
