@@ -91,6 +91,21 @@ def cycle(handlers: str, processes: int, topics: int, domain: int) -> list[int]:
     return codes
 
 
+def run() -> list:
+    """Benchmark entry for run_all.py: 3 cycles of 8 processes, with and without handlers."""
+    rows = []
+    for kind in ('default', 'none'):
+        counts: collections.Counter = collections.Counter()
+        for c in range(3):
+            counts.update(str(code) for code in cycle(kind, 8, 15, 150 + c))
+        crashed = sum(v for k, v in counts.items() if k not in ('0',))
+        rows.append({'name': f'teardown at a group stop, {kind} QoS event handlers '
+                             '(24 processes)', 'value': crashed, 'unit': 'unclean exits',
+                     'goal': '0' if kind == 'none' else '', 'met': (crashed == 0)
+                     if kind == 'none' else None, 'note': json.dumps(dict(counts))})
+    return rows
+
+
 def main(argv=None) -> int:
     """Run the cycles for both handler settings; print and write the counts."""
     parser = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
