@@ -65,6 +65,18 @@ def _claim_domain() -> tuple[int, int]:
     raise RuntimeError('no free ROS_DOMAIN_ID for the test')
 
 
+def json_messages(lines) -> list[dict]:
+    """Return the JSON messages among a topic echo's output lines (one per '{' line)."""
+    out = []
+    for line in lines:
+        if line.startswith('{'):
+            try:
+                out.append(json.loads(line))
+            except ValueError:
+                pass
+    return out
+
+
 class RosProcess:
     """A child process whose merged stdout/stderr lines are collected in the background."""
 
@@ -115,14 +127,7 @@ class RosProcess:
 
     def messages(self) -> list[dict]:
         """Return the JSON messages a topic echo printed so far (one per '{' line)."""
-        out = []
-        for line in list(self.lines):
-            if line.startswith('{'):
-                try:
-                    out.append(json.loads(line))
-                except ValueError:
-                    pass
-        return out
+        return json_messages(list(self.lines))
 
     def wait_message(self, predicate: Callable[[list[dict]], bool],
                      timeout: float = 60.0) -> list[dict]:

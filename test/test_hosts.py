@@ -25,7 +25,6 @@ ROS_STATIC_PEERS). Skipped, with the reason, where namespaces cannot be made (no
 bridge or htb). Every namespace is deleted at the end, also when a test fails.
 """
 
-import json
 import math
 import os
 import subprocess
@@ -36,6 +35,7 @@ import pytest
 from region_tracking.nodes.team_transport import write_profile
 from region_tracking.tools import hosts as hostlib
 from region_tracking.tools.host_team import HostTeam, LoggedProcess
+from ros_harness import json_messages
 
 REASON = hostlib.unavailable_reason()
 pytestmark = [pytest.mark.ros,
@@ -96,14 +96,7 @@ def echo_on(hosts, team, host, topic, type_name, tmp_path) -> LoggedProcess:
 
 def messages(proc: LoggedProcess) -> list:
     """Return the JSON messages proc printed so far."""
-    out = []
-    for line in proc.lines():
-        if line.startswith('{'):
-            try:
-                out.append(json.loads(line))
-            except ValueError:
-                pass
-    return out
+    return json_messages(proc.lines())
 
 
 def test_team_plans_across_hosts(team_on_hosts):
