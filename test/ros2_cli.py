@@ -184,6 +184,11 @@ class Ros2:
                           timeout=60)
         return [line.strip() for line in result.stdout.splitlines() if line.startswith('/')]
 
+    def daemon_nodes(self, *options: str) -> list[str]:
+        """Return the node names the ros2 daemon (a peer that stays) knows; starts it."""
+        result = self.run('ros2', 'node', 'list', *options, timeout=60)
+        return [line.strip() for line in result.stdout.splitlines() if line.startswith('/')]
+
     def wait_nodes(self, names, timeout: float = 90.0) -> list[str]:
         """Poll the graph until every node in names is there; return the last list seen."""
         deadline = time.monotonic() + timeout

@@ -40,6 +40,7 @@ import time
 
 import pytest
 from region_tracking.nodes.exit_deadline import EXIT_MARK
+from region_tracking.nodes.runtime import KEEPER_PREFIX
 
 pytestmark = pytest.mark.ros
 
@@ -298,9 +299,22 @@ def test_ros2_run_from_readme(ros2):
     try:
         ros2.wait_nodes(['/robot1/planner'], timeout=120)
         assert 'value is: local_gradient' in param_get(ros2, '/robot1/planner', 'strategy')
+        deadline = time.monotonic() + 60
+        while '/robot1/planner' not in ros2.daemon_nodes() and time.monotonic() < deadline:
+            time.sleep(0.5)
     finally:
         code = ros2.interrupt(planner)
     assert_clean_exit(planner, code, README_PLANNER_RUN)
+    # The stopped node leaves the graph of a peer that stays (the daemon) by its own
+    # withdrawal, not by its participant's lease: runtime.keep_participant keeps only that
+    # participant, under a hidden node that `ros2 node list` does not show, which the
+    # daemon still lists (--all) when the planner is gone.
+    stopped = time.monotonic()
+    while '/robot1/planner' in ros2.daemon_nodes() and time.monotonic() < stopped + 60:
+        time.sleep(0.5)
+    hidden = ros2.daemon_nodes('--all')
+    assert '/robot1/planner' not in hidden, hidden
+    assert any(name.startswith('/' + KEEPER_PREFIX) for name in hidden), hidden
 
 
 # -- one launched team, several checks ------------------------------------------------------

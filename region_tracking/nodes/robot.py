@@ -190,7 +190,7 @@ def main(args: Optional[list[str]] = None) -> int:
     if driver is not None:
         robot.create_timer(1.0, driver.check)
     try:
-        runtime.spin_nodes(nodes, stop)
+        runtime.spin_nodes(nodes, stop, exiting=args is None)
     finally:
         if driver is not None:
             driver.stop()

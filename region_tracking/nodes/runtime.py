@@ -28,7 +28,8 @@ How every process of the package runs: its executor, its stop signals, start-up 
 - **Teardown**, in the main thread, in this order: the executor is shut down, the nodes
   are removed from it and it is dropped (an EventsExecutor's queued events hold the nodes'
   handles: ``destroy_node()`` would wait for them for ever, spinning with the GIL held);
-  then each node (the last one takes the DDS participant with it), then the context.
+  then each node, then the context. A process that is about to exit keeps its DDS
+  participant (:func:`keep_participant`): deleting it can livelock inside Fast DDS 2.14.
   A process's own main() (``main()`` with no arguments: console scripts, ``python -m``)
   then ends at once with its exit code (:func:`finish`): Python's finalization (module
   teardown and garbage collection of numpy, scipy and rclpy) holds no ROS resource, and
@@ -77,6 +78,9 @@ STOP_EXIT_MESSAGE = ('[ERROR] [{process}] ' + exit_deadline.EXIT_MARK + ' {after
 
 #: Under `ros2 launch`, the longest wait after the teardown for launch's own stop signal, s.
 LAUNCH_LINGER = 2.0
+
+#: Name prefix of the hidden node that keeps an exiting process's DDS participant.
+KEEPER_PREFIX = '_participant_keeper_'
 
 #: Set once a stop signal came: threads that outlive the executor, such as the RMP driver's
 #: keep-alive, read it to command zero at once instead of the last command.
@@ -150,15 +154,21 @@ def init(args: Optional[list] = None, deadline: bool = True) -> StopRequest:
     return stop
 
 
-def spin_nodes(nodes: Sequence[Node], stop: StopRequest) -> None:
-    """Spin nodes on a new executor until a stop signal, then destroy them and shut down."""
+def spin_nodes(nodes: Sequence[Node], stop: StopRequest, exiting: bool = False,
+               done: Optional[Callable[[], bool]] = None) -> None:
+    """
+    Spin nodes on a new executor until a stop signal (or done()), then tear them down.
+
+    exiting True: the process ends right after (:func:`finish`), so its DDS participant is
+    kept (:func:`keep_participant`).
+    """
     executor = make_executor()
     try:
         if nodes:
             watch_clock(nodes[0])  # one voice per process: its nodes share the /clock topic
         for node in nodes:
             executor.add_node(node)
-        while rclpy.ok() and not stop.requested.is_set():
+        while rclpy.ok() and not stop.requested.is_set() and not (done and done()):
             executor.spin_once(timeout_sec=SPIN_SLICE)
     except ExternalShutdownException:
         pass
@@ -172,17 +182,52 @@ def spin_nodes(nodes: Sequence[Node], stop: StopRequest) -> None:
             # queued events keep the nodes' handles in use until it is gone, and
             # destroy_node() then waits for them for ever, holding the GIL.
             del executor
-            teardown(nodes)
+            teardown(nodes, exiting)
 
 
-def teardown(nodes: Sequence[Node]) -> None:
-    """Destroy the nodes (no executor holds them any more), shut the context down."""
+def teardown(nodes: Sequence[Node], exiting: bool = False) -> None:
+    """
+    Destroy the nodes (no executor holds them any more), shut the context down.
+
+    exiting True (the process ends right after): the DDS participant is kept.
+    """
     try:
+        if exiting and nodes:
+            keep_participant()
         for node in nodes:
             node.destroy_node()
     finally:
         rclpy.try_shutdown()
         faulthandler.cancel_dump_traceback_later()
+
+
+_KEPT: list[Node] = []
+
+
+def keep_participant() -> None:
+    """
+    Keep this process's DDS participant to its exit: a hidden node that is never destroyed.
+
+    rmw_fastrtps deletes the participant with the process's last node, and Fast DDS 2.14
+    first calls ``DomainParticipant::set_listener(nullptr)``, which waits for discovery
+    callbacks in flight with a ``steady_clock::time_point::max()`` deadline. The wheels'
+    build (glibc 2.28: no ``pthread_cond_clockwait``) makes libstdc++ convert that deadline
+    to the system clock, where it overflows into the past: the wait returns at once and
+    loops, re-taking the participant's listener mutex, which the callback in flight needs
+    to finish. When a whole team stops at once (discovery callbacks for every leaving
+    teammate) that livelock held processes past the stop deadline (docs/runtime.md#stops).
+    With the participant kept, every node is still destroyed (its publishers,
+    subscriptions and services withdrawn from the peers, the node gone from their graph);
+    only the empty participant lapses in the peers after its lease, as a powered-off
+    robot's does. For a process that exits right after: nothing ever destroys the node.
+    """
+    try:
+        _KEPT.append(rclpy.create_node(
+            f'{KEEPER_PREFIX}{os.getpid()}', use_global_arguments=False,
+            enable_rosout=False, start_parameter_services=False))
+    except Exception as error:  # e.g. the context was shut down from outside: plain teardown
+        print(f'[WARN] the DDS participant is deleted with the last node ({error})',
+              file=sys.stderr)
 
 
 def run_node(factory: Callable[[], Node], args: Optional[list] = None) -> int:
@@ -202,7 +247,7 @@ def run_node(factory: Callable[[], Node], args: Optional[list] = None) -> int:
     except BaseException:
         teardown([])
         raise
-    spin_nodes([node], stop)
+    spin_nodes([node], stop, exiting=args is None)
     return finish(0, args, stop)
 
 

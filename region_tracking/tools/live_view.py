@@ -364,10 +364,10 @@ def main(argv: Optional[list[str]] = None) -> int:
     print(f'live_view: serving on {node.url} (Foxglove: Open connection -> Foxglove '
           'WebSocket)', flush=True)
     try:
-        runtime.spin_nodes([node], stop)
+        runtime.spin_nodes([node], stop, exiting=argv is None)
     finally:
         node.close()
-    return 0
+    return runtime.finish(0, argv, stop)
 
 
 if __name__ == '__main__':

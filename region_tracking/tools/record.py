@@ -38,10 +38,10 @@ from typing import Iterable, Optional
 import rclpy
 from rclpy.clock import Clock, ClockType
 from rclpy.event_handler import SubscriptionEventCallbacks
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.qos import (QoSDurabilityPolicy, QoSHistoryPolicy, QoSProfile,
                        QoSReliabilityPolicy)
+from region_tracking.nodes import runtime
 from region_tracking.tools.topic import message_class
 from rosbags.interfaces import (Qos, QosDurability, QosHistory, QosLiveliness,
                                 QosReliability, QosTime)
@@ -235,32 +235,25 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
 
 def main(argv: Optional[list[str]] = None) -> int:
     """Record until SIGINT/SIGTERM or --duration, then close the bag."""
+    exiting = argv is None
     argv = sys.argv[1:] if argv is None else list(argv)
     args = parse_args(rclpy.utilities.remove_ros_args(['record'] + argv)[1:])
     if args.duration < 0:
         print('[FATAL] --duration must be >= 0', file=sys.stderr)
         return 2
-    rclpy.init(args=['record'] + argv)
+    stop = runtime.init(['record'] + argv)
     try:
         recorder = Recorder(args.output, args.topic or DEFAULT_PATTERNS, args.all,
                             args.duration)
     except FileExistsError as error:
         print(f'[FATAL] {error}', file=sys.stderr)
-        rclpy.try_shutdown()
+        runtime.teardown([])
         return 2
-    executor = rclpy.executors.SingleThreadedExecutor()
-    executor.add_node(recorder)
     try:
-        while rclpy.ok() and not recorder.done:
-            executor.spin_once(timeout_sec=0.2)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
+        runtime.spin_nodes([recorder], stop, exiting=exiting, done=lambda: recorder.done)
     finally:
         recorder.close()
-        recorder.destroy_node()
-        executor.shutdown()
-        rclpy.try_shutdown()
-    return 0
+    return runtime.finish(0, None if exiting else argv, stop)
 
 
 if __name__ == '__main__':

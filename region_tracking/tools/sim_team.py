@@ -313,8 +313,13 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     return args
 
 
-def run(args: argparse.Namespace) -> dict:
-    """Run the team as the arguments say; return the result (also printed as JSON)."""
+def run(args: argparse.Namespace, exiting: bool = False) -> dict:
+    """
+    Run the team as the arguments say; return the result (also printed as JSON).
+
+    exiting True: the process ends right after (runtime.finish), so its DDS participant
+    is kept (runtime.keep_participant).
+    """
     stamp = datetime.datetime.now().strftime('%Y%m%d_%H%M%S')
     output = os.path.abspath(args.output or os.path.join(ROOT, 'output', f'sim_team_{stamp}'))
     logs = os.path.join(output, 'logs')
@@ -410,7 +415,7 @@ def run(args: argparse.Namespace) -> dict:
         executor.shutdown()
         executor.remove_node(monitor)
         executor = None                  # dropped before the node: runtime.spin_nodes says why
-        runtime.teardown([monitor])
+        runtime.teardown([monitor], exiting)
     if not args.no_record and os.path.isfile(os.path.join(bag, 'metadata.yaml')):
         result['bag'] = bag
         if not args.no_report:
@@ -423,10 +428,10 @@ def main(argv: Optional[list[str]] = None) -> int:
     """Run the team, print the Observation; exit 1 if the run could not be made."""
     args = parse_args(sys.argv[1:] if argv is None else list(argv))
     try:
-        result = run(args)
+        result = run(args, exiting=argv is None)
     except RuntimeError as error:
         print(f'[FATAL] sim_team: {error}', file=sys.stderr, flush=True)
-        return 1
+        return runtime.finish(1, argv)
     obs, sim_obs = result['observation'], result['sim_observation']
     print(f'Observation: {obs:.1f} % over {args.duration:g} s '
           f'({args.robots} robots, {args.targets} targets, {args.strategy}, seed {args.seed})'
@@ -438,7 +443,7 @@ def main(argv: Optional[list[str]] = None) -> int:
     if result['report']:
         print(f"report: {result['report']}")
     print('result: ' + json.dumps(result), flush=True)
-    return 0 if obs is not None else 1
+    return runtime.finish(0 if obs is not None else 1, argv)
 
 
 if __name__ == '__main__':
