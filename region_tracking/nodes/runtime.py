@@ -81,6 +81,9 @@ LAUNCH_LINGER = 2.0
 
 #: Name prefix of the hidden node that keeps an exiting process's DDS participant.
 KEEPER_PREFIX = '_participant_keeper_'
+#: Environment variable: 0 deletes the participant with the last node (peers drop it at
+#: once; for a Fast DDS build without the livelock, and for benchmarks/bench_stops.py).
+KEEP_PARTICIPANT_ENV = 'REGION_TRACKING_KEEP_PARTICIPANT'
 
 #: Set once a stop signal came: threads that outlive the executor, such as the RMP driver's
 #: keep-alive, read it to command zero at once instead of the last command.
@@ -192,7 +195,7 @@ def teardown(nodes: Sequence[Node], exiting: bool = False) -> None:
     exiting True (the process ends right after): the DDS participant is kept.
     """
     try:
-        if exiting and nodes:
+        if exiting and nodes and os.environ.get(KEEP_PARTICIPANT_ENV, '1').strip() != '0':
             keep_participant()
         for node in nodes:
             node.destroy_node()
