@@ -156,13 +156,13 @@ def test_partition_and_heal(team_on_hosts):
     healed = time.time()
     heard = []
     for proc, mark, other in ((robot1, mark1, 'robot2'), (robot2, mark2, 'robot1')):
-        _, stamp, _ = proc.wait_for(f'teammate /{other} heard', 30.0, mark)
+        # rediscovered past the lease (a liveness bound: the re-merge time is a benchmark's,
+        # benchmarks/bench_radio_hosts.py --heal)
+        _, stamp, _ = proc.wait_for(f'teammate /{other} heard', 60.0, mark)
         heard.append(stamp - healed)
         plans_for(proc, 2, mark)
     print(f'partition of {PARTITION:.0f} s: teammates heard again {max(heard):.1f} s after the '
           'heal')
-    # Re-merge within the goal of the deployment guide, with room for a loaded machine.
-    assert max(heard) < 15.0, heard
     assert robot1.alive() and robot2.alive()
 
 

@@ -393,7 +393,12 @@ def run(args: argparse.Namespace, exiting: bool = False) -> dict:
         last_print = start
         while running() and monitor.sim_time() < start + args.duration:
             spin(0.2)
+            if not running():   # the stop signal reached the children too: they are leaving
+                break
             if not sim.alive():
+                time.sleep(1.0)     # a Ctrl-C that reached the sim first is ours too
+                if not running():
+                    break
                 raise RuntimeError('sim_world exited\n' + sim.tail())
             for name, child in robots.items():
                 if not child.alive() and name not in result['lost']:
