@@ -22,8 +22,10 @@ Several computers on one radio, on this machine: Linux network namespaces (root 
 - **the sim wire** (``sim=True``): the sim world is a host of its own, wired to the robots by
   a second bridge (``wire0`` on the sim, ``10.199.100.1/24``; ``eth1`` on each robot,
   ``10.199.100.<11+k>``) whose robot ports are isolated: a robot reaches the sim there, never
-  another robot. It stands in for a real robot's local sensors, so the sensor stream never
-  crosses the radio, radio faults leave it alone and it is counted apart. (One address for
+  another robot (another robot's wire address is an ``unreachable`` route on each robot: see
+  docs/deployment.md, "Addresses a teammate cannot reach"). It stands in for a real robot's
+  local sensors, so the sensor stream never crosses the radio, radio faults leave it alone
+  and it is counted apart. (One address for
   the sim: Fast DDS keeps at most 4 unicast locators of a remote participant, so a sim with
   one address per robot was unreachable from the fifth robot on.)
 - a private ``/dev/shm`` per host: a tmpfs in a mount namespace kept by a small holder
@@ -351,6 +353,15 @@ class Hosts:
                 world.wire_addresses[name] = f'{WIRE_NET}.1'
                 robot.wire_addresses['sim'] = f'{WIRE_NET}.{11 + k}'
                 _ip('-n', robot.netns, 'addr', 'add', f'{WIRE_NET}.{11 + k}/24', 'dev', 'eth1')
+            # Another robot's wire address is on-link but never answers ARP (isolated
+            # ports): Fast DDS's blocking UDP sends to it (every teammate announces it) would
+            # fill the socket's send buffer while ARP waits, and stall the whole process.
+            # A real robot has no route to a teammate's sensor link: say so at once.
+            for name in self.robots:
+                for other in self.robots:
+                    if other != name:
+                        _ip('-n', self.hosts[name].netns, 'route', 'add', 'unreachable',
+                            self.hosts[other].wire_addresses['sim'] + '/32')
         for host in self.hosts.values():
             host.boot()
 
