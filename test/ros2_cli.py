@@ -178,16 +178,17 @@ class Ros2:
         proc._reader.join(timeout=2.0)
         return proc.popen.returncode
 
+    def _node_list(self, *options: str) -> list[str]:
+        result = self.run('ros2', 'node', 'list', *options, timeout=60)
+        return [line.strip() for line in result.stdout.splitlines() if line.startswith('/')]
+
     def nodes(self, spin_time: float = 3.0) -> list[str]:
         """Return the node names in the graph (no daemon)."""
-        result = self.run('ros2', 'node', 'list', '--no-daemon', '--spin-time', str(spin_time),
-                          timeout=60)
-        return [line.strip() for line in result.stdout.splitlines() if line.startswith('/')]
+        return self._node_list('--no-daemon', '--spin-time', str(spin_time))
 
     def daemon_nodes(self, *options: str) -> list[str]:
         """Return the node names the ros2 daemon (a peer that stays) knows; starts it."""
-        result = self.run('ros2', 'node', 'list', *options, timeout=60)
-        return [line.strip() for line in result.stdout.splitlines() if line.startswith('/')]
+        return self._node_list(*options)
 
     def wait_nodes(self, names, timeout: float = 90.0) -> list[str]:
         """Poll the graph until every node in names is there; return the last list seen."""

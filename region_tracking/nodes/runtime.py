@@ -195,7 +195,7 @@ def teardown(nodes: Sequence[Node], exiting: bool = False) -> None:
     exiting True (the process ends right after): the DDS participant is kept.
     """
     try:
-        if exiting and nodes and os.environ.get(KEEP_PARTICIPANT_ENV, '1').strip() != '0':
+        if exiting and nodes:
             keep_participant()
         for node in nodes:
             node.destroy_node()
@@ -223,7 +223,10 @@ def keep_participant() -> None:
     subscriptions and services withdrawn from the peers, the node gone from their graph);
     only the empty participant lapses in the peers after its lease, as a powered-off
     robot's does. For a process that exits right after: nothing ever destroys the node.
+    :data:`KEEP_PARTICIPANT_ENV` ``=0`` turns it off.
     """
+    if os.environ.get(KEEP_PARTICIPANT_ENV, '1').strip() == '0':
+        return
     try:
         _KEPT.append(rclpy.create_node(
             f'{KEEPER_PREFIX}{os.getpid()}', use_global_arguments=False,
