@@ -72,7 +72,7 @@ def test_sim_team_live(ros_env, tmp_path):
     port = free_port()
     team = ros_env.start_module(
         'region_tracking.tools.sim_team', '--robots', '2', '--targets', '6', '--duration',
-        '30', '--real-time-factor', '3', '--seed', '2', '--no-record', '--output',
+        '900', '--real-time-factor', '3', '--seed', '2', '--no-record', '--output',
         str(tmp_path / 'run'), '--live', '--port', str(port), name='sim_team')
     url = team.wait_for(r'live view on (ws://\S+)', timeout=120).group(1)
     assert url == f'ws://127.0.0.1:{port}'
@@ -155,6 +155,9 @@ def test_sim_team_live(ros_env, tmp_path):
         assert other.stop() == 0, other.output[-3000:]
     finally:
         client.close()
-    assert team.wait_exit(timeout=300) == 0, team.output[-5000:]
+    # The run is long enough to outlast every check above; Ctrl-C ends it with its result.
+    assert team.alive(), team.output[-5000:]
+    assert team.stop(grace=60) == 0, team.output[-5000:]
+    assert 'sim_team: interrupted' in team.output, team.output[-5000:]
     result = json.loads(next(ln for ln in team.lines if ln.startswith('result: '))[8:])
     assert result['live'] == url and result['lost'] == []
