@@ -218,20 +218,27 @@ def bench_cpu(RosEnv):
     ]
 
 
-def run():
-    """Run both measurements; return the rows."""
+def run(only: str = ''):
+    """Run both measurements (or `only` one: 'latency', 'cpu'); return the rows."""
     from ros_harness import RosEnv
-    return bench_latency(RosEnv) + bench_cpu(RosEnv)
+    rows = []
+    if only in ('', 'latency'):
+        rows += bench_latency(RosEnv)
+    if only in ('', 'cpu'):
+        rows += bench_cpu(RosEnv)
+    return rows
 
 
 def main():
     """Run as a benchmark, or as the latency probe child."""
     parser = argparse.ArgumentParser()
     parser.add_argument('--latency-probe', action='store_true')
+    parser.add_argument('--only', choices=('latency', 'cpu'), default='',
+                        help='run one of the two measurements')
     args = parser.parse_args()
     if args.latency_probe:
         return probe_latency(JUMPS, JUMP_PERIOD)
-    for row in run():
+    for row in run(args.only):
         print(row)
     return 0
 

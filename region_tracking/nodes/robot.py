@@ -22,9 +22,10 @@ Every node gets its defaults from <config_dir>/<executable>.yaml (the package's 
 unless the `config_dir` parameter says otherwise) as node-local arguments, then the command
 line's --ros-args on top, so `/**` keys of one node's file never leak into another node of
 the same process. A `-p name:=value` on the command line reaches every node that declares
-that parameter. The team nodes share one executor (nodes/runtime.py spin_nodes); the RMP
-driver, when there, runs as a child process of its own (`driver_process`, :class:`DriverProcess`),
-so a long plan never delays its keep-alive, odometry or services.
+that parameter. The team nodes share one executor (nodes/runtime.py spin_nodes) and, on sim
+time, one /clock subscription (nodes/sim_clock.py); the RMP driver, when there, runs as a
+child process of its own (`driver_process`, :class:`DriverProcess`), so a long plan never
+delays its keep-alive, odometry or services.
 """
 
 from __future__ import annotations
@@ -48,6 +49,7 @@ from region_tracking.nodes import runtime
 from region_tracking.nodes.guard import GuardedNode
 from region_tracking.nodes.parameters import (add_combination_check, declare_parameters,
                                               param_specs, ParameterError, validate_config)
+from region_tracking.nodes.sim_clock import share_sim_clock
 
 #: (executable = config file stem, module, class) of the nodes every robot runs, in order.
 TEAM_NODES = (
@@ -178,6 +180,9 @@ def main(args: Optional[list[str]] = None) -> int:
             driver = DriverProcess.start(robot.params['config_dir'] or default_config_dir(),
                                          ros_arguments(argv), robot.get_logger())
         nodes += build_nodes(robot, in_process, ros_arguments(argv))
+        hub = share_sim_clock(nodes)
+        if hub is not None:
+            nodes.append(hub)
     except ParameterError as error:
         print(f'[FATAL] {error}', file=sys.stderr)
         _stop_all(nodes, driver)
@@ -185,7 +190,8 @@ def main(args: Optional[list[str]] = None) -> int:
     except BaseException:
         _stop_all(nodes, driver)
         raise
-    names = (['rmp_driver'] if driver is not None else []) + [n.get_name() for n in nodes[1:]]
+    names = (['rmp_driver'] if driver is not None else []) + [
+        n.get_name() for n in nodes[1:] if n is not hub]
     robot.get_logger().info(f'robot {robot.get_namespace()} running ' + ', '.join(names))
     if driver is not None:
         robot.create_timer(1.0, driver.check)

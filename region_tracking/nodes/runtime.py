@@ -55,6 +55,7 @@ import rclpy
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
 from rclpy.node import Node
 from rclpy.signals import SignalHandlerOptions
+from rclpy.task import Future
 from region_tracking.nodes import exit_deadline
 from region_tracking.nodes.clock_watch import watch_clock
 from region_tracking.nodes.parameters import ParameterError
@@ -64,8 +65,8 @@ EXECUTOR_ENV = 'REGION_TRACKING_EXECUTOR'
 #: 'events': rclpy's C++ EventsExecutor; 'single': rclpy's SingleThreadedExecutor.
 EXECUTOR_KINDS = ('events', 'single')
 DEFAULT_EXECUTOR = 'events'
-#: Longest time one spin_once blocks before the stop flag is read, s.
-SPIN_SLICE = 0.5
+#: Longest time one slice of spinning runs before the stop flag is read, s.
+SPIN_SLICE = 0.2
 #: A process still cleaning up this long after a stop signal prints its threads' stacks, s
 #: (`ros2 launch` escalates to SIGTERM after 5 s and SIGKILL after 10 s more).
 STOP_STACKS_AFTER = 4.0
@@ -167,12 +168,16 @@ def spin_nodes(nodes: Sequence[Node], stop: StopRequest, exiting: bool = False,
     """
     executor = make_executor()
     try:
-        if nodes:
-            watch_clock(nodes[0])  # one voice per process: its nodes share the /clock topic
+        if nodes:   # one voice per process: its nodes share the /clock topic
+            watch_clock(next((node for node in nodes if node.get_parameter('use_sim_time').value),
+                             nodes[0]))
         for node in nodes:
             executor.add_node(node)
+        # Slices of spinning, not one spin_once per callback: the loop's own Python then runs
+        # 5 times a second instead of once per message (hundreds a second in a robot).
+        never = Future()
         while rclpy.ok() and not stop.requested.is_set() and not (done and done()):
-            executor.spin_once(timeout_sec=SPIN_SLICE)
+            executor.spin_until_future_complete(never, timeout_sec=SPIN_SLICE)
     except ExternalShutdownException:
         pass
     finally:

@@ -118,8 +118,12 @@ def pub(node, args) -> None:
 
 
 def list_topics(node, args) -> None:
-    """Print the graph's topics with their types (or its nodes) after a discovery wait."""
+    """Print the graph's topics with their types (its nodes, a topic's subscribers)."""
     time.sleep(args.wait)
+    if args.subscribers:
+        for info in node.get_subscriptions_info_by_topic(args.subscribers):
+            print(info.node_namespace.rstrip('/') + '/' + info.node_name, flush=True)
+        return
     if args.nodes:
         for name, namespace in sorted(node.get_node_names_and_namespaces()):
             print(namespace.rstrip('/') + '/' + name, flush=True)
@@ -149,6 +153,8 @@ def main(argv: list | None = None) -> int:
     p_list = sub.add_parser('list', help='list topics')
     p_list.add_argument('--wait', type=float, default=1.0, help='discovery wait, s')
     p_list.add_argument('--nodes', action='store_true', help='list nodes instead of topics')
+    p_list.add_argument('--subscribers', metavar='TOPIC',
+                        help="list the nodes of TOPIC's subscriptions instead, one per line")
     args = parser.parse_args(ros_args)
 
     rclpy.init(args=['topic'] + list(argv))
