@@ -281,6 +281,7 @@ def test_imu_covariance_conventions():
     assert core.imu_variance([0.0] * 9, 0.1) == pytest.approx(0.01)
     assert core.imu_variance([1e-4, 0, 0, 0, 1e-4, 0, 0, 0, 4e-4], 0.1) == pytest.approx(4e-4)
     assert core.imu_variance([math.nan] * 9, 0.1) == pytest.approx(0.01)
+    assert core.imu_variance(np.array([0.0] * 8 + [4e-4]), 0.1) == pytest.approx(4e-4)
 
 
 def test_imu_yaw_offset_and_declination():

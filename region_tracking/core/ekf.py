@@ -242,14 +242,15 @@ def imu_variance(covariance: Sequence[float], default_stddev: float,
     Element 0 = -1 means the field is absent: None. All zeros means unknown: the default
     variance. Otherwise element ``index`` (8 = about z) is the variance, if finite and > 0.
     """
-    cov = np.asarray(covariance, dtype=float).reshape(-1)
-    if cov.size != 9:
+    # Plain floats, not numpy: nine numbers per IMU message (50 Hz or more) cost less so.
+    cov = [float(v) for v in covariance]
+    if len(cov) != 9:
         return None
     if cov[0] == -1.0:
         return None
-    if not np.all(np.isfinite(cov)) or not np.any(cov):
+    if not all(math.isfinite(v) for v in cov) or not any(cov):
         return default_stddev ** 2
-    value = float(cov[index])
+    value = cov[index]
     return value if value > 0.0 else default_stddev ** 2
 
 
@@ -263,14 +264,14 @@ def imu_yaw(quaternion: Sequence[float], yaw_offset: float = 0.0,
     as charted) corrects an IMU that references magnetic rather than true north (ENU yaw
     grows counter-clockwise while declination is measured clockwise, hence the minus).
     """
-    q = np.asarray(quaternion, dtype=float).reshape(-1)
-    if q.size != 4 or not np.all(np.isfinite(q)):
+    q = [float(v) for v in quaternion]
+    if len(q) != 4 or not all(math.isfinite(v) for v in q):
         return None
-    norm = float(np.linalg.norm(q))
+    norm = math.sqrt(sum(v * v for v in q))
     if abs(norm - 1.0) > 0.1:
         return None
-    q = q / norm
-    return wrap_angle(yaw_from_quaternion(*q) + yaw_offset - magnetic_declination)
+    return wrap_angle(yaw_from_quaternion(*(v / norm for v in q)) + yaw_offset
+                      - magnetic_declination)
 
 
 def unicycle_step(x: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
@@ -598,7 +599,7 @@ class UnicycleEkf:
             outcome = self._update_imu(m)
         else:
             outcome = self._update_speed(m)
-        if not (np.all(np.isfinite(self._kf.x)) and np.all(np.isfinite(self._kf.P))):
+        if not (np.isfinite(self._kf.x).all() and np.isfinite(self._kf.P).all()):
             self._kf.x, self._kf.P = saved_x, saved_p
             self.t, self._rejected_since = saved_t, saved_rejected
             return DIVERGED

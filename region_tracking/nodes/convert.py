@@ -116,22 +116,21 @@ def diagonal_covariance(variances: Sequence[float]) -> list[float]:
 
 
 def covariance_from(matrix: np.ndarray, index: Sequence[Optional[int]],
-                    fill: float) -> list[float]:
+                    fill: float) -> np.ndarray:
     """
-    Return the row-major 6x6 covariance of a state covariance matrix.
+    Return the row-major 6x6 covariance (36,) of a state covariance matrix.
 
     index[i] is the row of matrix for message axis i (None: not estimated, which gets the
     variance fill on the diagonal and no correlation).
     """
     out = np.zeros((6, 6))
+    axes = [i for i, a in enumerate(index) if a is not None]
+    rows = [index[i] for i in axes]
+    out[np.ix_(axes, axes)] = np.asarray(matrix, dtype=float)[np.ix_(rows, rows)]
     for i, a in enumerate(index):
         if a is None:
             out[i, i] = fill
-            continue
-        for j, b in enumerate(index):
-            if b is not None:
-                out[i, j] = matrix[a, b]
-    return [float(v) for v in out.reshape(-1)]
+    return out.reshape(-1)
 
 
 def xy_covariance(covariance: Sequence[float]) -> np.ndarray:

@@ -79,6 +79,7 @@ class LocalizerNode(GuardedNode):
         super().__init__('localizer', **kwargs)
         self._warn = ThrottledWarnings(self.get_logger(), WARN_PERIOD)
         self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
+        self._odometry_msg = Odometry()
         add_combination_check(self, self.params, validate_config(LocalizerConfig))
         add_combination_check(self, self.params, validate_config(FrameConfig))
         self.frames = Frames.of(config_from(FrameConfig, self.params), self.get_namespace())
@@ -285,8 +286,13 @@ class LocalizerNode(GuardedNode):
         return tf_transform(self.frames.world, self.frames.base, stamp, base)
 
     def to_odometry(self, x: np.ndarray, P: np.ndarray, stamp) -> Odometry:  # noqa: N803
-        """Fill an Odometry (frame map, child base_frame) from a state and its covariance."""
-        msg = Odometry()
+        """
+        Fill the node's Odometry (frame map, child base_frame) from a state and covariance.
+
+        One message object, refilled at each call (publish serializes it at once): building
+        its eleven nested messages anew 20 times a second cost more than filling them.
+        """
+        msg = self._odometry_msg
         msg.header.stamp = stamp
         msg.header.frame_id = self.frames.world
         msg.child_frame_id = self.frames.base
