@@ -125,7 +125,7 @@ def covariance_from(matrix: np.ndarray, index: Sequence[Optional[int]],
     """
     out = np.zeros((6, 6))
     axes = [i for i, a in enumerate(index) if a is not None]
-    rows = [index[i] for i in axes]
+    rows = [a for a in index if a is not None]
     out[np.ix_(axes, axes)] = np.asarray(matrix, dtype=float)[np.ix_(rows, rows)]
     for i, a in enumerate(index):
         if a is None:
