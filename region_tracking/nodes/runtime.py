@@ -174,10 +174,11 @@ def spin_nodes(nodes: Sequence[Node], stop: StopRequest, exiting: bool = False,
         for node in nodes:
             executor.add_node(node)
         # Slices of spinning, not one spin_once per callback: the loop's own Python then runs
-        # 5 times a second instead of once per message (hundreds a second in a robot).
-        never = Future()
+        # 5 times a second instead of once per message (hundreds a second in a robot). A new
+        # future that never completes for each slice: rclpy's own executors add a done
+        # callback to the future at every call and never take it back.
         while rclpy.ok() and not stop.requested.is_set() and not (done and done()):
-            executor.spin_until_future_complete(never, timeout_sec=SPIN_SLICE)
+            executor.spin_until_future_complete(Future(), timeout_sec=SPIN_SLICE)
     except ExternalShutdownException:
         pass
     finally:
