@@ -37,7 +37,8 @@ from region_tracking.tools.sim_team import robot_command, sim_command
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 SOURCES = {'robot': 'robot.py', 'localizer': 'localizer_node.py',
            'tracker_adapter': 'tracker_adapter_node.py', 'planner': 'planner_node.py',
-           'navigator': 'navigator_node.py', 'rmp_driver': 'rmp_driver_node.py'}
+           'navigator': 'navigator_node.py', 'rmp_driver': 'rmp_driver_node.py',
+           '_sim_clock': 'sim_clock.py'}
 INTROSPECT = """
 import json, sys, time
 import rclpy

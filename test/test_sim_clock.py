@@ -33,7 +33,7 @@ def test_nodes_on_sim_time_share_one_clock_subscription(ros_env):
     result = json.loads(line.split(' ', 1)[1])
     # Each node on sim time had its own /clock subscription; the one on wall time none.
     assert result['before'] == [1, 1, 1, 0]
-    assert result['hub'] == f'_sim_clock_{probe.popen.pid}'
+    assert result['hub'] == '_sim_clock'
     shared, garbled, wall, again = result['steps']
     now = time.time()
     for step in (shared, garbled):

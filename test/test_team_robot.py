@@ -66,7 +66,7 @@ def test_robot_runs_the_team_nodes_on_sim(ros_env):
     for name in wanted:
         assert name in names.split(), names
     # One /clock subscription in the process, on its hidden hub (nodes/sim_clock.py).
-    hub = f'/robot1/_sim_clock_{robot.popen.pid}'
+    hub = '/robot1/_sim_clock'
     lister = ros_env.start_module(TOPIC, 'list', '--subscribers', '/clock', '--wait', '2')
     assert lister.wait_exit(timeout=60) == 0, lister.output
     assert [ln for ln in lister.lines if ln.startswith('/robot1/')] == [hub], lister.output

@@ -27,7 +27,6 @@ inactive ROS clock are ignored); set to true again, its TimeSource subscribes on
 
 from __future__ import annotations
 
-import os
 from typing import Optional, Sequence
 
 from rclpy.clock import ROSClock
@@ -36,8 +35,10 @@ from rclpy.parameter import Parameter
 from rclpy.time_source import CLOCK_TOPIC, TimeSource
 from region_tracking.nodes.guard import GuardedNode
 
-#: The hidden node that holds a process's one /clock subscription (a leading _ hides it).
-HUB_NAME = '_sim_clock_{pid}'
+#: The hidden node that holds a process's one /clock subscription (a leading _ hides it;
+#: one per namespace, as every robot process has its own; a fixed name, so an SROS2 policy
+#: can give it a profile).
+HUB_NAME = '_sim_clock'
 
 
 def clock_subscriptions(node: Node) -> list:
@@ -53,7 +54,7 @@ class SimClockHub(GuardedNode):
         # Its own use_sim_time is false (its own TimeSource does nothing); nobody can set it
         # (no parameter services), so nothing but the process turns the shared source off.
         # Global arguments apply: the namespace, and a remap of /clock.
-        super().__init__(HUB_NAME.format(pid=os.getpid()), enable_rosout=False,
+        super().__init__(HUB_NAME, enable_rosout=False,
                          start_parameter_services=False,
                          parameter_overrides=[Parameter('use_sim_time', value=False)])
         self.source = TimeSource(node=self)

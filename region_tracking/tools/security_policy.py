@@ -72,6 +72,8 @@ ENDPOINTS = {
         'subscribe': ['cmd_vel'],
         'reply': ['~/stop', '~/enable', '~/reset_integrators'],
     },
+    # The robot process's one /clock subscription (nodes/sim_clock.py): COMMON is its all.
+    '_sim_clock': {},
 }
 
 #: The sim world (namespace /): per-robot sensor topics are filled in per robot.
