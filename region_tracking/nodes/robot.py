@@ -196,7 +196,10 @@ def main(args: Optional[list[str]] = None) -> int:
     if driver is not None:
         robot.create_timer(1.0, driver.check)
     try:
-        runtime.spin_nodes(nodes, stop, exiting=args is None)
+        # Slices: its many messages a second cost 7 % less CPU so (docs/runtime.md). The
+        # single-node processes that `ros2 launch` stops together keep spin_once (docs/
+        # runtime.md, "a hang on a shared-memory port mutex").
+        runtime.spin_nodes(nodes, stop, exiting=args is None, slices=True)
     finally:
         if driver is not None:
             driver.stop()

@@ -65,7 +65,8 @@ EXECUTOR_ENV = 'REGION_TRACKING_EXECUTOR'
 #: 'events': rclpy's C++ EventsExecutor; 'single': rclpy's SingleThreadedExecutor.
 EXECUTOR_KINDS = ('events', 'single')
 DEFAULT_EXECUTOR = 'events'
-#: Longest time one slice of spinning runs before the stop flag is read, s.
+#: Longest time one spin_once waits, or one slice of spinning runs, before the stop flag is
+#: read, s.
 SPIN_SLICE = 0.2
 #: A process still cleaning up this long after a stop signal prints its threads' stacks, s
 #: (`ros2 launch` escalates to SIGTERM after 5 s and SIGKILL after 10 s more).
@@ -159,12 +160,14 @@ def init(args: Optional[list] = None, deadline: bool = True) -> StopRequest:
 
 
 def spin_nodes(nodes: Sequence[Node], stop: StopRequest, exiting: bool = False,
-               done: Optional[Callable[[], bool]] = None) -> None:
+               done: Optional[Callable[[], bool]] = None, slices: bool = False) -> None:
     """
     Spin nodes on a new executor until a stop signal (or done()), then tear them down.
 
     exiting True: the process ends right after (:func:`finish`), so its DDS participant is
-    kept (:func:`keep_participant`).
+    kept (:func:`keep_participant`). slices True: spin in slices of :data:`SPIN_SLICE`
+    (less CPU per message, the stop noticed up to a slice later) instead of one
+    ``spin_once`` per callback (the stop noticed after the callback running then).
     """
     executor = make_executor()
     try:
@@ -173,12 +176,15 @@ def spin_nodes(nodes: Sequence[Node], stop: StopRequest, exiting: bool = False,
                              nodes[0]))
         for node in nodes:
             executor.add_node(node)
-        # Slices of spinning, not one spin_once per callback: the loop's own Python then runs
-        # 5 times a second instead of once per message (hundreds a second in a robot). A new
-        # future that never completes for each slice: rclpy's own executors add a done
-        # callback to the future at every call and never take it back.
+        # Slices: the loop's own Python runs 5 times a second instead of once per message
+        # (hundreds a second in a robot). A new future that never completes for each slice:
+        # rclpy's own executors add a done callback to the future at every call and never
+        # take it back.
         while rclpy.ok() and not stop.requested.is_set() and not (done and done()):
-            executor.spin_until_future_complete(Future(), timeout_sec=SPIN_SLICE)
+            if slices:
+                executor.spin_until_future_complete(Future(), timeout_sec=SPIN_SLICE)
+            else:
+                executor.spin_once(timeout_sec=SPIN_SLICE)
     except ExternalShutdownException:
         pass
     finally:
