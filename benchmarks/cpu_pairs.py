@@ -44,12 +44,15 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, 'test'))
 sys.path.insert(0, ROOT)
-sys.path.insert(0, HERE)
-
-from bench_team import _cpu_seconds  # noqa: E402 - the one /proc CPU reader of the benchmarks
 
 RESULTS = os.path.join(HERE, 'cpu_pairs.json')
 WARMUP = 6.0   # s after every robot planned
+
+
+def _cpu_seconds(pid: int) -> float:
+    with open(f'/proc/{pid}/stat', encoding='ascii') as handle:
+        fields = handle.read().rsplit(')', 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
 
 
 def export(rev: str, into: str) -> str:

@@ -180,8 +180,6 @@ def main(args: Optional[list[str]] = None) -> int:
             driver = DriverProcess.start(robot.params['config_dir'] or default_config_dir(),
                                          ros_arguments(argv), robot.get_logger())
         nodes += build_nodes(robot, in_process, ros_arguments(argv))
-        names = (['rmp_driver'] if driver is not None else []) + [
-            n.get_name() for n in nodes[1:]]
         hub = share_sim_clock(nodes)
         if hub is not None:
             nodes.append(hub)
@@ -192,6 +190,8 @@ def main(args: Optional[list[str]] = None) -> int:
     except BaseException:
         _stop_all(nodes, driver)
         raise
+    names = (['rmp_driver'] if driver is not None else []) + [
+        n.get_name() for n in nodes[1:] if n is not hub]
     robot.get_logger().info(f'robot {robot.get_namespace()} running ' + ', '.join(names))
     if driver is not None:
         robot.create_timer(1.0, driver.check)

@@ -171,8 +171,9 @@ def spin_nodes(nodes: Sequence[Node], stop: StopRequest, exiting: bool = False,
     """
     executor = make_executor()
     try:
-        if nodes:
-            watch_clock(nodes[0])  # one voice per process: its nodes share the /clock topic
+        if nodes:   # one voice per process: its nodes share the /clock topic
+            watch_clock(next((node for node in nodes if node.get_parameter('use_sim_time').value),
+                             nodes[0]))
         for node in nodes:
             executor.add_node(node)
         # Slices: the loop's own Python runs 5 times a second instead of once per message
