@@ -29,8 +29,9 @@ import os
 import sys
 import time
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.dirname(os.path.abspath(__file__))),
-                                'test', 'processes'))
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, 'test', 'processes'))
+sys.path.insert(0, ROOT)
 
 import numpy as np  # noqa: E402
 from probe_localizer_scenario import measurements, SensorModel, truth  # noqa: E402

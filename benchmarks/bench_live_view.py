@@ -33,17 +33,14 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, 'test'))
 sys.path.insert(0, ROOT)
+sys.path.insert(0, HERE)
+
+from bench_robot import cpu_seconds as _cpu_seconds  # noqa: E402 - one /proc CPU reader
 
 WARMUP = 5.0         # s after every robot has a goal and the live view serves
 IDLE_WINDOW = 30.0   # s measured without a client
 WINDOW = 60.0        # s measured with a client subscribed to everything
 GOAL = 5.0           # % of a core
-
-
-def _cpu_seconds(pid: int) -> float:
-    with open(f'/proc/{pid}/stat', encoding='ascii') as handle:
-        fields = handle.read().rsplit(')', 1)[1].split()
-    return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
 
 
 def _free_port() -> int:

@@ -53,6 +53,8 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, 'test'))
 sys.path.insert(0, ROOT)
 
+import launch_output  # noqa: E402 - test/launch_output.py, shared with the CLI tests
+
 #: Delays between the two signals of a pair, s.
 PAIR_DELAYS = (0.0, 0.01, 0.025, 0.05, 0.075, 0.1)
 #: Longest wait for a stop before the harness escalates itself (launch's own SIGTERM comes at
@@ -61,11 +63,13 @@ STOP_WAIT = 60.0
 PY_SPY = os.path.join(os.path.dirname(sys.executable), 'py-spy')
 #: A stop still running this long after the signal gets its native stacks dumped, s.
 STACKS_AFTER = 5.0
+#: What a cycle counts. launch_sigint_noise is no fault: launch's own KeyboardInterrupt in a
+#: weakref callback (test/launch_output.py), counted so that it shows.
 COUNTERS = ('cycles', 'deadline', 'sigterm_by_launch', 'sigkill_by_launch', 'traceback',
-            'nonzero', 'escalated', 'no_plan')
+            'nonzero', 'escalated', 'no_plan', 'launch_sigint_noise')
 
 
-def classify(output: str, code: int, escalated: bool) -> dict:
+def classify(output: str, code: int, escalated: bool, launched: bool) -> dict:
     """Return the fault counts of one stopped cycle from its output and exit code."""
     from region_tracking.nodes.exit_deadline import EXIT_MARK
     died = re.findall(r'process has died \[pid \d+, exit code (-?\d+)', output)
@@ -73,7 +77,8 @@ def classify(output: str, code: int, escalated: bool) -> dict:
         'deadline': output.count(EXIT_MARK),
         'sigterm_by_launch': len(re.findall(r"sending signal 'SIGTERM'", output)),
         'sigkill_by_launch': len(re.findall(r"sending signal 'SIGKILL'", output)),
-        'traceback': output.count('Traceback (most recent call last)'),
+        'traceback': len(launch_output.faults(output, launched=launched)),
+        'launch_sigint_noise': launch_output.launch_sigint_noise(output) if launched else 0,
         'nonzero': int(code != 0) + len(died),
         'escalated': int(escalated),
     }
@@ -198,7 +203,7 @@ class Cycles:
                 code, escalated = _stop_group(popen, first, log + '.stacks')
         with open(log, encoding='utf-8', errors='replace') as handle:
             output = handle.read()
-        faults = classify(output, code, escalated)
+        faults = classify(output, code, escalated, launched=launch_output.is_launch(argv))
         faults['no_plan'] = int(not planned)
         counter = self.counts.setdefault(kind, collections.Counter())
         counter['cycles'] += 1
@@ -262,14 +267,26 @@ def main(argv=None) -> int:
     os.makedirs(log_dir, exist_ok=True)
     result = measure(args.launch, args.sim_team, args.pairs, log_dir)
     result['date'] = time.strftime('%Y-%m-%d %H:%M:%S')
-    with open(args.out, 'w', encoding='utf-8') as handle:
-        json.dump(result, handle, indent=2)
+    _append_run(args.out, result)
     print('| cycles | ' + ' | '.join(COUNTERS[1:]) + ' |')
     for kind, counts in result['counts'].items():
         print(f'| {kind} {counts.get("cycles", 0)} | '
               + ' | '.join(str(counts.get(k, 0)) for k in COUNTERS[1:]) + ' |')
     print(f'logs in {log_dir}; wrote {args.out}')
     return 0
+
+
+def _append_run(path: str, result: dict) -> None:
+    """Add result to the 'runs' of the JSON file at path (kept: earlier runs are history)."""
+    record = {'runs': []}
+    if os.path.exists(path):
+        with open(path, encoding='utf-8') as handle:
+            record = json.load(handle)
+    record.setdefault('runs', []).append(
+        {k: v for k, v in result.items() if k != 'origin'})
+    record['origin'], record['date'] = result.get('origin', ''), result['date']
+    with open(path, 'w', encoding='utf-8') as handle:
+        json.dump(record, handle, indent=2)
 
 
 if __name__ == '__main__':

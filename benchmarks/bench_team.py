@@ -42,6 +42,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, 'test'))
 sys.path.insert(0, ROOT)
+sys.path.insert(0, HERE)
+
+from bench_robot import cpu_seconds as _cpu_seconds  # noqa: E402 - one /proc CPU reader
 
 JUMPS = 40          # target jumps timed
 JUMP_PERIOD = 1.5   # s between jumps, plus a random 0-0.5 s
@@ -142,12 +145,6 @@ def probe_latency(jumps: int, period: float) -> int:
     node.destroy_node()
     rclpy.try_shutdown()
     return 0
-
-
-def _cpu_seconds(pid: int) -> float:
-    with open(f'/proc/{pid}/stat', encoding='ascii') as handle:
-        fields = handle.read().rsplit(')', 1)[1].split()
-    return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
 
 
 def bench_latency(RosEnv):

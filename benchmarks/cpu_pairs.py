@@ -44,15 +44,12 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, 'test'))
 sys.path.insert(0, ROOT)
+sys.path.insert(0, HERE)
+
+from bench_robot import cpu_seconds as _cpu_seconds  # noqa: E402 - one /proc CPU reader
 
 RESULTS = os.path.join(HERE, 'cpu_pairs.json')
 WARMUP = 6.0   # s after every robot planned
-
-
-def _cpu_seconds(pid: int) -> float:
-    with open(f'/proc/{pid}/stat', encoding='ascii') as handle:
-        fields = handle.read().rsplit(')', 1)[1].split()
-    return (int(fields[11]) + int(fields[12])) / os.sysconf('SC_CLK_TCK')
 
 
 def export(rev: str, into: str) -> str:
@@ -83,6 +80,9 @@ def measure_round(trees: list[str], window: float) -> list[dict]:
         for tree in trees:
             env = RosEnv()
             env.env['PYTHONPATH'] = tree
+            # `python -m` puts the working directory first on sys.path, before PYTHONPATH:
+            # without this, every team ran the checkout this script was started from.
+            env.env['PYTHONSAFEPATH'] = '1'
             envs.append(env)
             sim = env.start(sim_command(names, 12, 0, 1.0), name='sim')
             groups.append([env.start(robot_command(n, 'global_max'), name=n) for n in names]

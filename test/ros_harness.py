@@ -197,6 +197,29 @@ class RosEnv:
         self.processes.append(proc)
         return proc
 
+    def run_probe(self, args: list[str], timeout: float = 120.0) -> tuple[RosProcess, dict]:
+        """Run a probe to its exit 0; return it and the JSON of its last 'RESULT ' line."""
+        probe = self.start(args, name='probe')
+        assert probe.wait_exit(timeout=timeout) == 0, probe.output
+        line = [ln for ln in probe.lines if ln.startswith('RESULT ')][-1]
+        return probe, json.loads(line.split(' ', 1)[1])
+
+    def list_graph(self, options: list[str], until: Callable[[list[str]], bool],
+                   timeout: float = 90.0, wait: float = 2.0) -> list[str]:
+        """
+        Run `topic list OPTIONS` again until `until(lines)` holds or the time is up.
+
+        One listing is a snapshot of a discovery still under way: on a loaded machine a
+        process's nodes can be known before its endpoints. Returns the last listing's lines.
+        """
+        deadline = time.monotonic() + timeout
+        while True:
+            lister = self.start_module('region_tracking.tools.topic', 'list', *options,
+                                       '--wait', str(wait), name='topic_list')
+            assert lister.wait_exit(timeout=60) == 0, lister.output
+            if until(lister.lines) or time.monotonic() > deadline:
+                return lister.lines
+
     def start_module(self, module: str, *args: str, name: Optional[str] = None) -> RosProcess:
         """Start python -m module args..."""
         return self.start(['-m', module] + list(args), name=name or module.rsplit('.', 1)[-1])

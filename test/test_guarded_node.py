@@ -14,7 +14,6 @@
 
 """GuardedNode: failing callbacks are logged and skipped on both executors of make_executor."""
 
-import json
 import os
 
 import pytest
@@ -29,10 +28,7 @@ PROBE = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'processes',
                                         ('single', 'SingleThreadedExecutor')])
 def test_failing_callbacks_are_skipped_and_the_node_goes_on(ros_env, kind, name):
     ros_env.env['REGION_TRACKING_EXECUTOR'] = kind
-    probe = ros_env.start([PROBE], name='probe')
-    assert probe.wait_exit(timeout=120) == 0, probe.output
-    line = next(ln for ln in probe.lines if ln.startswith('RESULT '))
-    result = json.loads(line.split(' ', 1)[1])
+    probe, result = ros_env.run_probe([PROBE])
     assert result['executor'] == name
     seen, failures = result['seen'], result['failures']
     # Messages kept coming after the first failures, on both subscriptions.

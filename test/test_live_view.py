@@ -127,12 +127,14 @@ def test_sim_team_live(ros_env, tmp_path):
 
         # The RViz config's topics of these robots (and the sim's) are in the team's graph;
         # the layout's are channels this live view serves, its frames map or a served TF.
-        graph = ros_env.start_module('region_tracking.tools.topic', 'list', '--wait', '3',
-                                     name='topic_list')
-        assert graph.wait_exit(timeout=60) == 0, graph.output
-        in_graph = {line.split()[0] for line in graph.lines if line.startswith('/')}
         rviz_topics, _ = rviz_names()
         mine = {t for t in rviz_topics if t.split('/')[1] in NAMES + ['sim']}
+
+        def topics_of(lines):
+            return {line.split()[0] for line in lines if line.startswith('/')}
+
+        graph = ros_env.list_graph([], lambda lines: mine <= topics_of(lines), timeout=30)
+        in_graph = topics_of(graph)
         assert mine and mine <= in_graph, sorted(mine - in_graph)
         layout_topics, layout_frames = layout_names()
         mine = {t for t in layout_topics if t.split('/')[1] in NAMES + ['live', 'sim']}

@@ -27,7 +27,6 @@ import os
 import signal
 import subprocess
 import sys
-import time
 
 import pytest
 
@@ -83,15 +82,9 @@ def test_node_starts_and_stops_cleanly(exe, colcon_install, ros_env):
     node = subprocess.Popen(args, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                             text=True, cwd=str(colcon_install))
     try:
-        deadline = time.monotonic() + 60
-        names = ''
-        while time.monotonic() < deadline and node.poll() is None:
-            lister = ros_env.start_module('region_tracking.tools.topic', 'list', '--nodes',
-                                          '--wait', '2')
-            lister.wait_exit(timeout=60)
-            names = lister.output
-            if '/robot1/' in names:
-                break
+        names = '\n'.join(ros_env.list_graph(
+            ['--nodes'], lambda lines: node.poll() is not None or '/robot1/' in '\n'.join(lines),
+            timeout=60))
         assert node.poll() is None, f'{exe} exited early:\n{node.stdout.read()}'
         assert '/robot1/' in names, f'{exe} never appeared in the graph; nodes seen:\n{names}'
         node.send_signal(signal.SIGINT)

@@ -21,7 +21,6 @@ Waits are on messages and log lines with generous timeouts; nothing asserts on t
 The keep-alive's prepared frames are checked in process, on a hand-driven clock.
 """
 
-import json
 import math
 import os
 import re
@@ -102,10 +101,7 @@ def state_lines(proc):
 
 def probe(ros_env, *args):
     """Run test/processes/probe_rmp.py; return its RESULT dict."""
-    proc = ros_env.start([PROBE] + list(args), name='probe')
-    assert proc.wait_exit(timeout=90) == 0, proc.output
-    line = [x for x in proc.lines if x.startswith('RESULT ')][-1]
-    return json.loads(line[len('RESULT '):])
+    return ros_env.run_probe([PROBE] + list(args), timeout=90)[1]
 
 
 def test_serial_motion_timeout_garbage_and_bad_input(ros_env, tmp_path):

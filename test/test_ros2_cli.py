@@ -38,9 +38,9 @@ import signal
 import subprocess
 import time
 
+import launch_output
 import pytest
 from region_tracking.nodes.exit_deadline import EXIT_MARK
-from region_tracking.nodes.runtime import KEEPER_PREFIX
 
 pytestmark = pytest.mark.ros
 
@@ -85,13 +85,18 @@ def bash(line: str) -> list:
 
 
 def assert_clean_exit(proc, code: int, what: str) -> None:
-    """Check a stopped ros2 process: exit 0, no traceback, no node dying or ended by deadline."""
+    """
+    Check a stopped ros2 process: exit 0, no traceback, no node dying or ended by deadline.
+
+    what is the command line; when it is a `ros2 launch`, launch's own KeyboardInterrupt in a
+    weakref callback is not counted (test/launch_output.py says why), every node's traceback is.
+    """
     out = proc.output
     hung = out.find(EXIT_MARK)
     assert hung < 0, (f'{what}: a node hung in its clean-up and was ended by its stop deadline '
                       f'(nodes/exit_deadline.py):\n{out[max(0, hung - 3000):hung + 300]}')
-    where = out.find('Traceback')
-    assert where < 0, f'{what}: traceback on Ctrl-C:\n{out[max(0, where - 2000):where + 4000]}'
+    faults = launch_output.faults(out, launched=launch_output.is_launch(what))
+    assert not faults, f'{what}: traceback on Ctrl-C:\n{faults[0]}\n\n{out[-6000:]}'
     assert not re.search(r'process has died|exit code -?[1-9]', out), \
         f'{what}: a node did not exit cleanly:\n{out[-6000:]}'
     assert code == 0, f'{what}: exit code {code}:\n{out[-4000:]}'
@@ -108,7 +113,8 @@ def run_parallel(ros2, commands: list, timeout: float = 90.0) -> list:
             out, _ = proc.communicate(timeout=timeout)
         except subprocess.TimeoutExpired:
             proc.kill()
-            out, _ = proc.communicate()
+            proc.communicate()
+            out = 'timed out'    # as param_cli says it
         results.append((proc.returncode, out))
     return results
 
@@ -189,7 +195,7 @@ def test_ros2_run_every_node_with_params_file_and_overrides(ros2, emulator):
         results = run_parallel(ros2, [['ros2', 'param', 'get', '--no-daemon', f'{ns}/{name}',
                                        param] for _, ns, name, param, _ in gets])
         for (exe, ns, name, param, pattern), (_, out) in zip(gets, results):
-            if 'Node not found' in out:  # not discovered yet by that one: again, alone
+            if 'Node not found' in out or out == 'timed out':  # not discovered yet: alone
                 out = param_get(ros2, f'{ns}/{name}', param)
             assert re.search(pattern, out.strip(), re.M), f'{exe} {param}: {out}'
         # the driver's topics reach a default-QoS subscriber (REP 2003), and its TF
@@ -305,16 +311,14 @@ def test_ros2_run_from_readme(ros2):
     finally:
         code = ros2.interrupt(planner)
     assert_clean_exit(planner, code, README_PLANNER_RUN)
-    # The stopped node leaves the graph of a peer that stays (the daemon) by its own
-    # withdrawal, not by its participant's lease: runtime.keep_participant keeps only that
-    # participant, under a hidden node that `ros2 node list` does not show, which the
-    # daemon still lists (--all) when the planner is gone.
+    # The stopped node leaves the graph of a peer that stays (the daemon), and so does every
+    # hidden node of its process: its DDS participant went with its last node
+    # (runtime.teardown), so nothing of it is left for the peers to write to.
     stopped = time.monotonic()
     while '/robot1/planner' in ros2.daemon_nodes() and time.monotonic() < stopped + 60:
         time.sleep(0.5)
-    hidden = ros2.daemon_nodes('--all')
-    assert '/robot1/planner' not in hidden, hidden
-    assert any(name.startswith('/' + KEEPER_PREFIX) for name in hidden), hidden
+    every = ros2.daemon_nodes('--all')
+    assert not [name for name in every if name.startswith('/robot1/')], every
 
 
 # -- one launched team, several checks ------------------------------------------------------

@@ -14,7 +14,6 @@
 
 """share_sim_clock: one /clock subscription per process, use_sim_time still per node."""
 
-import json
 import os
 import time
 
@@ -27,10 +26,7 @@ PROBE = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'processes',
 
 
 def test_nodes_on_sim_time_share_one_clock_subscription(ros_env):
-    probe = ros_env.start([PROBE], name='probe')
-    assert probe.wait_exit(timeout=120) == 0, probe.output
-    line = next(ln for ln in probe.lines if ln.startswith('RESULT '))
-    result = json.loads(line.split(' ', 1)[1])
+    probe, result = ros_env.run_probe([PROBE])
     # Each node on sim time had its own /clock subscription; the one on wall time none.
     assert result['before'] == [1, 1, 1, 0]
     assert result['hub'] == '_sim_clock'

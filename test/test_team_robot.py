@@ -24,7 +24,6 @@ stops it with exit code 2.
 
 import json
 import re
-import time
 
 import pytest
 from region_tracking.nodes.robot import ros_arguments
@@ -33,19 +32,6 @@ from region_tracking.tools.sim_team import robot_command, sim_command
 pytestmark = pytest.mark.ros
 
 TOPIC = 'region_tracking.tools.topic'
-
-
-def graph_nodes(ros_env, wanted, timeout=90.0):
-    """List node names until all of wanted appear (or the time is up); return the last list."""
-    deadline = time.monotonic() + timeout
-    names = ''
-    while time.monotonic() < deadline:
-        lister = ros_env.start_module(TOPIC, 'list', '--nodes', '--wait', '2')
-        lister.wait_exit(timeout=60)
-        names = lister.output
-        if all(w in names.split() for w in wanted):
-            break
-    return names
 
 
 def test_ros_arguments():
@@ -62,14 +48,12 @@ def test_robot_runs_the_team_nodes_on_sim(ros_env):
                    timeout=90)
     wanted = ['/robot1/robot', '/robot1/localizer', '/robot1/tracker_adapter',
               '/robot1/planner', '/robot1/navigator']
-    names = graph_nodes(ros_env, wanted)
-    for name in wanted:
-        assert name in names.split(), names
+    names = ros_env.list_graph(['--nodes'], lambda lines: set(wanted) <= set(lines))
+    assert set(wanted) <= set(names), names
     # One /clock subscription in the process, on its hidden hub (nodes/sim_clock.py).
     hub = '/robot1/_sim_clock'
-    lister = ros_env.start_module(TOPIC, 'list', '--subscribers', '/clock', '--wait', '2')
-    assert lister.wait_exit(timeout=60) == 0, lister.output
-    assert [ln for ln in lister.lines if ln.startswith('/robot1/')] == [hub], lister.output
+    readers = ros_env.list_graph(['--subscribers', '/clock'], lambda lines: hub in lines)
+    assert [ln for ln in readers if ln.startswith('/robot1/')] == [hub], readers
     # -p reached the planner; its own config file gave it the rest.
     robot.wait_for(r'planner of /robot1: strategy cog_following', timeout=30)
     for topic, kind in (('/robot1/goal_pose', 'geometry_msgs/msg/PoseStamped'),
@@ -93,8 +77,9 @@ def test_robot_with_driver_on_emulated_rmp(ros_env):
                                  '-r', '__ns:=/robot1', '-p', f'port:={tty}', name='robot1')
     robot.wait_for(r'robot /robot1 running rmp_driver, localizer, tracker_adapter, planner, '
                    r'navigator', timeout=90)
-    names = graph_nodes(ros_env, ['/robot1/rmp_driver', '/robot1/planner'])
-    assert '/robot1/rmp_driver' in names.split(), names
+    wanted = {'/robot1/rmp_driver', '/robot1/planner'}
+    names = ros_env.list_graph(['--nodes'], lambda lines: wanted <= set(lines))
+    assert wanted <= set(names), names
     echo = ros_env.start_module(TOPIC, 'echo', '/robot1/odom', 'nav_msgs/msg/Odometry',
                                 '--count', '3')
     assert echo.wait_exit(timeout=90) == 0, echo.output + robot.output[-3000:]

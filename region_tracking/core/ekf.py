@@ -339,8 +339,8 @@ class _UnicycleFilter(ExtendedKalmanFilter):
         self.dt = 0.0
 
     def predict_x(self, u=0):
-        """Propagate the state with the unicycle over self.dt (F is set by the caller)."""
-        self.x, _ = unicycle_step(self.x, self.dt)
+        """Propagate the state with the unicycle over self.dt; F is its Jacobian there."""
+        self.x, self.F = unicycle_step(self.x, self.dt)
 
 
 def gps_model(x: np.ndarray, antenna: tuple[float, float]) -> tuple[np.ndarray, np.ndarray]:
@@ -611,9 +611,8 @@ class UnicycleEkf:
         steps = max(1, int(math.ceil(dt / self.config.max_step)))
         kf.dt = dt / steps
         for _ in range(steps):
-            _, kf.F = unicycle_step(kf.x, kf.dt)
             kf.Q = process_noise(kf.x, kf.dt, self.config)
-            kf.predict()
+            kf.predict()    # predict_x sets F before filterpy uses it on P
         self._condition(kf)
 
     def _condition(self, kf: _UnicycleFilter) -> None:

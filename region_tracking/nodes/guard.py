@@ -158,6 +158,10 @@ class GuardedNode(Node):
         setattr(guarded, '__signature__', inspect.signature(callback))
         return guarded
 
+    def guard_callback(self, callback: Callable, what: str) -> Callable:
+        """Return callback guarded as this node's callbacks are (for calls made elsewhere)."""
+        return self._guard(callback, what)
+
     def create_subscription(self, msg_type, topic, callback, qos_profile, **kwargs):
         """Create a subscription whose callback is guarded (no default QoS event handlers)."""
         what = f'subscription {topic}'

@@ -49,7 +49,7 @@ from region_tracking.core.frames import FrameConfig, Frames
 from region_tracking.core.geodesy import Datum, enu_from_geodetic
 from region_tracking.core.geometry import parent_of_odometry, Pose2D, yaw_from_quaternion
 from region_tracking.core.node_configs import LocalizerConfig
-from region_tracking.nodes import convert
+from region_tracking.nodes import convert, in_process
 from region_tracking.nodes.guard import GuardedNode
 from region_tracking.nodes.parameters import (add_combination_check, config_from,
                                               declare_parameters, param_specs, ParameterError,
@@ -79,7 +79,6 @@ class LocalizerNode(GuardedNode):
         super().__init__('localizer', **kwargs)
         self._warn = ThrottledWarnings(self.get_logger(), WARN_PERIOD)
         self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
-        self._odometry_msg = Odometry()
         add_combination_check(self, self.params, validate_config(LocalizerConfig))
         add_combination_check(self, self.params, validate_config(FrameConfig))
         self.frames = Frames.of(config_from(FrameConfig, self.params), self.get_namespace())
@@ -94,7 +93,8 @@ class LocalizerNode(GuardedNode):
         self.datum: Optional[Datum] = None
         if self.params['use_fixed_datum']:
             self.datum = Datum(*[float(v) for v in self.params['datum']])
-        self._pub = self.create_publisher(Odometry, 'odometry/filtered', RELIABLE_QOS)
+        self._pub = in_process.create_publisher(self, Odometry, 'odometry/filtered',
+                                                RELIABLE_QOS)
         self.create_subscription(NavSatFix, 'gps/fix', self._on_fix, SENSOR_QOS)
         self.create_subscription(Imu, 'imu/data', self._on_imu, SENSOR_QOS)
         if self.params['use_odom']:
@@ -287,12 +287,12 @@ class LocalizerNode(GuardedNode):
 
     def to_odometry(self, x: np.ndarray, P: np.ndarray, stamp) -> Odometry:  # noqa: N803
         """
-        Fill the node's Odometry (frame map, child base_frame) from a state and covariance.
+        Return the Odometry (frame map, child base_frame) of a state and covariance.
 
-        One message object, refilled at each call (publish serializes it at once): building
-        its eleven nested messages anew 20 times a second cost more than filling them.
+        A new message each time: the nodes of the same process that read it get this object
+        (nodes/in_process.py), and may keep it.
         """
-        msg = self._odometry_msg
+        msg = Odometry()
         msg.header.stamp = stamp
         msg.header.frame_id = self.frames.world
         msg.child_frame_id = self.frames.base

@@ -42,7 +42,7 @@ from region_tracking.core.frames import FrameConfig, Frames
 from region_tracking.core.geometry import compose, Pose2D
 from region_tracking.core.node_configs import NavigatorNodeConfig
 from region_tracking.core.vfh import VfhParams, VfhPlus
-from region_tracking.nodes import convert
+from region_tracking.nodes import convert, in_process
 from region_tracking.nodes.guard import GuardedNode
 from region_tracking.nodes.parameters import (add_combination_check, config_from,
                                               declare_parameters, param_specs, ParameterError,
@@ -93,8 +93,10 @@ class NavigatorNode(GuardedNode):
         self._cmd_pub = self.create_publisher(self._cmd_type, 'cmd_vel', RELIABLE_QOS)
         self._status_pub = self.create_publisher(String, 'navigator/status', LATCHED_QOS)
         self._status_time = -math.inf
-        self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, RELIABLE_QOS)
-        self.create_subscription(Odometry, 'odometry/filtered', self._on_odom, SENSOR_QOS)
+        in_process.create_subscription(self, PoseStamped, 'goal_pose', self._on_goal,
+                                       RELIABLE_QOS)
+        in_process.create_subscription(self, Odometry, 'odometry/filtered', self._on_odom,
+                                       SENSOR_QOS)
         self.create_subscription(LaserScan, 'scan', self._on_scan, SENSOR_QOS)
         self.create_timer(1.0 / self.params['control_rate'], self._on_timer)
         self.get_logger().info(

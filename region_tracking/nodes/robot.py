@@ -22,10 +22,12 @@ Every node gets its defaults from <config_dir>/<executable>.yaml (the package's 
 unless the `config_dir` parameter says otherwise) as node-local arguments, then the command
 line's --ros-args on top, so `/**` keys of one node's file never leak into another node of
 the same process. A `-p name:=value` on the command line reaches every node that declares
-that parameter. The team nodes share one executor (nodes/runtime.py spin_nodes) and, on sim
-time, one /clock subscription (nodes/sim_clock.py); the RMP driver, when there, runs as a
-child process of its own (`driver_process`, :class:`DriverProcess`), so a long plan never
-delays its keep-alive, odometry or services.
+that parameter. The team nodes share one executor (nodes/runtime.py spin_nodes), hand
+odometry/filtered, team/pose, team/targets and goal_pose to each other in-process
+(nodes/in_process.py) and, on sim time, share one /clock subscription
+(nodes/sim_clock.py); the RMP driver, when there, runs as a child process of its own
+(`driver_process`, :class:`DriverProcess`), so a long plan never delays its keep-alive,
+odometry or services.
 """
 
 from __future__ import annotations
@@ -196,10 +198,9 @@ def main(args: Optional[list[str]] = None) -> int:
     if driver is not None:
         robot.create_timer(1.0, driver.check)
     try:
-        # Slices: its many messages a second cost 7 % less CPU so (docs/runtime.md). The
-        # single-node processes that `ros2 launch` stops together keep spin_once (docs/
-        # runtime.md, "a hang on a shared-memory port mutex").
-        runtime.spin_nodes(nodes, stop, exiting=args is None, slices=True)
+        # Slices: its loop's own Python runs 5 times a second, not once per message (docs/
+        # runtime.md). The single-node processes that `ros2 launch` runs keep spin_once.
+        runtime.spin_nodes(nodes, stop, slices=True)
     finally:
         if driver is not None:
             driver.stop()

@@ -28,8 +28,8 @@ How every process of the package runs: its executor, its stop signals, start-up 
 - **Teardown**, in the main thread, in this order: the executor is shut down, the nodes
   are removed from it and it is dropped (an EventsExecutor's queued events hold the nodes'
   handles: ``destroy_node()`` would wait for them for ever, spinning with the GIL held);
-  then each node, then the context. A process that is about to exit keeps its DDS
-  participant (:func:`keep_participant`): deleting it can livelock inside Fast DDS 2.14.
+  then each node (the last one deletes the process's DDS participant, which closes its
+  shared-memory ports before the process ends), then the context.
   A process's own main() (``main()`` with no arguments: console scripts, ``python -m``)
   then ends at once with its exit code (:func:`finish`): Python's finalization (module
   teardown and garbage collection of numpy, scipy and rclpy) holds no ROS resource, and
@@ -44,12 +44,13 @@ How every process of the package runs: its executor, its stop signals, start-up 
 
 from __future__ import annotations
 
+import contextlib
 import faulthandler
 import os
 import signal
 import sys
 import threading
-from typing import Callable, Optional, Sequence
+from typing import Callable, Iterator, Optional, Sequence
 
 import rclpy
 from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
@@ -80,12 +81,6 @@ STOP_EXIT_MESSAGE = ('[ERROR] [{process}] ' + exit_deadline.EXIT_MARK + ' {after
 
 #: Under `ros2 launch`, the longest wait after the teardown for launch's own stop signal, s.
 LAUNCH_LINGER = 2.0
-
-#: Name prefix of the hidden node that keeps an exiting process's DDS participant.
-KEEPER_PREFIX = '_participant_keeper_'
-#: Environment variable: 0 deletes the participant with the last node (peers drop it at
-#: once; for a Fast DDS build without the livelock, and for benchmarks/bench_stops.py).
-KEEP_PARTICIPANT_ENV = 'REGION_TRACKING_KEEP_PARTICIPANT'
 
 #: Set once a stop signal came: threads that outlive the executor, such as the RMP driver's
 #: keep-alive, read it to command zero at once instead of the last command.
@@ -159,13 +154,12 @@ def init(args: Optional[list] = None, deadline: bool = True) -> StopRequest:
     return stop
 
 
-def spin_nodes(nodes: Sequence[Node], stop: StopRequest, exiting: bool = False,
+def spin_nodes(nodes: Sequence[Node], stop: StopRequest,
                done: Optional[Callable[[], bool]] = None, slices: bool = False) -> None:
     """
     Spin nodes on a new executor until a stop signal (or done()), then tear them down.
 
-    exiting True: the process ends right after (:func:`finish`), so its DDS participant is
-    kept (:func:`keep_participant`). slices True: spin in slices of :data:`SPIN_SLICE`
+    slices True: spin in slices of :data:`SPIN_SLICE`
     (less CPU per message, the stop noticed up to a slice later) instead of one
     ``spin_once`` per callback (the stop noticed after the callback running then).
     """
@@ -197,55 +191,71 @@ def spin_nodes(nodes: Sequence[Node], stop: StopRequest, exiting: bool = False,
             # queued events keep the nodes' handles in use until it is gone, and
             # destroy_node() then waits for them for ever, holding the GIL.
             del executor
-            teardown(nodes, exiting)
+            teardown(nodes)
 
 
-def teardown(nodes: Sequence[Node], exiting: bool = False) -> None:
+def teardown(nodes: Sequence[Node]) -> None:
     """
     Destroy the nodes (no executor holds them any more), shut the context down.
 
-    exiting True (the process ends right after): the DDS participant is kept.
+    The last node takes the DDS participant with it: Fast DDS closes its shared-memory
+    ports and joins its threads, and the peers drop the participant at once. The process's
+    threads share one CPU meanwhile (:func:`threads_on_one_cpu`). A process must not end
+    with a live participant: a Fast DDS thread that holds a port's interprocess mutex, or is
+    in the middle of a received message, when the process ends leaves that port locked, and
+    every peer that writes to it then waits for the lock's timeout, again and again
+    (docs/runtime.md#stops, cause 5).
     """
     try:
-        if exiting and nodes:
-            keep_participant()
-        for node in nodes:
-            node.destroy_node()
+        with threads_on_one_cpu():
+            for node in nodes:
+                node.destroy_node()
     finally:
         rclpy.try_shutdown()
         faulthandler.cancel_dump_traceback_later()
 
 
-_KEPT: list[Node] = []
-
-
-def keep_participant() -> None:
+@contextlib.contextmanager
+def threads_on_one_cpu() -> Iterator[Optional[int]]:
     """
-    Keep this process's DDS participant to its exit: a hidden node that is never destroyed.
+    Run the block with every thread of this process on one CPU (Linux); yield the CPU.
 
-    rmw_fastrtps deletes the participant with the process's last node, and Fast DDS 2.14
-    first calls ``DomainParticipant::set_listener(nullptr)``, which waits for discovery
-    callbacks in flight with a ``steady_clock::time_point::max()`` deadline. The wheels'
-    build (glibc 2.28: no ``pthread_cond_clockwait``) makes libstdc++ convert that deadline
-    to the system clock, where it overflows into the past: the wait returns at once and
-    loops, re-taking the participant's listener mutex, which the callback in flight needs
-    to finish. When a whole team stops at once (discovery callbacks for every leaving
-    teammate) that livelock held processes past the stop deadline (docs/runtime.md#stops).
-    With the participant kept, every node is still destroyed (its publishers,
-    subscriptions and services withdrawn from the peers, the node gone from their graph);
-    only the empty participant lapses in the peers after its lease, as a powered-off
-    robot's does. For a process that exits right after: nothing ever destroys the node.
-    :data:`KEEP_PARTICIPANT_ENV` ``=0`` turns it off.
+    For the teardown. Fast DDS 2.14 deletes a participant after
+    ``DomainParticipant::set_listener(nullptr)``, which waits for the discovery callbacks in
+    flight with a ``time_point::max()`` deadline. The wheels' build (glibc 2.28: no
+    ``pthread_cond_clockwait``) turns that wait into a spin that takes the participant's
+    listener mutex again at once each time round, and a callback woken on another CPU to
+    take that mutex, to count itself out, can lose the race for ever (docs/runtime.md#stops,
+    cause 4). On one CPU the callback runs only when the spinning thread is preempted,
+    mostly outside the mutex, and then takes it. The CPU is picked by process id, so a team
+    stopping at once is spread over the machine; the threads get their CPUs back after.
     """
-    if os.environ.get(KEEP_PARTICIPANT_ENV, '1').strip() == '0':
-        return
     try:
-        _KEPT.append(rclpy.create_node(
-            f'{KEEPER_PREFIX}{os.getpid()}', use_global_arguments=False,
-            enable_rosout=False, start_parameter_services=False))
-    except Exception as error:  # e.g. the context was shut down from outside: plain teardown
-        print(f'[WARN] the DDS participant is deleted with the last node ({error})',
-              file=sys.stderr)
+        allowed: Optional[set] = os.sched_getaffinity(0)
+    except (AttributeError, OSError):   # not Linux
+        allowed = None
+    if not allowed:
+        yield None
+        return
+    cpu = sorted(allowed)[os.getpid() % len(allowed)]
+    set_affinity_of_every_thread({cpu})
+    try:
+        yield cpu
+    finally:
+        set_affinity_of_every_thread(allowed)
+
+
+def set_affinity_of_every_thread(cpus: set) -> None:
+    """Let every thread of this process run only on cpus (Linux); what fails is skipped."""
+    try:
+        tasks = os.listdir('/proc/self/task')
+    except OSError:             # no /proc
+        return
+    for task in tasks:
+        try:
+            os.sched_setaffinity(int(task), cpus)
+        except OSError:         # a thread that has just ended, or cpus refused
+            pass
 
 
 def run_node(factory: Callable[[], Node], args: Optional[list] = None) -> int:
@@ -265,7 +275,7 @@ def run_node(factory: Callable[[], Node], args: Optional[list] = None) -> int:
     except BaseException:
         teardown([])
         raise
-    spin_nodes([node], stop, exiting=args is None)
+    spin_nodes([node], stop)
     return finish(0, args, stop)
 
 

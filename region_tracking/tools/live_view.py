@@ -364,7 +364,7 @@ def main(argv: Optional[list[str]] = None) -> int:
     print(f'live_view: serving on {node.url} (Foxglove: Open connection -> Foxglove '
           'WebSocket)', flush=True)
     try:
-        runtime.spin_nodes([node], stop, exiting=argv is None)
+        runtime.spin_nodes([node], stop)
     finally:
         node.close()
     return runtime.finish(0, argv, stop)

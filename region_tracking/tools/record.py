@@ -235,7 +235,7 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
 
 def main(argv: Optional[list[str]] = None) -> int:
     """Record until SIGINT/SIGTERM or --duration, then close the bag."""
-    exiting = argv is None
+    own_main = argv is None
     argv = sys.argv[1:] if argv is None else list(argv)
     args = parse_args(rclpy.utilities.remove_ros_args(['record'] + argv)[1:])
     if args.duration < 0:
@@ -250,10 +250,10 @@ def main(argv: Optional[list[str]] = None) -> int:
         runtime.teardown([])
         return 2
     try:
-        runtime.spin_nodes([recorder], stop, exiting=exiting, done=lambda: recorder.done)
+        runtime.spin_nodes([recorder], stop, done=lambda: recorder.done)
     finally:
         recorder.close()
-    return runtime.finish(0, None if exiting else argv, stop)
+    return runtime.finish(0, None if own_main else argv, stop)
 
 
 if __name__ == '__main__':

@@ -313,13 +313,8 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     return args
 
 
-def run(args: argparse.Namespace, exiting: bool = False) -> dict:
-    """
-    Run the team as the arguments say; return the result (also printed as JSON).
-
-    exiting True: the process ends right after (runtime.finish), so its DDS participant
-    is kept (runtime.keep_participant).
-    """
+def run(args: argparse.Namespace) -> dict:
+    """Run the team as the arguments say; return the result (also printed as JSON)."""
     stamp = datetime.datetime.now().strftime('%Y%m%d_%H%M%S')
     output = os.path.abspath(args.output or os.path.join(ROOT, 'output', f'sim_team_{stamp}'))
     logs = os.path.join(output, 'logs')
@@ -420,7 +415,7 @@ def run(args: argparse.Namespace, exiting: bool = False) -> dict:
         executor.shutdown()
         executor.remove_node(monitor)
         executor = None                  # dropped before the node: runtime.spin_nodes says why
-        runtime.teardown([monitor], exiting)
+        runtime.teardown([monitor])
     if not args.no_record and os.path.isfile(os.path.join(bag, 'metadata.yaml')):
         result['bag'] = bag
         if not args.no_report:
@@ -433,7 +428,7 @@ def main(argv: Optional[list[str]] = None) -> int:
     """Run the team, print the Observation; exit 1 if the run could not be made."""
     args = parse_args(sys.argv[1:] if argv is None else list(argv))
     try:
-        result = run(args, exiting=argv is None)
+        result = run(args)
     except RuntimeError as error:
         print(f'[FATAL] sim_team: {error}', file=sys.stderr, flush=True)
         return runtime.finish(1, argv)
