@@ -255,7 +255,9 @@ class CertaintyGrid:
         reach = p.d_max + p.cell_size
         length = np.where(hit[used], ranges[used] - p.cell_size, np.minimum(range_max, reach))
         length = np.clip(length, 0.0, reach)
-        if p.miss_decrement > 0:
+        # A miss only lowers certainty that is there: over an all-zero window (open space)
+        # tracing the beams' free cells would change nothing.
+        if p.miss_decrement > 0 and self.values.any():
             step = 0.5 * p.cell_size
             t = np.arange(0.0, reach, step)
             along = t[None, :] < length[:, None]

@@ -27,6 +27,7 @@ TwistWithCovariance (vx, vy, vz, wx, wy, wz), grids (nav_msgs/OccupancyGrid <->
 from __future__ import annotations
 
 import array
+import functools
 import math
 from typing import Optional, Sequence
 
@@ -123,14 +124,23 @@ def covariance_from(matrix: np.ndarray, index: Sequence[Optional[int]],
     index[i] is the row of matrix for message axis i (None: not estimated, which gets the
     variance fill on the diagonal and no correlation).
     """
-    out = np.zeros((6, 6))
-    axes = [i for i, a in enumerate(index) if a is not None]
-    rows = [a for a in index if a is not None]
-    out[np.ix_(axes, axes)] = np.asarray(matrix, dtype=float)[np.ix_(rows, rows)]
-    for i, a in enumerate(index):
-        if a is None:
-            out[i, i] = fill
-    return out.reshape(-1)
+    into, take, unset = _covariance_layout(tuple(index))
+    out = np.zeros(36)
+    out[into] = np.asarray(matrix, dtype=float)[take]
+    out[unset] = fill
+    return out
+
+
+@functools.lru_cache(maxsize=64)
+def _covariance_layout(index: tuple) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray],
+                                              np.ndarray]:
+    """Return covariance_from's flat targets, the (row, column) it takes, the fill cells."""
+    axes = np.array([i for i, a in enumerate(index) if a is not None], dtype=np.intp)
+    rows = np.array([a for a in index if a is not None], dtype=np.intp)
+    into = (axes[:, None] * 6 + axes[None, :]).reshape(-1)
+    take = (np.repeat(rows, len(rows)), np.tile(rows, len(rows)))
+    unset = np.array([i * 7 for i, a in enumerate(index) if a is None], dtype=np.intp)
+    return into, take, unset
 
 
 def xy_covariance(covariance: Sequence[float]) -> np.ndarray:
