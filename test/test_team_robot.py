@@ -67,6 +67,9 @@ def test_robot_runs_the_team_nodes_on_sim(ros_env):
     robot.stop()
     assert robot.popen.returncode == 0, robot.output[-3000:]
     assert 'Traceback' not in robot.output, robot.output[-3000:]
+    # Its DDS endpoints skip each other (nodes/local_endpoints.py), and nothing needed them.
+    assert 'DDS endpoints of this process match each other' not in robot.output
+    assert 'not handed in-process' not in robot.output, robot.output[-3000:]
 
 
 def test_robot_with_driver_on_emulated_rmp(ros_env):

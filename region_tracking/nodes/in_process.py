@@ -37,6 +37,7 @@ from __future__ import annotations
 
 from collections import deque
 from typing import Callable, Optional
+import weakref
 
 from rclpy.node import Node
 from rclpy.publisher import Publisher
@@ -106,8 +107,8 @@ class SharedPublisher:
         subscribers = [s for s in self.subscribers if s.alive()]
         self.subscribers = subscribers
         data = serialize_message(msg)
-        for subscriber in subscribers:
-            subscriber.handed.append(data)
+        for subscriber in subscribers:   # (none comes back where local endpoints do not
+            subscriber.handed.append(data)  # match: nodes/local_endpoints.py; then unused)
         self.publisher.publish(data)
         for subscriber in subscribers:
             subscriber.callback(msg)
@@ -119,6 +120,13 @@ class SharedPublisher:
 
 #: (resolved topic, message type) -> the process's first live SharedPublisher of it.
 _SHARED: dict[tuple, SharedPublisher] = {}
+#: The DDS subscriptions that a SharedPublisher of this process feeds in-process.
+_SHARED_SUBSCRIPTIONS: weakref.WeakSet = weakref.WeakSet()
+
+
+def is_shared(subscription: Subscription) -> bool:
+    """Return True for a subscription that gets this process's messages in-process."""
+    return subscription in _SHARED_SUBSCRIPTIONS
 
 
 def create_publisher(node: Node, msg_type, topic: str,
@@ -155,4 +163,5 @@ def create_subscription(node: GuardedNode, msg_type, topic: str, callback: Calla
     local.subscription = node.create_subscription(
         msg_type, topic, lambda data: local.from_dds(data, msg_type), qos_profile, raw=True)
     shared.subscribers.append(local)
+    _SHARED_SUBSCRIPTIONS.add(local.subscription)
     return local.subscription

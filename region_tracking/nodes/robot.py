@@ -47,7 +47,7 @@ import rclpy
 from rclpy.node import Node
 
 from region_tracking.core.params import param
-from region_tracking.nodes import runtime
+from region_tracking.nodes import local_endpoints, runtime
 from region_tracking.nodes.guard import GuardedNode
 from region_tracking.nodes.parameters import (add_combination_check, declare_parameters,
                                               param_specs, ParameterError, validate_config)
@@ -170,11 +170,14 @@ def main(args: Optional[list[str]] = None) -> int:
     parser.add_argument('--with-driver', action='store_true',
                         help='also run the Segway RMP driver (or -p with_driver:=true)')
     options = parser.parse_args(rclpy.utilities.remove_ros_args(argv)[1:])
+    matching = local_endpoints.reason_to_match(ros_arguments(argv))
+    profile = local_endpoints.enable() if matching is None else None
     stop = runtime.init(argv)
     nodes: list[Node] = []
     driver = None
     try:
-        robot = RobotNode()
+        robot = RobotNode()     # the first node: it makes the process's DDS participant
+        local_endpoints.settle(profile)
         nodes.append(robot)
         with_driver = options.with_driver or bool(robot.params['with_driver'])
         in_process = with_driver and not robot.params['driver_process']
@@ -194,6 +197,13 @@ def main(args: Optional[list[str]] = None) -> int:
         raise
     names = (['rmp_driver'] if driver is not None else []) + [
         n.get_name() for n in nodes[1:] if n is not hub]
+    if profile is None:
+        robot.get_logger().info(f'DDS endpoints of this process match each other ({matching})')
+    for pair in local_endpoints.unshared_local_pairs(nodes) if profile else ():
+        robot.get_logger().error(
+            f'{pair} is published in this process but not handed in-process, and this '
+            f"process's DDS endpoints do not match: it gets nothing from here; run with "
+            f'{local_endpoints.OFF_ENV}=1')
     robot.get_logger().info(f'robot {robot.get_namespace()} running ' + ', '.join(names))
     if driver is not None:
         robot.create_timer(1.0, driver.check)
