@@ -107,8 +107,10 @@ class SharedPublisher:
         subscribers = [s for s in self.subscribers if s.alive()]
         self.subscribers = subscribers
         data = serialize_message(msg)
-        for subscriber in subscribers:   # (none comes back where local endpoints do not
-            subscriber.handed.append(data)  # match: nodes/local_endpoints.py; then unused)
+        # Remembered even where no DDS copy comes back (nodes/local_endpoints.py): were the
+        # Fast DDS property ignored, the copies would still be dropped, never handled twice.
+        for subscriber in subscribers:
+            subscriber.handed.append(data)
         self.publisher.publish(data)
         for subscriber in subscribers:
             subscriber.callback(msg)

@@ -199,11 +199,12 @@ def main(args: Optional[list[str]] = None) -> int:
         n.get_name() for n in nodes[1:] if n is not hub]
     if profile is None:
         robot.get_logger().info(f'DDS endpoints of this process match each other ({matching})')
-    for pair in local_endpoints.unshared_local_pairs(nodes) if profile else ():
-        robot.get_logger().error(
-            f'{pair} is published in this process but not handed in-process, and this '
-            f"process's DDS endpoints do not match: it gets nothing from here; run with "
-            f'{local_endpoints.OFF_ENV}=1')
+    else:
+        for pair in local_endpoints.unshared_local_pairs(nodes):
+            robot.get_logger().error(
+                f'{pair} is published in this process but not handed in-process, and this '
+                f"process's DDS endpoints do not match: it gets nothing from here; run with "
+                f'{local_endpoints.OFF_ENV}=1')
     robot.get_logger().info(f'robot {robot.get_namespace()} running ' + ', '.join(names))
     if driver is not None:
         robot.create_timer(1.0, driver.check)
