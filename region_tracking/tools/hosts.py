@@ -56,7 +56,7 @@ import subprocess
 import time
 from typing import Iterable, Optional, Sequence
 
-PREFIX = 'rthost'
+PREFIX = 'rrhost'
 RADIO_NET = '10.199.27'
 WIRE_NET = '10.199.100'
 #: The rate of a link nobody limited.
