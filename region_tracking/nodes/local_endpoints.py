@@ -122,19 +122,18 @@ def _remap_sources(ros_args: Sequence[str]) -> Iterable[str]:
             yield rule.split(':=', 1)[0].split(':', 1)[-1]   # "node:from:=to" -> from
 
 
-def enable() -> str:
+def enable(xml: str = PROFILE_XML, name: str = 'ignore-local-endpoints') -> str:
     """Point rmw_fastrtps at the profile (before the first node); return the file's path."""
-    path = os.path.join(tempfile.gettempdir(),
-                        f'region_tracking-{os.getuid()}-ignore-local-endpoints.xml')
+    path = os.path.join(tempfile.gettempdir(), f'region_tracking-{os.getuid()}-{name}.xml')
     try:
         with open(path, encoding='utf-8') as existing:
             current = existing.read()
     except OSError:
         current = None
-    if current != PROFILE_XML:
+    if current != xml:
         partial = f'{path}.{os.getpid()}'
         with open(partial, 'w', encoding='utf-8') as out:
-            out.write(PROFILE_XML)
+            out.write(xml)
         os.replace(partial, path)
     os.environ[PROFILES_ENV] = path
     return path

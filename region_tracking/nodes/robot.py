@@ -52,6 +52,7 @@ from region_tracking.nodes.guard import GuardedNode
 from region_tracking.nodes.parameters import (add_combination_check, declare_parameters,
                                               param_specs, ParameterError, validate_config)
 from region_tracking.nodes.sim_clock import share_sim_clock
+from region_tracking.runtime import team_participant
 
 #: (executable = config file stem, module, class) of the nodes every robot runs, in order.
 TEAM_NODES = (
@@ -169,38 +170,58 @@ def main(args: Optional[list[str]] = None) -> int:
     parser = argparse.ArgumentParser(prog='robot', description=__doc__.strip().splitlines()[0])
     parser.add_argument('--with-driver', action='store_true',
                         help='also run the Segway RMP driver (or -p with_driver:=true)')
+    parser.add_argument('--radio', action='store_true',
+                        help="radio mode: this robot's own graph on --local-domain, on this "
+                        'computer (and --local-peers) only; the team, on ROS_DOMAIN_ID, '
+                        'through the team_link node (docs/deployment.md)')
+    parser.add_argument('--local-domain', type=int,
+                        default=team_participant.DEFAULT_LOCAL_DOMAIN,
+                        help="radio mode: the domain of this robot's own graph")
+    parser.add_argument('--local-peers', default='',
+                        help="radio mode: static peers of this robot's own graph (its other "
+                        "computers), ';'-separated")
     options = parser.parse_args(rclpy.utilities.remove_ros_args(argv)[1:])
     matching = local_endpoints.reason_to_match(ros_arguments(argv))
-    profile = local_endpoints.enable() if matching is None else None
-    stop = runtime.init(argv)
+    radio = RadioMode(options) if options.radio else None
+    profile = (radio.profile(matching is None) if radio is not None
+               else local_endpoints.enable() if matching is None else None)
+    stop = radio.init(argv) if radio is not None else runtime.init(argv)
     nodes: list[Node] = []
     driver = None
+    link = None
     try:
         robot = RobotNode()     # the first node: it makes the process's DDS participant
         local_endpoints.settle(profile)
         nodes.append(robot)
+        if radio is not None:   # its team participant discovers while the rest is built
+            link = radio.make_link(robot, ros_arguments(argv))
         with_driver = options.with_driver or bool(robot.params['with_driver'])
         in_process = with_driver and not robot.params['driver_process']
         if with_driver and not in_process:
             driver = DriverProcess.start(robot.params['config_dir'] or default_config_dir(),
-                                         ros_arguments(argv), robot.get_logger())
+                                         ros_arguments(argv), robot.get_logger(),
+                                         radio.child_environment() if radio else None)
         nodes += build_nodes(robot, in_process, ros_arguments(argv))
         hub = share_sim_clock(nodes)
         if hub is not None:
             nodes.append(hub)
+        if link is not None:
+            link.start_local()
+            nodes += link.nodes()
     except ParameterError as error:
         print(f'[FATAL] {error}', file=sys.stderr)
-        _stop_all(nodes, driver)
+        _stop_all(nodes, driver, link)
         return 2
     except BaseException:
-        _stop_all(nodes, driver)
+        _stop_all(nodes, driver, link)
         raise
     names = (['rmp_driver'] if driver is not None else []) + [
-        n.get_name() for n in nodes[1:] if n is not hub]
-    if profile is None:
+        n.get_name() for n in nodes[1:] if n is not hub and n.context is robot.context]
+    if matching is not None:
         robot.get_logger().info(f'DDS endpoints of this process match each other ({matching})')
     else:
-        for pair in local_endpoints.unshared_local_pairs(nodes):
+        local = [n for n in nodes if n.context is robot.context]
+        for pair in local_endpoints.unshared_local_pairs(local):
             robot.get_logger().error(
                 f'{pair} is published in this process but not handed in-process, and this '
                 f"process's DDS endpoints do not match: it gets nothing from here; run with "
@@ -215,14 +236,81 @@ def main(args: Optional[list[str]] = None) -> int:
     finally:
         if driver is not None:
             driver.stop()
+        if link is not None:
+            link.close()
     return runtime.finish(0, args, stop)
 
 
-def _stop_all(nodes: list[Node], driver: Optional['DriverProcess']) -> None:
-    """Undo a start that failed half-way: the driver process, the nodes, the context."""
+def _stop_all(nodes: list[Node], driver: Optional['DriverProcess'], link=None) -> None:
+    """Undo a start that failed half-way: the driver process, the nodes, the contexts."""
     if driver is not None:
         driver.stop()
+    if link is not None:
+        nodes = nodes + [n for n in link.nodes() if n not in nodes]
     runtime.teardown(nodes)
+    if link is not None:
+        link.close()
+
+
+class RadioMode:
+    """
+    ``robot --radio``: the robot's own graph on its local domain, the team through team_link.
+
+    The process's environment describes the team's network (ROS_DOMAIN_ID,
+    ROS_AUTOMATIC_DISCOVERY_RANGE, ROS_STATIC_PEERS, as for the flat mode and a base
+    station); the process's own context runs on ``--local-domain``, LOCALHOST, with
+    ``--local-peers``, and so does the driver process. The team_link node (nodes/
+    team_link_node.py) takes the team's network from the environment.
+    """
+
+    def __init__(self, options: argparse.Namespace) -> None:
+        self.local = team_participant.local_network(
+            options.local_domain, team_participant.split_peers(options.local_peers))
+        team = team_participant.team_network().domain
+        if team == self.local.domain:
+            raise SystemExit(f'[FATAL] robot --radio: --local-domain {self.local.domain} is the '
+                             "team's ROS_DOMAIN_ID: the robot's own graph needs a domain of "
+                             'its own')
+
+    def profile(self, ignore_local_endpoints: bool) -> Optional[str]:
+        """Write the Fast DDS profile file of the process, team readers by multicast; its path."""
+        rmw = os.environ.get('RMW_IMPLEMENTATION', '').strip() or 'rmw_fastrtps_cpp'
+        if rmw != 'rmw_fastrtps_cpp' or any(os.environ.get(name, '').strip() for name in (
+                local_endpoints.PROFILES_ENV, local_endpoints.PROFILES_ENV_3)):
+            return None     # another RMW, or a profile of the user's: theirs rules
+        network = team_participant.team_network()
+        readers = [team_participant.REPORTS_TOPIC] if network.multicast else []
+        path = local_endpoints.enable(team_participant.fastdds_profile(
+            ignore_local_endpoints, readers, network.domain),
+            f'radio-{network.domain}-{int(ignore_local_endpoints)}{int(bool(readers))}')
+        if readers:
+            team_participant.note_fastdds_multicast_readers()
+        return path
+
+    def init(self, argv: list[str]) -> runtime.StopRequest:
+        """Initialise the process's own context on the local network."""
+        with team_participant.scoped_environment(self.local.environment()):
+            return runtime.init(argv)
+
+    def make_link(self, robot: RobotNode, user_ros_args: list[str]):
+        """Return the team_link node (config/team_link.yaml, then the user's arguments)."""
+        from region_tracking.nodes.team_link_node import TeamLinkNode
+        cli = ['--ros-args']
+        path = os.path.join(robot.params['config_dir'] or default_config_dir(),
+                            'team_link.yaml')
+        if os.path.isfile(path):
+            cli += ['--params-file', path]
+        return TeamLinkNode(cli_args=cli + user_ros_args)
+
+    def child_environment(self) -> dict:
+        """Return the environment of a child process on the robot's own graph."""
+        env = dict(os.environ)
+        for name, value in self.local.environment().items():
+            if value is None:
+                env.pop(name, None)
+            else:
+                env[name] = value
+        return env
 
 
 class DriverProcess:
@@ -242,13 +330,14 @@ class DriverProcess:
         self._reported = False
 
     @classmethod
-    def start(cls, config_dir: str, user_ros_args: list[str], logger) -> 'DriverProcess':
+    def start(cls, config_dir: str, user_ros_args: list[str], logger,
+              env: Optional[dict] = None) -> 'DriverProcess':
         """Start the driver process with its config file and the user's ROS arguments."""
         command = [sys.executable, '-m', DRIVER_NODE[1], '--ros-args']
         path = os.path.join(config_dir, DRIVER_NODE[0] + '.yaml')
         if os.path.isfile(path):
             command += ['--params-file', path]
-        popen = subprocess.Popen(command + user_ros_args, preexec_fn=_end_with_parent)
+        popen = subprocess.Popen(command + user_ros_args, preexec_fn=_end_with_parent, env=env)
         return cls(popen, logger)
 
     def check(self) -> None:

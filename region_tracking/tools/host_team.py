@@ -41,6 +41,7 @@ import tempfile
 import time
 from typing import Optional, Sequence
 
+from region_tracking.runtime.team_participant import DEFAULT_LOCAL_DOMAIN
 from region_tracking.tools import hosts as hostlib
 from region_tracking.tools.processes import stop_process
 from region_tracking.tools.sim_team import robot_command, robot_names, sim_command
@@ -114,7 +115,8 @@ class HostTeam:
     def __init__(self, hosts: hostlib.Hosts, env: dict, log_dir: str,
                  static_peers: bool = False, robot_params: Sequence[str] = (),
                  strategy: str = 'global_max', team_profile: Optional[str] = None,
-                 targets: int = 12, seed: int = 3) -> None:
+                 targets: int = 12, seed: int = 3, radio: bool = False,
+                 local_domain: int = DEFAULT_LOCAL_DOMAIN) -> None:
         self.hosts = hosts
         self.env = env
         self.log_dir = log_dir
@@ -124,12 +126,26 @@ class HostTeam:
         self.team_profile = team_profile
         self.targets = targets
         self.seed = seed
+        #: Radio mode: robots' own graphs on local_domain (with the sim, on its wire), the
+        #: team on the caller's ROS_DOMAIN_ID through each robot's team_link.
+        self.radio = radio
+        self.local_domain = local_domain
         self.processes: dict[str, LoggedProcess] = {}
         self._starts: dict[str, int] = {}
 
+    def host_environment(self, host: str) -> dict:
+        """Return the environment of a tool on host's robot graph (the sim's, in radio mode)."""
+        if self.radio:
+            return self.hosts.local_environment(host, self.env, self.local_domain)
+        return self.hosts.environment(host, self.env, self.static_peers)
+
     def _env(self, host: str, profile: bool) -> dict:
-        env = self.hosts.environment(host, self.env, self.static_peers)
-        if profile and self.team_profile:
+        if self.radio and host == 'sim':
+            env = self.hosts.local_environment(host, self.env, self.local_domain)
+        else:
+            env = self.hosts.environment(host, self.env, self.static_peers,
+                                         radio_only=self.radio)
+        if profile and self.team_profile and not self.radio:
             env['FASTRTPS_DEFAULT_PROFILES_FILE'] = self.team_profile
         else:
             env.pop('FASTRTPS_DEFAULT_PROFILES_FILE', None)
@@ -152,6 +168,9 @@ class HostTeam:
     def start_robot(self, name: str, extra: Sequence[str] = ()) -> LoggedProcess:
         """Start robot name's process on its host."""
         args = robot_command(name, self.strategy, self.robot_params + list(extra))
+        if self.radio:
+            args[2:2] = ['--radio', '--local-domain', str(self.local_domain),
+                         '--local-peers', self.hosts.wire_peers(name)]
         return self._start(name, name, args, profile=True)
 
     def start(self) -> None:
@@ -219,6 +238,10 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     parser.add_argument('--limit', default='', help="rate-limit each robot's radio (256kbit)")
     parser.add_argument('--team-profile', action='store_true',
                         help='team topics by multicast (nodes/team_transport.py profile)')
+    parser.add_argument('--radio', action='store_true',
+                        help="radio mode: each robot's own graph (with the sim on its wire) "
+                        'on --local-domain, the team through its team_link')
+    parser.add_argument('--local-domain', type=int, default=DEFAULT_LOCAL_DOMAIN)
     parser.add_argument('--robot-param', action='append', default=[], metavar='NAME:=VALUE')
     parser.add_argument('--startup-timeout', type=float, default=120.0)
     parser.add_argument('--output', default='', help='log directory (default: a temporary one)')
@@ -256,7 +279,7 @@ def main(argv: Optional[list[str]] = None) -> int:
                                 int(env.get('ROS_DOMAIN_ID', '0')))
     team = HostTeam(hosts, env, log_dir, static_peers=args.static_peers,
                     robot_params=args.robot_param, strategy=args.strategy,
-                    team_profile=profile)
+                    team_profile=profile, radio=args.radio, local_domain=args.local_domain)
     try:
         if args.no_multicast:
             hosts.drop_multicast()

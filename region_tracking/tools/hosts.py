@@ -496,19 +496,52 @@ class Hosts:
             peers.append(self.hosts['sim'].wire_addresses[name])
         return ';'.join(peers)
 
-    def environment(self, name: str, base: dict, static_peers: bool = False) -> dict:
+    def radio_peers(self, name: str) -> str:
+        """Return the radio addresses of every other host on the radio, ';'-separated."""
+        host = self.hosts[name]
+        return ';'.join(h.radio_address for h in self.hosts.values()
+                        if h.radio_address and h is not host)
+
+    def wire_peers(self, name: str) -> str:
+        """Return what host name reaches on the sim wire: the sim, or (the sim) every robot."""
+        if name == 'sim':
+            return ';'.join(self.hosts[r].wire_addresses['sim'] for r in self.robots)
+        host = self.hosts[name]
+        return self.hosts['sim'].wire_addresses[name] if 'sim' in host.wire_addresses else ''
+
+    def environment(self, name: str, base: dict, static_peers: bool = False,
+                    radio_only: bool = False) -> dict:
         """
         Return base with what a ROS process on host name needs: discovery on its subnets.
 
         ROS_AUTOMATIC_DISCOVERY_RANGE=SUBNET (multicast on the links); with static_peers,
-        ROS_STATIC_PEERS lists every address the host can reach (:meth:`static_peers`).
+        ROS_STATIC_PEERS lists every address the host can reach (:meth:`static_peers`), or
+        with radio_only its teammates' radio addresses only (:meth:`radio_peers`: the team
+        domain of radio mode, where the sim wire belongs to each robot's own graph).
         """
         env = dict(base)
         env.pop('ROS_LOCALHOST_ONLY', None)
         env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'SUBNET'
         env.pop('ROS_STATIC_PEERS', None)
         if static_peers:
-            env['ROS_STATIC_PEERS'] = self.static_peers(name)
+            env['ROS_STATIC_PEERS'] = (self.radio_peers(name) if radio_only
+                                       else self.static_peers(name))
+        return env
+
+    def local_environment(self, name: str, base: dict, domain: int) -> dict:
+        """
+        Return base for a robot's own graph in radio mode: domain, this host and its wire.
+
+        What a robot computer's own graph reaches is itself and its sensors: here the sim
+        world, over the sim wire (LOCALHOST discovery plus the wire's static peers). The sim
+        host gets every robot's wire address, so each robot's graph reaches the sim and the
+        sim reaches each robot's, but no robot's graph reaches another's.
+        """
+        env = dict(base)
+        env.pop('ROS_LOCALHOST_ONLY', None)
+        env['ROS_DOMAIN_ID'] = str(domain)
+        env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
+        env['ROS_STATIC_PEERS'] = self.wire_peers(name)
         return env
 
     def close(self) -> None:

@@ -1,0 +1,359 @@
+# Copyright 2026 The region_tracking Authors
+#
+# Licensed under the Apache License, Version 2.0 (the "License");
+# you may not use this file except in compliance with the License.
+# You may obtain a copy of the License at
+#
+#     http://www.apache.org/licenses/LICENSE-2.0
+#
+# Unless required by applicable law or agreed to in writing, software
+# distributed under the License is distributed on an "AS IS" BASIS,
+# WITHOUT WARRANTIES OR CONDITIONS OF ANY KIND, either express or implied.
+# See the License for the specific language governing permissions and
+# limitations under the License.
+
+"""
+The `team_link` node: radio mode's one way between a robot's own graph and its team.
+
+In radio mode the robot's nodes run on a robot-local graph (runtime/team_participant.py);
+this node is the only thing of the robot on the team's domain, through a team participant
+of its own (a second context, one node, nothing else announced):
+
+- **out**: the robot's own ``team/pose`` and ``team/targets`` (from its tracker_adapter, on
+  the local graph) become one report (core/team_report.py, 48 + 8 bytes a target) on
+  ``/team/reports`` (std_msgs/UInt8MultiArray; best effort, keep last 1), at most
+  ``max_report_rate`` a second and within the link budget (core/team_link.py): a full link
+  lowers the rate, then drops the farthest targets; a report not due yet is replaced by the
+  next one, never queued. With ``named_topics`` the same messages, as they are, also go on
+  ``/<robot>/team/pose`` and ``/<robot>/team/targets`` of the team domain (reliable, keep
+  last 1) while something there subscribes (a base station's ``ros2 topic echo``,
+  ``live_view``, ``record``).
+- **in**: each teammate's report becomes ``/<teammate>/team/pose``
+  (PoseWithCovarianceStamped: x, y, yaw, the x/y covariance block and the yaw variance) and
+  ``/<teammate>/team/targets`` (PoseArray, x and y) on the local graph, where the planner
+  finds them by name as in the flat mode. Garbled or foreign reports are dropped with a
+  throttled warning.
+
+All one report is, is what the planners use (docs/deployment.md, "Radio mode"). The robot
+process (``robot --radio``) builds this node early, so its team participant discovers the
+team while the other nodes are built, and hands it the robot's own topics in-process;
+``ros2 launch ... radio:=true`` runs it as a process of its own.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+from typing import Optional
+
+from geometry_msgs.msg import PoseArray, PoseWithCovarianceStamped
+import numpy as np
+from rclpy.clock import Clock, ClockType
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.utilities import get_rmw_implementation_identifier
+from region_tracking.core import team_link, team_report
+from region_tracking.core.frames import FrameConfig
+from region_tracking.core.team_link import TeamLinkConfig
+from region_tracking.nodes import convert, in_process
+from region_tracking.nodes.guard import GuardedNode
+from region_tracking.nodes.parameters import (add_combination_check, declare_parameters,
+                                              param_specs, ParameterError, validate_config)
+from region_tracking.nodes.qos import RELIABLE_QOS
+from region_tracking.nodes.throttle import ThrottledWarnings
+from region_tracking.runtime import team_participant
+from std_msgs.msg import UInt8MultiArray
+
+REPORTS_TOPIC = team_participant.REPORTS_TOPIC
+#: Repeats of one warning are logged at most this often, s.
+WARN_PERIOD = 5.0
+#: An own pose older than this (steady s) when the targets come is not put in the report.
+POSE_FRESH = 1.0
+#: A teammate whose last report is older than this counts no more in the unicast copies, s.
+TEAMMATE_TIMEOUT = 10.0
+#: How often a report that waits for the link is looked at, s.
+FLUSH_PERIOD = 0.05
+
+PARAMS = param_specs(TeamLinkConfig, FrameConfig)
+
+
+def wire_qos(reliable: bool, depth: int = 1) -> QoSProfile:
+    """Return the QoS of /team/reports: keep last depth, best effort (or reliable)."""
+    return QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=depth,
+                      reliability=(ReliabilityPolicy.RELIABLE if reliable
+                                   else ReliabilityPolicy.BEST_EFFORT),
+                      durability=DurabilityPolicy.VOLATILE)
+
+
+#: Readers of the shared topic keep more than one: the samples of every teammate share its
+#: one instance (a keyless topic), and two that arrive together must both be taken.
+READER_DEPTH = 32
+#: /<robot>/team/* on the team domain, for base stations: any reader matches, no backlog.
+NAMED_QOS = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
+                       reliability=ReliabilityPolicy.RELIABLE,
+                       durability=DurabilityPolicy.VOLATILE)
+
+
+def pose_values(msg: PoseWithCovarianceStamped) -> tuple:
+    """Return (x, y, yaw, cov_xx, cov_xy, cov_yy, cov_yawyaw) of a team/pose message."""
+    position, cov = msg.pose.pose.position, msg.pose.covariance
+    return (position.x, position.y, convert.checked_yaw(msg.pose.pose), cov[0], cov[1],
+            cov[7], cov[35])
+
+
+def pose_message(report: team_report.Report, frame: str) -> PoseWithCovarianceStamped:
+    """Return the team/pose message of a teammate's report (which has a pose)."""
+    assert report.pose is not None
+    x, y, yaw, cxx, cxy, cyy, cyaw = report.pose
+    msg = PoseWithCovarianceStamped()
+    msg.header.stamp.sec, msg.header.stamp.nanosec = report.sec, report.nanosec
+    msg.header.frame_id = frame
+    convert.set_pose(msg.pose.pose, x, y, yaw)
+    cov = [0.0] * 36
+    cov[0], cov[1], cov[6], cov[7], cov[35] = cxx, cxy, cxy, cyy, cyaw
+    msg.pose.covariance = cov
+    return msg
+
+
+def targets_message(report: team_report.Report, frame: str) -> PoseArray:
+    """Return the team/targets message of a teammate's report."""
+    msg = PoseArray()
+    msg.header.stamp.sec, msg.header.stamp.nanosec = report.sec, report.nanosec
+    msg.header.frame_id = frame
+    msg.poses = [convert.pose_msg(float(x), float(y), 0.0) for x, y in report.targets]
+    return msg
+
+
+class _Mirror:
+    """One teammate on the local graph: its two topics, published by this node."""
+
+    def __init__(self, node: 'TeamLinkNode', name: str) -> None:
+        self.pose = in_process.create_publisher(node, PoseWithCovarianceStamped,
+                                                f'{name}/team/pose', RELIABLE_QOS)
+        self.targets = in_process.create_publisher(node, PoseArray, f'{name}/team/targets',
+                                                   RELIABLE_QOS)
+        self.heard = -math.inf
+
+
+class TeamLinkNode(GuardedNode):
+    """The local end of the team link, holding the team participant (module docstring)."""
+
+    def __init__(self, **kwargs) -> None:
+        super().__init__('team_link', **kwargs)
+        self._warn = ThrottledWarnings(self.get_logger(), WARN_PERIOD)
+        self.params = declare_parameters(self, PARAMS)
+        add_combination_check(self, self.params, validate_config(TeamLinkConfig))
+        self.frame = self.params['map_frame']
+        self.name = self.get_namespace()
+        if not team_report.valid_name(self.name):
+            raise ParameterError(f'team_link: the robot namespace {self.name!r} cannot name '
+                                 f'a report (a namespace such as /robot1, at most '
+                                 f'{team_report.MAX_NAME} bytes)')
+        try:
+            self.network = team_participant.team_network(
+                self.params['team_domain'], self.params['team_static_peers'],
+                self.params['team_discovery_range'])
+        except ValueError as error:
+            raise ParameterError(f'team_link: {error}') from error
+        local = self.context.get_domain_id()
+        if self.network.domain == local:
+            raise ParameterError(
+                f"team_link: the team domain ({self.network.domain}) is this graph's own "
+                'domain: radio mode runs the robot on a local domain of its own (robot '
+                '--radio --local-domain N, or ROS_DOMAIN_ID of the launch) and the team on '
+                'team_domain')
+        self.rmw = get_rmw_implementation_identifier()
+        #: Reports go by multicast (one copy) unless the radio drops it or the RMW cannot.
+        self.unicast = not (self.network.multicast and team_participant.data_multicast(
+            self.rmw))
+        self.steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self.team_context = team_participant.init_context(self.network, self.rmw)
+        self.team_node: Optional[Node] = None
+        try:
+            self._make_team_node()
+        except BaseException:
+            team_participant.shutdown(self.team_context)
+            raise
+        self.mirrors: dict[str, _Mirror] = {}
+        self._own_pose: Optional[PoseWithCovarianceStamped] = None
+        self._own_pose_at = -math.inf
+        self._pending: Optional[tuple] = None           # (targets msg, pose msg or None)
+        self.pacer = team_link.Pacer()
+        self.sent = 0
+        self.degraded = False
+        self._flush_timer = self.create_timer(FLUSH_PERIOD, self._flush, clock=self.steady)
+        self._flush_timer.cancel()
+        self._local_started = False
+        self.get_logger().info(
+            f'team link of {self.name}: team domain {self.network.domain} '
+            f'({self.network.discovery_range}'
+            + (f', static peers {";".join(self.network.static_peers)}'
+               if self.network.static_peers else '')
+            + f'), reports by {"unicast" if self.unicast else "multicast"} on {REPORTS_TOPIC}'
+            f' at most {self.params["max_report_rate"]:g} Hz'
+            + (f' within {self.params["link_rate"]:g} bit/s x {self.params["link_share"]:g}'
+               if self.params['link_rate'] > 0 else '')
+            + f"; this robot's own graph on domain {local}")
+
+    def _make_team_node(self) -> None:
+        node = team_participant.make_team_node(self.team_context, self.network, self.rmw,
+                                               'team_link', self.name, GuardedNode)
+        self.team_node = node
+        reliable = bool(self.params['reliable'])
+        self.report_pub = node.create_publisher(UInt8MultiArray, REPORTS_TOPIC,
+                                                wire_qos(reliable))
+        node.create_subscription(UInt8MultiArray, REPORTS_TOPIC, self._on_report,
+                                 wire_qos(reliable, READER_DEPTH))
+        self.named_pose = self.named_targets = None
+        if self.params['named_topics']:
+            self.named_pose = node.create_publisher(PoseWithCovarianceStamped, 'team/pose',
+                                                    NAMED_QOS)
+            self.named_targets = node.create_publisher(PoseArray, 'team/targets', NAMED_QOS)
+
+    def start_local(self) -> None:
+        """Subscribe to the robot's own team topics (after their publishers exist here)."""
+        if self._local_started:
+            return
+        self._local_started = True
+        in_process.create_subscription(self, PoseWithCovarianceStamped, 'team/pose',
+                                       self._on_own_pose, RELIABLE_QOS)
+        in_process.create_subscription(self, PoseArray, 'team/targets', self._on_own_targets,
+                                       RELIABLE_QOS)
+
+    def nodes(self) -> list[Node]:
+        """Return the nodes an executor must spin for the link: this one and the team node."""
+        return [self] + ([self.team_node] if self.team_node is not None else [])
+
+    # out -----------------------------------------------------------------------------------
+    def _on_own_pose(self, msg: PoseWithCovarianceStamped) -> None:
+        if msg.header.frame_id != self.frame:
+            self._warn(f'own team/pose in frame {msg.header.frame_id!r}, not {self.frame!r}: '
+                       'not reported')
+            return
+        self._own_pose, self._own_pose_at = msg, time.monotonic()
+        if self.named_pose is not None and self.named_pose.get_subscription_count() > 0:
+            self.named_pose.publish(msg)
+
+    def _on_own_targets(self, msg: PoseArray) -> None:
+        if msg.header.frame_id != self.frame:
+            self._warn(f'own team/targets in frame {msg.header.frame_id!r}, not '
+                       f'{self.frame!r}: not reported')
+            return
+        if self.named_targets is not None and self.named_targets.get_subscription_count() > 0:
+            self.named_targets.publish(msg)
+        pose = self._own_pose if time.monotonic() - self._own_pose_at <= POSE_FRESH else None
+        self._pending = (msg, pose)
+        self._flush()
+
+    def _plan(self, targets: int) -> team_link.LinkPlan:
+        teammates = sum(1 for m in self.mirrors.values()
+                        if time.monotonic() - m.heard <= TEAMMATE_TIMEOUT)
+        copies = team_link.copies_for(self.params['report_copies'], self.unicast, teammates)
+        return team_link.plan(self.name, targets, copies, self.unicast,
+                              team_link.budget_bytes(self.params['link_rate'],
+                                                     self.params['link_share']),
+                              self.params['max_report_rate'], self.params['min_report_rate'])
+
+    def _flush(self) -> None:
+        """Send the waiting report if the link allows it now; else look again shortly."""
+        if self._pending is None:
+            self._flush_timer.cancel()
+            return
+        targets_msg, pose_msg = self._pending
+        plan = self._plan(len(targets_msg.poses))
+        now = time.monotonic()
+        if self.pacer.wait(now, plan.interval) > 0.0:
+            if self._flush_timer.is_canceled():
+                self._flush_timer.reset()
+            return
+        self._flush_timer.cancel()
+        self._pending = None
+        self._send(targets_msg, pose_msg, plan)
+        self.pacer.sent(now)
+
+    def _send(self, targets_msg: PoseArray, pose_msg: Optional[PoseWithCovarianceStamped],
+              plan: team_link.LinkPlan) -> None:
+        if plan.degraded != self.degraded:
+            self.degraded = plan.degraded
+            if plan.degraded:
+                self.get_logger().warning(
+                    f'the link is full: even a report without targets does not fit '
+                    f'{self.params["min_report_rate"]:g} times a second; reporting at '
+                    f'{plan.rate:.2f} Hz')
+        xy = np.array([[p.position.x, p.position.y] for p in targets_msg.poses],
+                      dtype=float).reshape(-1, 2)
+        pose = None
+        if pose_msg is not None:
+            try:
+                pose = pose_values(pose_msg)
+            except ValueError as error:
+                self._warn(f'own team/pose not reported: {error}')
+        own = None if pose is None else pose[:2]
+        if plan.max_targets < len(xy):
+            self._warn(f'link full: {len(xy) - plan.max_targets} farthest of {len(xy)} '
+                       'targets left out of the report')
+        xy = team_link.targets_by_priority(xy, own)[:plan.max_targets]
+        stamp = targets_msg.header.stamp
+        try:
+            data = team_report.encode(team_report.Report(self.name, stamp.sec, stamp.nanosec,
+                                                         pose, xy))
+        except ValueError as error:
+            self._warn(f'report not sent: {error}')
+            return
+        self.report_pub.publish(UInt8MultiArray(data=data))
+        self.sent += 1
+
+    # in ------------------------------------------------------------------------------------
+    def _on_report(self, msg: UInt8MultiArray) -> None:
+        try:
+            report = team_report.decode(bytes(msg.data))
+        except ValueError as error:
+            self._warn(f'{REPORTS_TOPIC}: dropped a message that is not a team report '
+                       f'({error})')
+            return
+        if report.name == self.name:
+            return              # our own (an RMW that delivers a participant's own samples)
+        mirror = self.mirrors.get(report.name)
+        if mirror is None:
+            if len(self.mirrors) >= self.params['max_teammates']:
+                self._warn(f'report of {report.name} dropped: already '
+                           f'{len(self.mirrors)} teammates (max_teammates)')
+                return
+            mirror = self.mirrors[report.name] = _Mirror(self, report.name)
+            self.get_logger().info(f'teammate {report.name} on the team link: its team/pose '
+                                   "and team/targets are on this robot's graph now")
+        mirror.heard = time.monotonic()
+        if report.pose is not None:
+            mirror.pose.publish(pose_message(report, self.frame))
+        mirror.targets.publish(targets_message(report, self.frame))
+
+    def close(self) -> None:
+        """Shut the team context down (after the executor and teardown let go of its node)."""
+        team_participant.shutdown(self.team_context)
+
+
+def main(args=None) -> int:
+    """Run the team link alone (``ros2 launch ... radio:=true`` starts it so)."""
+    from region_tracking.nodes import runtime
+    stop = runtime.init(args)
+    link: Optional[TeamLinkNode] = None
+    try:
+        link = TeamLinkNode()
+        link.start_local()
+    except ParameterError as error:
+        print(f'[FATAL] {error}', file=sys.stderr)
+        runtime.teardown([])
+        return 2
+    except BaseException:
+        runtime.teardown([] if link is None else link.nodes())
+        raise
+    try:
+        runtime.spin_nodes(link.nodes(), stop)
+    finally:
+        link.close()
+    return runtime.finish(0, args, stop)
+
+
+if __name__ == '__main__':
+    sys.exit(main())
