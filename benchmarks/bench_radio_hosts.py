@@ -63,13 +63,24 @@ from region_tracking.tools import hosts as hostlib  # noqa: E402
 from region_tracking.tools.host_team import HostTeam, LoggedProcess  # noqa: E402
 from region_tracking.tools.sim_team import robot_names  # noqa: E402
 
-#: name: (robot parameters, team topics by multicast). broadcast_rate is given explicitly:
-#: 5 Hz was the default before, 2.5 Hz is now config/tracker_adapter.yaml's value.
+#: name: robot parameters, team topics by the multicast profile (flat mode), radio mode,
+#: static peers with every multicast packet dropped on every link. broadcast_rate is given
+#: explicitly: 5 Hz was the default before, 2.5 Hz is config/tracker_adapter.yaml's value.
 VARIANTS = {
-    'before': (['broadcast_rate:=5.0'], False),
-    'multicast': (['broadcast_rate:=5.0'], True),
-    'multicast+2.5Hz': (['broadcast_rate:=2.5'], True),
+    'before': {'params': ['broadcast_rate:=5.0']},
+    'multicast': {'params': ['broadcast_rate:=5.0'], 'profile': True},
+    'multicast+2.5Hz': {'params': ['broadcast_rate:=2.5'], 'profile': True},
+    'flat+static': {'params': ['broadcast_rate:=2.5'], 'static': True},
+    'radio': {'params': [], 'radio': True},
+    'radio+static': {'params': [], 'radio': True, 'static': True},
+    'radio+reliable': {'params': ['reliable:=true'], 'radio': True},
+    'radio+static+reliable': {'params': ['reliable:=true'], 'radio': True, 'static': True},
+    'radio-named': {'params': ['named_topics:=false'], 'radio': True},
+    'radio+static-named': {'params': ['named_topics:=false'], 'radio': True, 'static': True},
 }
+#: After its "robot ... running" line, the joining robot's discovery bytes are counted this
+#: long (its whole join: it hears every teammate and every teammate hears it well inside).
+JOIN_COUNT_S = 10.0
 PEER_TIMEOUT = 3.0
 
 
@@ -106,16 +117,24 @@ def sim_seconds(proc: LoggedProcess) -> list:
 def one_run(size: int, variant: str, limit: str, heal: bool, window: float,
             partition: float, env: dict, log_dir: str) -> dict:
     """Run one team; return its measurements."""
-    params, multicast = VARIANTS[variant]
+    spec = VARIANTS[variant]
+    params = list(spec['params'])
     names = robot_names(size)
     result = {'robots': size, 'variant': variant, 'limit': limit or 'none',
-              'window_s': window, 'load_before': os.getloadavg()[0]}
+              'rmw': env.get('RMW_IMPLEMENTATION') or 'rmw_fastrtps_cpp',
+              'window_s': window, 'load_before': os.getloadavg()[0],
+              'date': time.strftime('%Y-%m-%d %H:%M')}
+    if limit and spec.get('radio'):
+        params.append(f'link_rate:={hostlib.parse_rate(limit):.0f}')
     with hostlib.Hosts(names, sim=True) as hosts:
         profile = (write_profile(os.path.join(log_dir, 'team_profile.xml'), names,
-                                 int(env['ROS_DOMAIN_ID'])) if multicast else None)
+                                 int(env['ROS_DOMAIN_ID'])) if spec.get('profile') else None)
         team = HostTeam(hosts, env, log_dir, robot_params=[f'peer_timeout:={PEER_TIMEOUT}']
-                        + params, team_profile=profile)
+                        + params, team_profile=profile, static_peers=bool(spec.get('static')),
+                        radio=bool(spec.get('radio')))
         try:
+            if spec.get('static'):
+                hosts.drop_multicast()
             if limit:
                 hosts.limit(limit)
             for name in names[:-1]:
@@ -126,15 +145,16 @@ def one_run(size: int, variant: str, limit: str, heal: bool, window: float,
             count = LoggedProcess('observed', hosts['sim'], [
                 sys.executable, '-m', 'region_tracking.tools.topic', 'echo',
                 '/sim/observed_count', 'std_msgs/msg/Int32', '--reliable'],
-                hosts.environment('sim', env), os.path.join(log_dir, 'observed.log'))
+                team.host_environment('sim'), os.path.join(log_dir, 'observed.log'))
             clock = LoggedProcess('clock', hosts['sim'], [
                 sys.executable, '-m', 'region_tracking.tools.topic', 'echo', '/clock',
-                'rosgraph_msgs/msg/Clock'], hosts.environment('sim', env),
+                'rosgraph_msgs/msg/Clock'], team.host_environment('sim'),
                 os.path.join(log_dir, 'clock.log'))
             team.processes['observed'], team.processes['clock'] = count, clock
             t0 = time.monotonic()
             team.wait_heard(300.0, names[:-1])
             result['startup_s'] = round(time.monotonic() - t0, 1)
+            join_counts = hosts.radio_counts(names[-1])
             joiner = team.start_robot(names[-1])
             _, started, _ = joiner.wait_for(r'robot /\S+ running', 120.0)
             heard = [team.processes[n].wait_for(f'teammate /{names[-1]} heard', 120.0)[1]
@@ -146,7 +166,15 @@ def one_run(size: int, variant: str, limit: str, heal: bool, window: float,
             result['joiner_hears_all_s'] = round(max(
                 joiner.wait_for(f'teammate /{n} heard', 10.0)[1] for n in names[:-1])
                 - started, 2) if size > 1 else None
-            time.sleep(10.0)
+            time.sleep(max(0.0, started + JOIN_COUNT_S - time.time()))
+            joined = hosts.radio_counts(names[-1])
+            result['joiner_discovery_bytes'] = (counts_total(joined, 'sent', 'discovery')
+                                                - counts_total(join_counts, 'sent',
+                                                               'discovery'))
+            result['joiner_sent_bytes'] = sum(
+                counts_total(joined, 'sent', k) - counts_total(join_counts, 'sent', k)
+                for k in ('discovery', 'data', 'other'))
+            time.sleep(5.0)
             marks = {n: len(team.processes[n].lines()) for n in names}
             before = {n: hosts.radio_counts(n) for n in names}
             obs0, clk0, w0 = len(observed(count)), sim_seconds(clock), time.monotonic()
@@ -175,6 +203,8 @@ def one_run(size: int, variant: str, limit: str, heal: bool, window: float,
                            for k in ('discovery', 'data', 'other')) / seconds for n in names]
                 result[f'{way}_mean'] = round(statistics.mean(per))
                 result[f'{way}_max'] = round(max(per))
+            if size > 1:
+                result['sent_per_teammate'] = round(result['sent_mean'] / (size - 1))
             result['dropped_packets'] = sum(
                 after[n][w][k][2] - before[n][w][k][2]
                 for n in names for w in after[n] for k in after[n][w])
@@ -208,26 +238,54 @@ def one_run(size: int, variant: str, limit: str, heal: bool, window: float,
 
 
 def table(rows: list) -> str:
-    """Return the rows as a markdown table."""
-    head = ('| robots | variant | limit | sent B/s mean (discovery / data), max | data sent '
-            'per sim s | received B/s mean | join s (from process start) | re-merge s | all '
-            'plan for the team | forgotten | dropped pkts | Observation % | rtf |')
+    """Return the rows as a markdown table (the columns of docs/deployment.md)."""
+    head = ('| RMW | robots | mode | limit | join s (from process start) | re-merge s | sent '
+            'B/s per robot: discovery + data = total | per teammate B/s | joiner discovery '
+            'B | Observation % | all plan for the team | rtf | load |')
     lines = [head, '|' + '---|' * 13]
     for r in rows:
-        if 'error' in r and 'sent_mean' not in r:
-            lines.append(f"| {r['robots']} | {r['variant']} | {r['limit']} | failed: "
-                         f"{r['error'][:80]} |" + ' |' * 9)
+        rmw = {'rmw_fastrtps_cpp': 'Fast DDS', 'rmw_cyclonedds_cpp': 'Cyclone'}.get(
+            r.get('rmw', 'rmw_fastrtps_cpp'), r.get('rmw'))
+        lead = f"| {rmw} | {r['robots']} | {r['variant']} | {r['limit']} | "
+        if 'sent_mean' not in r:
+            lines.append(lead + f"failed: {r.get('error', '?')[:80]} |" + ' |' * 8)
             continue
+        remerge = r.get('remerge_s', '')
+        if 'error' in r:
+            remerge = 'failed: ' + r['error'][:60]
+        join = f"{r.get('join_s')}" + (f" ({r['join_from_start_s']})"
+                                       if 'join_from_start_s' in r else '')
         lines.append(
-            f"| {r['robots']} | {r['variant']} | {r['limit']} | {r['sent_mean']} "
-            f"({r['sent_discovery_mean']} / {r['sent_data_mean']}), {r['sent_max']} | "
-            f"{r.get('sent_data_per_sim_s', '')} | {r['received_mean']} | {r.get('join_s')}"
-            + (f" ({r['join_from_start_s']})" if 'join_from_start_s' in r else '') +
-            f" | {r.get('remerge_s', '') if 'error' not in r else 'failed: ' + r['error'][:70]} | "
-            f"{'yes' if r.get('all_plan_for_team') else 'no'} | "
-            f"{r.get('forgotten_in_window')} | {r.get('dropped_packets')} | "
-            f"{r.get('observation_pct')} | {r.get('real_time_factor')} |")
+            lead + f"{join} | {remerge} | {r['sent_discovery_mean']} + {r['sent_data_mean']} "
+            f"= {r['sent_mean']} | {r.get('sent_per_teammate', '')} | "
+            f"{r.get('joiner_discovery_bytes', '')} | {r.get('observation_pct')} | "
+            f"{'yes' if r.get('all_plan_for_team') else 'no'} | {r.get('real_time_factor')} | "
+            f"{r.get('load_before', 0):.1f} |")
     return '\n'.join(lines)
+
+
+def run() -> list:
+    """For benchmarks/run_all.py: one short radio-mode team of 4 (root only), its numbers."""
+    reason = hostlib.unavailable_reason()
+    if reason:
+        return [{'name': 'radio hosts (4 robots, radio mode)', 'value': float('nan'),
+                 'unit': '', 'note': f'not run: {reason}'}]
+    log_dir = tempfile.mkdtemp(prefix='radio_4_')
+    env = dict(os.environ, ROS_DOMAIN_ID='173', ROS_HOME=os.path.join(log_dir, 'home'),
+               ROS_LOG_DIR=os.path.join(log_dir, 'home', 'log'), PYTHONUNBUFFERED='1',
+               RCUTILS_COLORIZED_OUTPUT='0')
+    r = one_run(4, 'radio', '', False, 10.0, 30.0, env, log_dir)
+    note = r.get('error', '') or f"rtf {r.get('real_time_factor')}, logs {log_dir}"
+    return [
+        {'name': 'radio mode, 4 robots: joiner heard by all after its running line',
+         'value': r.get('join_s', float('nan')), 'unit': 's', 'goal': '<= 3 (256 kbit/s)',
+         'met': r.get('join_s') is not None and r['join_s'] <= 3.0, 'note': note},
+        {'name': 'radio mode, 4 robots: sent per robot', 'value': r.get('sent_mean'),
+         'unit': 'B/s', 'goal': '<= 5000 (9 robots)', 'note': note},
+        {'name': 'radio mode, 4 robots: discovery bytes of the joining robot',
+         'value': r.get('joiner_discovery_bytes'), 'unit': 'B',
+         'goal': '<= 20000 (9 robots)', 'note': note},
+    ]
 
 
 def main() -> int:

@@ -166,7 +166,5 @@ def test_config_ranges():
     with pytest.raises(ValueError, match='min_report_rate'):
         team_link.TeamLinkConfig(min_report_rate=3.0, max_report_rate=2.0).validate()
     with pytest.raises(ValueError):
-        team_link.TeamLinkConfig(team_domain=233).validate()
-    with pytest.raises(ValueError):
-        team_link.TeamLinkConfig(team_discovery_range='WIDE').validate()
-    team_link.TeamLinkConfig(team_domain=-1, report_copies=-1).validate()
+        team_link.TeamLinkConfig(link_share=0.0).validate()
+    team_link.TeamLinkConfig(report_copies=-1).validate()

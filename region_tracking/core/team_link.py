@@ -45,25 +45,11 @@ import numpy as np
 from region_tracking.core.params import param, validate as validate_params
 from region_tracking.core.team_report import frame_bytes, payload_bytes
 
-#: Discovery ranges a team link may ask for ('' = the environment's, else SUBNET).
-DISCOVERY_RANGES = ('', 'SUBNET', 'LOCALHOST', 'OFF', 'SYSTEM_DEFAULT')
-
 
 @dataclass
 class TeamLinkConfig:
     """The team_link node's parameters (radio mode)."""
 
-    team_domain: int = param(-1, "The team's ROS_DOMAIN_ID (the radio); -1: this process's "
-                             'ROS_DOMAIN_ID as started (the robot process then runs its own '
-                             'graph on its local domain).', low=0, high=232, special=(-1,),
-                             read_only=True)
-    team_static_peers: str = param('', "The team's static peers (ROS_STATIC_PEERS syntax, "
-                                   "addresses separated by ';'); '': this process's "
-                                   "ROS_STATIC_PEERS as started; 'none': none.",
-                                   read_only=True)
-    team_discovery_range: str = param('', "The team's ROS_AUTOMATIC_DISCOVERY_RANGE; '': "
-                                      "this process's as started (SUBNET if unset).",
-                                      choices=DISCOVERY_RANGES, read_only=True)
     named_topics: bool = param(True, 'Also offer /<robot>/team/pose and /<robot>/team/targets '
                                'on the team domain (published only while something there '
                                'subscribes, such as a base station): 2 endpoints more in '

@@ -182,19 +182,32 @@ def main(args: Optional[list[str]] = None) -> int:
                         "computers), ';'-separated")
     options = parser.parse_args(rclpy.utilities.remove_ros_args(argv)[1:])
     matching = local_endpoints.reason_to_match(ros_arguments(argv))
-    radio = RadioMode(options) if options.radio else None
-    profile = (radio.profile(matching is None) if radio is not None
-               else local_endpoints.enable() if matching is None else None)
-    stop = radio.init(argv) if radio is not None else runtime.init(argv)
+    try:
+        radio = (team_participant.RadioProcess(options.local_domain, options.local_peers)
+                 if options.radio else None)
+    except ValueError as error:
+        print(f'[FATAL] robot --radio: {error}', file=sys.stderr)
+        return 2
+    profile = radio_profile(radio, matching is None) if radio is not None else (
+        local_endpoints.enable() if matching is None else None)
+    if radio is not None:
+        with radio.local_environment():
+            stop = runtime.init(argv)
+    else:
+        stop = runtime.init(argv)
     nodes: list[Node] = []
     driver = None
     link = None
+    team = None
     try:
-        robot = RobotNode()     # the first node: it makes the process's DDS participant
+        if radio is not None:   # first: it discovers the team while the rest is built
+            team = radio.open_team(team_participant.namespace_of(ros_arguments(argv)),
+                                   GuardedNode)
+        robot = RobotNode()     # the first node of its own graph: that DDS participant
         local_endpoints.settle(profile)
         nodes.append(robot)
-        if radio is not None:   # its team participant discovers while the rest is built
-            link = radio.make_link(robot, ros_arguments(argv))
+        if team is not None:
+            link = make_link(robot, team, ros_arguments(argv))
         with_driver = options.with_driver or bool(robot.params['with_driver'])
         in_process = with_driver and not robot.params['driver_process']
         if with_driver and not in_process:
@@ -210,10 +223,10 @@ def main(args: Optional[list[str]] = None) -> int:
             nodes += link.nodes()
     except ParameterError as error:
         print(f'[FATAL] {error}', file=sys.stderr)
-        _stop_all(nodes, driver, link)
+        _stop_all(nodes, driver, team)
         return 2
     except BaseException:
-        _stop_all(nodes, driver, link)
+        _stop_all(nodes, driver, team)
         raise
     names = (['rmp_driver'] if driver is not None else []) + [
         n.get_name() for n in nodes[1:] if n is not hub and n.context is robot.context]
@@ -236,81 +249,44 @@ def main(args: Optional[list[str]] = None) -> int:
     finally:
         if driver is not None:
             driver.stop()
-        if link is not None:
-            link.close()
+        if team is not None:
+            team.close()
     return runtime.finish(0, args, stop)
 
 
-def _stop_all(nodes: list[Node], driver: Optional['DriverProcess'], link=None) -> None:
+def _stop_all(nodes: list[Node], driver: Optional['DriverProcess'],
+              team: Optional[team_participant.TeamParticipant] = None) -> None:
     """Undo a start that failed half-way: the driver process, the nodes, the contexts."""
     if driver is not None:
         driver.stop()
-    if link is not None:
-        nodes = nodes + [n for n in link.nodes() if n not in nodes]
+    if team is not None and team.node not in nodes:
+        nodes = nodes + [team.node]
     runtime.teardown(nodes)
-    if link is not None:
-        link.close()
+    if team is not None:
+        team.close()
 
 
-class RadioMode:
-    """
-    ``robot --radio``: the robot's own graph on its local domain, the team through team_link.
+def radio_profile(radio: team_participant.RadioProcess,
+                  ignore_local_endpoints: bool) -> Optional[str]:
+    """Write radio mode's Fast DDS profile for the process, if it is ours to write; its path."""
+    xml = radio.fastdds_profile_xml(ignore_local_endpoints)
+    if xml is None:
+        return None
+    path = local_endpoints.enable(xml, f'radio-{radio.team.domain}-'
+                                       f'{int(ignore_local_endpoints)}{int(radio.team.multicast)}')
+    radio.note_profile()
+    return path
 
-    The process's environment describes the team's network (ROS_DOMAIN_ID,
-    ROS_AUTOMATIC_DISCOVERY_RANGE, ROS_STATIC_PEERS, as for the flat mode and a base
-    station); the process's own context runs on ``--local-domain``, LOCALHOST, with
-    ``--local-peers``, and so does the driver process. The team_link node (nodes/
-    team_link_node.py) takes the team's network from the environment.
-    """
 
-    def __init__(self, options: argparse.Namespace) -> None:
-        self.local = team_participant.local_network(
-            options.local_domain, team_participant.split_peers(options.local_peers))
-        team = team_participant.team_network().domain
-        if team == self.local.domain:
-            raise SystemExit(f'[FATAL] robot --radio: --local-domain {self.local.domain} is the '
-                             "team's ROS_DOMAIN_ID: the robot's own graph needs a domain of "
-                             'its own')
-
-    def profile(self, ignore_local_endpoints: bool) -> Optional[str]:
-        """Write the Fast DDS profile file of the process, team readers by multicast; its path."""
-        rmw = os.environ.get('RMW_IMPLEMENTATION', '').strip() or 'rmw_fastrtps_cpp'
-        if rmw != 'rmw_fastrtps_cpp' or any(os.environ.get(name, '').strip() for name in (
-                local_endpoints.PROFILES_ENV, local_endpoints.PROFILES_ENV_3)):
-            return None     # another RMW, or a profile of the user's: theirs rules
-        network = team_participant.team_network()
-        readers = [team_participant.REPORTS_TOPIC] if network.multicast else []
-        path = local_endpoints.enable(team_participant.fastdds_profile(
-            ignore_local_endpoints, readers, network.domain),
-            f'radio-{network.domain}-{int(ignore_local_endpoints)}{int(bool(readers))}')
-        if readers:
-            team_participant.note_fastdds_multicast_readers()
-        return path
-
-    def init(self, argv: list[str]) -> runtime.StopRequest:
-        """Initialise the process's own context on the local network."""
-        with team_participant.scoped_environment(self.local.environment()):
-            return runtime.init(argv)
-
-    def make_link(self, robot: RobotNode, user_ros_args: list[str]):
-        """Return the team_link node (config/team_link.yaml, then the user's arguments)."""
-        from region_tracking.nodes.team_link_node import TeamLinkNode
-        cli = ['--ros-args']
-        path = os.path.join(robot.params['config_dir'] or default_config_dir(),
-                            'team_link.yaml')
-        if os.path.isfile(path):
-            cli += ['--params-file', path]
-        return TeamLinkNode(cli_args=cli + user_ros_args)
-
-    def child_environment(self) -> dict:
-        """Return the environment of a child process on the robot's own graph."""
-        env = dict(os.environ)
-        for name, value in self.local.environment().items():
-            if value is None:
-                env.pop(name, None)
-            else:
-                env[name] = value
-        return env
+def make_link(robot: RobotNode, team: team_participant.TeamParticipant,
+              user_ros_args: list[str]):
+    """Return the team_link node (config/team_link.yaml, then the user's arguments)."""
+    from region_tracking.nodes.team_link_node import TeamLinkNode
+    cli = ['--ros-args']
+    path = os.path.join(robot.params['config_dir'] or default_config_dir(), 'team_link.yaml')
+    if os.path.isfile(path):
+        cli += ['--params-file', path]
+    return TeamLinkNode(team, cli_args=cli + user_ros_args)
 
 
 class DriverProcess:

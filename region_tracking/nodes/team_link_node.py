@@ -34,10 +34,13 @@ of its own (a second context, one node, nothing else announced):
   finds them by name as in the flat mode. Garbled or foreign reports are dropped with a
   throttled warning.
 
-All one report is, is what the planners use (docs/deployment.md, "Radio mode"). The robot
-process (``robot --radio``) builds this node early, so its team participant discovers the
-team while the other nodes are built, and hands it the robot's own topics in-process;
-``ros2 launch ... radio:=true`` runs it as a process of its own.
+A teammate's topics appear on the local graph as soon as its team_link is in the team's
+graph, before its first report, so the planner has subscribed by the time reports come; they
+stay when it goes quiet (the planner forgets a silent teammate after its peer_timeout), so a
+robot back in range is heard with its first report. The robot process (``robot --radio``)
+makes the team participant first, so it discovers the team while the other nodes are built,
+and hands this node the robot's own topics in-process; ``ros2 launch ... radio:=true`` runs
+it as a process of its own (:func:`main`).
 """
 
 from __future__ import annotations
@@ -52,7 +55,6 @@ import numpy as np
 from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.utilities import get_rmw_implementation_identifier
 from region_tracking.core import team_link, team_report
 from region_tracking.core.frames import FrameConfig
 from region_tracking.core.team_link import TeamLinkConfig
@@ -74,6 +76,8 @@ POSE_FRESH = 1.0
 TEAMMATE_TIMEOUT = 10.0
 #: How often a report that waits for the link is looked at, s.
 FLUSH_PERIOD = 0.05
+#: How often the team graph is looked at for teammates' team_link nodes, s.
+GRAPH_PERIOD = 0.25
 
 PARAMS = param_specs(TeamLinkConfig, FrameConfig)
 
@@ -137,9 +141,9 @@ class _Mirror:
 
 
 class TeamLinkNode(GuardedNode):
-    """The local end of the team link, holding the team participant (module docstring)."""
+    """The local end of the team link, with the team participant it is given (docstring)."""
 
-    def __init__(self, **kwargs) -> None:
+    def __init__(self, team: team_participant.TeamParticipant, **kwargs) -> None:
         super().__init__('team_link', **kwargs)
         self._warn = ThrottledWarnings(self.get_logger(), WARN_PERIOD)
         self.params = declare_parameters(self, PARAMS)
@@ -150,31 +154,26 @@ class TeamLinkNode(GuardedNode):
             raise ParameterError(f'team_link: the robot namespace {self.name!r} cannot name '
                                  f'a report (a namespace such as /robot1, at most '
                                  f'{team_report.MAX_NAME} bytes)')
-        try:
-            self.network = team_participant.team_network(
-                self.params['team_domain'], self.params['team_static_peers'],
-                self.params['team_discovery_range'])
-        except ValueError as error:
-            raise ParameterError(f'team_link: {error}') from error
-        local = self.context.get_domain_id()
-        if self.network.domain == local:
-            raise ParameterError(
-                f"team_link: the team domain ({self.network.domain}) is this graph's own "
-                'domain: radio mode runs the robot on a local domain of its own (robot '
-                '--radio --local-domain N, or ROS_DOMAIN_ID of the launch) and the team on '
-                'team_domain')
-        self.rmw = get_rmw_implementation_identifier()
+        if team.node.get_namespace() != self.name:
+            raise ParameterError(f'team_link: the team participant is of '
+                                 f'{team.node.get_namespace()}, this node of {self.name}')
+        self.team = team
+        self.network = team.network
         #: Reports go by multicast (one copy) unless the radio drops it or the RMW cannot.
-        self.unicast = not (self.network.multicast and team_participant.data_multicast(
-            self.rmw))
+        self.unicast = not (self.network.multicast
+                            and team_participant.data_multicast(team.rmw))
         self.steady = Clock(clock_type=ClockType.STEADY_TIME)
-        self.team_context = team_participant.init_context(self.network, self.rmw)
-        self.team_node: Optional[Node] = None
-        try:
-            self._make_team_node()
-        except BaseException:
-            team_participant.shutdown(self.team_context)
-            raise
+        reliable = bool(self.params['reliable'])
+        node = team.node
+        self.report_pub = node.create_publisher(UInt8MultiArray, REPORTS_TOPIC,
+                                                wire_qos(reliable))
+        node.create_subscription(UInt8MultiArray, REPORTS_TOPIC, self._on_report,
+                                 wire_qos(reliable, READER_DEPTH))
+        self.named_pose = self.named_targets = None
+        if self.params['named_topics']:
+            self.named_pose = node.create_publisher(PoseWithCovarianceStamped, 'team/pose',
+                                                    NAMED_QOS)
+            self.named_targets = node.create_publisher(PoseArray, 'team/targets', NAMED_QOS)
         self.mirrors: dict[str, _Mirror] = {}
         self._own_pose: Optional[PoseWithCovarianceStamped] = None
         self._own_pose_at = -math.inf
@@ -184,6 +183,7 @@ class TeamLinkNode(GuardedNode):
         self.degraded = False
         self._flush_timer = self.create_timer(FLUSH_PERIOD, self._flush, clock=self.steady)
         self._flush_timer.cancel()
+        self.create_timer(GRAPH_PERIOD, self._watch_team, clock=self.steady)
         self._local_started = False
         self.get_logger().info(
             f'team link of {self.name}: team domain {self.network.domain} '
@@ -194,22 +194,7 @@ class TeamLinkNode(GuardedNode):
             f' at most {self.params["max_report_rate"]:g} Hz'
             + (f' within {self.params["link_rate"]:g} bit/s x {self.params["link_share"]:g}'
                if self.params['link_rate'] > 0 else '')
-            + f"; this robot's own graph on domain {local}")
-
-    def _make_team_node(self) -> None:
-        node = team_participant.make_team_node(self.team_context, self.network, self.rmw,
-                                               'team_link', self.name, GuardedNode)
-        self.team_node = node
-        reliable = bool(self.params['reliable'])
-        self.report_pub = node.create_publisher(UInt8MultiArray, REPORTS_TOPIC,
-                                                wire_qos(reliable))
-        node.create_subscription(UInt8MultiArray, REPORTS_TOPIC, self._on_report,
-                                 wire_qos(reliable, READER_DEPTH))
-        self.named_pose = self.named_targets = None
-        if self.params['named_topics']:
-            self.named_pose = node.create_publisher(PoseWithCovarianceStamped, 'team/pose',
-                                                    NAMED_QOS)
-            self.named_targets = node.create_publisher(PoseArray, 'team/targets', NAMED_QOS)
+            + f"; this robot's own graph on domain {self.context.get_domain_id()}")
 
     def start_local(self) -> None:
         """Subscribe to the robot's own team topics (after their publishers exist here)."""
@@ -223,7 +208,33 @@ class TeamLinkNode(GuardedNode):
 
     def nodes(self) -> list[Node]:
         """Return the nodes an executor must spin for the link: this one and the team node."""
-        return [self] + ([self.team_node] if self.team_node is not None else [])
+        return [self, self.team.node]
+
+    def _watch_team(self) -> None:
+        """Mirror every team_link of the team graph before its first report comes."""
+        try:
+            found = self.team.node.get_node_names_and_namespaces()
+        except Exception as error:  # noqa: B902 - a graph query failing must not kill us
+            self._warn(f'team graph query failed: {error}')
+            return
+        for node_name, namespace in found:
+            if node_name == 'team_link' and namespace != self.name:
+                self._mirror(namespace)
+
+    def _mirror(self, name: str) -> Optional[_Mirror]:
+        """Return the mirror of teammate name, made if new (None: too many teammates)."""
+        mirror = self.mirrors.get(name)
+        if mirror is None:
+            if not team_report.valid_name(name):
+                return None
+            if len(self.mirrors) >= self.params['max_teammates']:
+                self._warn(f'teammate {name} not passed on: already {len(self.mirrors)} '
+                           'teammates (max_teammates)')
+                return None
+            mirror = self.mirrors[name] = _Mirror(self, name)
+            self.get_logger().info(f'teammate {name} on the team link: its team/pose and '
+                                   "team/targets are on this robot's graph now")
+        return mirror
 
     # out -----------------------------------------------------------------------------------
     def _on_own_pose(self, msg: PoseWithCovarianceStamped) -> None:
@@ -314,44 +325,65 @@ class TeamLinkNode(GuardedNode):
             return
         if report.name == self.name:
             return              # our own (an RMW that delivers a participant's own samples)
-        mirror = self.mirrors.get(report.name)
+        mirror = self._mirror(report.name)
         if mirror is None:
-            if len(self.mirrors) >= self.params['max_teammates']:
-                self._warn(f'report of {report.name} dropped: already '
-                           f'{len(self.mirrors)} teammates (max_teammates)')
-                return
-            mirror = self.mirrors[report.name] = _Mirror(self, report.name)
-            self.get_logger().info(f'teammate {report.name} on the team link: its team/pose '
-                                   "and team/targets are on this robot's graph now")
+            return
         mirror.heard = time.monotonic()
         if report.pose is not None:
             mirror.pose.publish(pose_message(report, self.frame))
         mirror.targets.publish(targets_message(report, self.frame))
 
-    def close(self) -> None:
-        """Shut the team context down (after the executor and teardown let go of its node)."""
-        team_participant.shutdown(self.team_context)
 
 
 def main(args=None) -> int:
-    """Run the team link alone (``ros2 launch ... radio:=true`` starts it so)."""
+    """
+    Run the team link as a process of its own (``ros2 launch ... radio:=true`` does).
+
+        team_link [--local-domain N] [--local-peers A;B] --ros-args -r __ns:=/robot1
+
+    The environment is the team's network, as for ``robot --radio``.
+    """
+    import argparse
+    import rclpy
     from region_tracking.nodes import runtime
-    stop = runtime.init(args)
+    from region_tracking.nodes.robot import ros_arguments
+    argv = sys.argv if args is None else ['team_link'] + list(args)
+    parser = argparse.ArgumentParser(prog='team_link', description=__doc__.strip().splitlines()[0])
+    parser.add_argument('--local-domain', type=int,
+                        default=team_participant.DEFAULT_LOCAL_DOMAIN,
+                        help="the domain of this robot's own graph")
+    parser.add_argument('--local-peers', default='',
+                        help="static peers of this robot's own graph, ';'-separated")
+    options = parser.parse_args(rclpy.utilities.remove_ros_args(argv)[1:])
+    try:
+        radio = team_participant.RadioProcess(options.local_domain, options.local_peers)
+    except ValueError as error:
+        print(f'[FATAL] team_link: {error}', file=sys.stderr)
+        return 2
+    with radio.local_environment():
+        stop = runtime.init(argv)
+    team = None
     link: Optional[TeamLinkNode] = None
     try:
-        link = TeamLinkNode()
+        team = radio.open_team(team_participant.namespace_of(ros_arguments(argv)),
+                               GuardedNode)
+        link = TeamLinkNode(team)
         link.start_local()
-    except ParameterError as error:
+    except (ParameterError, ValueError) as error:
         print(f'[FATAL] {error}', file=sys.stderr)
-        runtime.teardown([])
+        runtime.teardown(([link] if link else []) + ([team.node] if team else []))
+        if team is not None:
+            team.close()
         return 2
     except BaseException:
-        runtime.teardown([] if link is None else link.nodes())
+        runtime.teardown(([link] if link else []) + ([team.node] if team else []))
+        if team is not None:
+            team.close()
         raise
     try:
         runtime.spin_nodes(link.nodes(), stop)
     finally:
-        link.close()
+        team.close()
     return runtime.finish(0, args, stop)
 
 

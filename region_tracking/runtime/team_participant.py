@@ -61,8 +61,8 @@ LOCALHOST_ONLY_ENV = 'ROS_LOCALHOST_ONLY'
 #: Default robot-local domain of radio mode: above every team id in use here, with ports
 #: (7400 + 250 d + ...) above the Linux ephemeral range.
 DEFAULT_LOCAL_DOMAIN = 231
-#: Cyclone DDS participants per host on the team domain: the team link, plus tools.
-CYCLONE_TEAM_PARTICIPANTS = 4
+#: Highest Cyclone DDS participant index pinged on a team static peer (the team link is 0).
+CYCLONE_TEAM_PARTICIPANTS = 1
 #: The team domain's one shared topic: every robot writes its reports there, reads the others.
 REPORTS_TOPIC = '/team/reports'
 #: The Fast DDS data_reader profile that gives the team's reports a multicast locator.
@@ -186,6 +186,8 @@ def fastdds_reader_profiles(topics: Sequence[str], domain: int,
         '    </data_reader>\n' for topic in topics)
 
 
+#: The environment variable rmw_fastrtps (Fast DDS 2.14) reads XML profiles from.
+FASTDDS_PROFILES_ENV = 'FASTRTPS_DEFAULT_PROFILES_FILE'
 #: Set once this process gave Fast DDS the multicast reader profile of the team's reports.
 _FASTDDS_MULTICAST_READERS = [False]
 
@@ -193,25 +195,52 @@ _FASTDDS_MULTICAST_READERS = [False]
 def fastdds_profile(ignore_local_endpoints: bool, reader_topics: Sequence[str],
                     domain: int) -> str:
     """
-    Return a Fast DDS profile file: the process's participants, and the team's readers.
+    Return radio mode's Fast DDS profile file: the process's participants, the team's readers.
 
     Fast DDS loads one XML file per process, when its first participant is made, and gives
-    its default participant profile to every participant of the process: the property
-    ``fastdds.ignore_local_endpoints`` (runtime/local_endpoints.py) then also keeps the team
-    participant from taking its own reports back. reader_topics get a multicast locator
-    (:func:`fastdds_reader_profiles`).
+    its default participant profile to every participant of the process:
+
+    - ``fastdds.ignore_local_endpoints`` (runtime/local_endpoints.py), when asked, which also
+      keeps the team participant from taking its own reports back;
+    - UDP with ``maxInitialPeersRange`` 1 (and shared memory, as Fast DDS's built-in
+      transports): a static peer is announced to on its first participant's port only, not
+      on four (Fast DDS's default), each of which, closed, also sent back an ICMP error of
+      the announcement's size. The team participant is the only one of its domain on a
+      robot (so the first); other participants, with the default range, still find this
+      process's (and it answers them).
+
+    reader_topics get a multicast locator (:func:`fastdds_reader_profiles`).
     """
-    rtps = ('      <rtps>\n        <propertiesPolicy>\n          <properties>\n'
-            '            <property>\n              <name>fastdds.ignore_local_endpoints</name>'
-            '\n              <value>true</value>\n            </property>\n'
-            '          </properties>\n        </propertiesPolicy>\n      </rtps>\n'
-            if ignore_local_endpoints else '      <rtps>\n      </rtps>\n')
+    properties = ('        <propertiesPolicy>\n          <properties>\n'
+                  '            <property>\n'
+                  '              <name>fastdds.ignore_local_endpoints</name>\n'
+                  '              <value>true</value>\n            </property>\n'
+                  '          </properties>\n        </propertiesPolicy>\n'
+                  if ignore_local_endpoints else '')
     return ('<?xml version="1.0" encoding="UTF-8" ?>\n'
             '<!-- region_tracking radio mode: the robot process and its team participant -->\n'
             '<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">\n'
             '  <profiles>\n'
+            '    <transport_descriptors>\n'
+            '      <transport_descriptor>\n'
+            '        <transport_id>region_tracking_udp</transport_id>\n'
+            '        <type>UDPv4</type>\n'
+            '        <maxInitialPeersRange>1</maxInitialPeersRange>\n'
+            '      </transport_descriptor>\n'
+            '      <transport_descriptor>\n'
+            '        <transport_id>region_tracking_shm</transport_id>\n'
+            '        <type>SHM</type>\n'
+            '      </transport_descriptor>\n'
+            '    </transport_descriptors>\n'
             '    <participant profile_name="region_tracking_process" '
-            'is_default_profile="true">\n' + rtps + '    </participant>\n'
+            'is_default_profile="true">\n'
+            '      <rtps>\n'
+            '        <userTransports>\n'
+            '          <transport_id>region_tracking_udp</transport_id>\n'
+            '          <transport_id>region_tracking_shm</transport_id>\n'
+            '        </userTransports>\n'
+            '        <useBuiltinTransports>false</useBuiltinTransports>\n'
+            + properties + '      </rtps>\n    </participant>\n'
             + fastdds_reader_profiles(reader_topics, domain) + '  </profiles>\n</dds>\n')
 
 
@@ -262,3 +291,92 @@ def shutdown(context: Optional[Context]) -> None:
     """Shut a team context down once its node is destroyed (twice is harmless)."""
     if context is not None:
         context.try_shutdown()
+
+
+def namespace_of(ros_args: Sequence[str]) -> str:
+    """Return the namespace a ``-r __ns:=...`` of the ROS arguments gives a node ('/' if none)."""
+    namespace = '/'
+    tokens = list(ros_args)
+    for i, token in enumerate(tokens[:-1]):
+        if token in ('-r', '--remap') and tokens[i + 1].startswith('__ns:='):
+            namespace = tokens[i + 1].split(':=', 1)[1] or '/'
+    return namespace if namespace.startswith('/') else '/' + namespace
+
+
+class TeamParticipant:
+    """The team context and its one node (:func:`make_team_node`), closed together."""
+
+    def __init__(self, network: Network, rmw: str, namespace: str,
+                 node_class: type = Node) -> None:
+        self.network = network
+        self.rmw = rmw
+        self.context = init_context(network, rmw)
+        try:
+            self.node = make_team_node(self.context, network, rmw, 'team_link', namespace,
+                                       node_class)
+        except BaseException:
+            shutdown(self.context)
+            raise
+
+    def close(self) -> None:
+        """Shut the context down (after the executor and the teardown let go of the node)."""
+        shutdown(self.context)
+
+
+class RadioProcess:
+    """
+    A process in radio mode (``robot --radio``, ``team_link``): its two networks, in order.
+
+    The process's environment describes the team's network (ROS_DOMAIN_ID,
+    ROS_AUTOMATIC_DISCOVERY_RANGE, ROS_STATIC_PEERS: as in the flat mode, and as on a base
+    station); the process's own context runs on local_domain, LOCALHOST, with local_peers
+    (the robot's other computers), and so does any child process (:meth:`child_environment`).
+    The team participant is made first (:meth:`open_team`): a process numbers its
+    participants in the order they are made, and the team's must be the first, whose ports
+    its teammates' static-peer announcements reach (:func:`fastdds_profile`).
+    """
+
+    def __init__(self, local_domain: int, local_peers: str = '',
+                 environ: Optional[Mapping[str, str]] = None) -> None:
+        env = os.environ if environ is None else environ
+        self.team = team_network(environ=env)
+        self.local = local_network(local_domain, split_peers(local_peers))
+        if self.team.domain == self.local.domain:
+            raise ValueError(f"the robot's own domain ({self.local.domain}) is the team's "
+                             "ROS_DOMAIN_ID: radio mode needs a domain of the robot's own")
+        self.rmw = (env.get('RMW_IMPLEMENTATION', '') or '').strip() or 'rmw_fastrtps_cpp'
+
+    def fastdds_profile_xml(self, ignore_local_endpoints: bool) -> Optional[str]:
+        """Return the process's Fast DDS profile, or None (another RMW, a profile of yours)."""
+        if self.rmw != 'rmw_fastrtps_cpp' or any(
+                os.environ.get(name, '').strip() for name in (FASTDDS_PROFILES_ENV,
+                                                              'FASTDDS_DEFAULT_PROFILES_FILE')):
+            return None
+        return fastdds_profile(ignore_local_endpoints,
+                               [REPORTS_TOPIC] if self.team.multicast else [],
+                               self.team.domain)
+
+    def note_profile(self) -> None:
+        """Note that the process's Fast DDS profile is this one (its multicast readers)."""
+        if self.team.multicast:
+            note_fastdds_multicast_readers()
+
+    @contextlib.contextmanager
+    def local_environment(self) -> Iterator[None]:
+        """Within the block, rcl initialises contexts on the robot's own network."""
+        with scoped_environment(self.local.environment()):
+            yield
+
+    def open_team(self, namespace: str, node_class: type = Node) -> TeamParticipant:
+        """Make the team participant: before the process's first node of its own graph."""
+        return TeamParticipant(self.team, self.rmw, namespace, node_class)
+
+    def child_environment(self) -> dict:
+        """Return the environment of a child process on the robot's own graph."""
+        env = dict(os.environ)
+        for name, value in self.local.environment().items():
+            if value is None:
+                env.pop(name, None)
+            else:
+                env[name] = value
+        return env
