@@ -43,6 +43,7 @@ console_scripts = [
     'record = region_tracking.tools.record:main',
     'report = region_tracking.tools.report:main',
     'robot = region_tracking.nodes.robot:main',
+    'team_link = region_tracking.nodes.team_link_node:main',
     'sim_team = region_tracking.tools.sim_team:main',
     'host_team = region_tracking.tools.host_team:main',
     'live_view = region_tracking.tools.live_view:main',

@@ -22,6 +22,16 @@ Each node runs as its own process under the namespace with its defaults from
 config/<executable>.yaml, then params_file on top (a team member's overrides, node-specific
 keys such as `/**/planner:`). This mirrors `ros2 run region_tracking robot --with-driver`,
 which runs the same nodes in one process.
+
+Radio mode (docs/deployment.md), one argument:
+
+    ros2 launch region_tracking robot.launch.py namespace:=robot1 radio:=true
+
+The robot's own nodes then run on local_domain, discovered on this computer only
+(ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST, local_peers as their static peers), and the
+team_link node carries the team topics over the team's network: the environment's
+ROS_DOMAIN_ID, discovery range and static peers, as in the flat mode. This mirrors
+`ros2 run region_tracking robot --radio`.
 """
 
 from launch import LaunchDescription
@@ -31,6 +41,7 @@ from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
 from launch_ros.actions import Node
 from launch_ros.substitutions import FindPackageShare
 from region_tracking.core.planner import STRATEGIES
+from region_tracking.runtime.team_participant import DEFAULT_LOCAL_DOMAIN
 
 PACKAGE = 'region_tracking'
 
@@ -40,26 +51,44 @@ def _config(name):
     return PathJoinSubstitution([FindPackageShare(PACKAGE), 'config', name])
 
 
-def _node(executable, condition=None, **overrides):
+def _node(executable, condition=None, env=None, arguments=None, **overrides):
     """Start one of the package's node executables in the robot's namespace."""
     overrides['use_sim_time'] = LaunchConfiguration('use_sim_time')
     return Node(package=PACKAGE, executable=executable, name=executable,
                 namespace=LaunchConfiguration('namespace'), output='screen',
-                condition=condition,
+                condition=condition, additional_env=env, arguments=arguments,
                 parameters=[_config(executable + '.yaml'), LaunchConfiguration('params_file'),
                             overrides])
 
 
-def _planner(context):
-    """Start the planner; the strategy argument overrides the params file only when given."""
+def _robot(context):
+    """Start the robot's nodes (flat mode), or its nodes on its own graph and the team_link."""
     strategy = LaunchConfiguration('strategy').perform(context)
     if strategy and strategy not in STRATEGIES:
         raise ValueError(f"strategy:={strategy} is not one of {', '.join(STRATEGIES)}")
-    return [_node('planner', **({'strategy': strategy} if strategy else {}))]
+    radio = LaunchConfiguration('radio').perform(context).strip().lower()
+    if radio not in ('true', 'false'):
+        raise ValueError(f'radio:={radio} is not true or false')
+    env = link = None
+    if radio == 'true':
+        local = LaunchConfiguration('local_domain').perform(context)
+        peers = LaunchConfiguration('local_peers').perform(context)
+        # the robot's own graph: every node but team_link, which carries the team topics
+        env = {'ROS_DOMAIN_ID': local, 'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST',
+               'ROS_STATIC_PEERS': peers}
+        link = _node('team_link', arguments=['--local-domain', local, '--local-peers', peers])
+    nodes = [
+        _node('rmp_driver', condition=IfCondition(LaunchConfiguration('with_driver')), env=env),
+        _node('localizer', env=env),
+        _node('tracker_adapter', env=env),
+        _node('planner', env=env, **({'strategy': strategy} if strategy else {})),
+        _node('navigator', env=env),
+    ]
+    return nodes + ([link] if link is not None else [])
 
 
 def generate_launch_description():
-    """Declare the arguments and the five nodes of one robot."""
+    """Declare the arguments and the five nodes of one robot (six in radio mode)."""
     return LaunchDescription([
         # launch's own argument: seconds from Ctrl-C (SIGINT) to SIGTERM; its default of 5 s
         # is too short for a team cleaning up at once on a loaded 2-core machine
@@ -76,9 +105,14 @@ def generate_launch_description():
         DeclareLaunchArgument('strategy', default_value='',
                               description='planner strategy (' + ' | '.join(STRATEGIES)
                               + "); '' keeps the params file's"),
-        OpaqueFunction(function=_planner),
-        _node('rmp_driver', condition=IfCondition(LaunchConfiguration('with_driver'))),
-        _node('localizer'),
-        _node('tracker_adapter'),
-        _node('navigator'),
+        DeclareLaunchArgument('radio', default_value='false',
+                              description="radio mode: the robot's own graph on "
+                              'local_domain, this computer only; the team through team_link '
+                              '(docs/deployment.md)'),
+        DeclareLaunchArgument('local_domain', default_value=str(DEFAULT_LOCAL_DOMAIN),
+                              description="radio mode: the domain of the robot's own graph"),
+        DeclareLaunchArgument('local_peers', default_value='',
+                              description="radio mode: static peers of the robot's own graph "
+                              "(its other computers), ';'-separated"),
+        OpaqueFunction(function=_robot),
     ])

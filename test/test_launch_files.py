@@ -159,7 +159,9 @@ def test_launch_files_mirror_python_launchers():
     scripts = console_scripts()
     robot_exes = set(executables(parse('robot.launch.py')))
     python_robot = {exe for exe, _, _ in robot.TEAM_NODES + (robot.DRIVER_NODE,)}
-    assert robot_exes == python_robot
+    # radio:=true adds team_link, as robot --radio adds its node
+    assert robot_exes == python_robot | {'team_link'}
+    assert scripts['team_link'] == 'region_tracking.nodes.team_link_node'
     for exe, module, _ in robot.TEAM_NODES + (robot.DRIVER_NODE,):
         assert scripts[exe] == module, f'{exe}: setup.py says {scripts[exe]}, robot.py {module}'
     sim_exes = executables(parse('sim_team.launch.py'))

@@ -46,6 +46,7 @@ NODES = [
     ('rmp_driver', 'region_tracking.nodes.rmp_driver_node'),
     ('sim_world', 'region_tracking.nodes.sim_world_node'),
     ('robot', 'region_tracking.nodes.robot'),
+    ('team_link', 'region_tracking.nodes.team_link_node'),
 ]
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 DEFAULT_OUT = os.path.join(ROOT, 'docs', 'parameters.md')
