@@ -144,7 +144,8 @@ class HostTeam:
             env = self.hosts.local_environment(host, self.env, self.local_domain)
         else:
             env = self.hosts.environment(host, self.env, self.static_peers,
-                                         radio_only=self.radio)
+                                         radio_only=self.radio,
+                                         local_domain=self.local_domain if self.radio else None)
         if profile and self.team_profile and not self.radio:
             env['FASTRTPS_DEFAULT_PROFILES_FILE'] = self.team_profile
         else:

@@ -510,14 +510,16 @@ class Hosts:
         return self.hosts['sim'].wire_addresses[name] if 'sim' in host.wire_addresses else ''
 
     def environment(self, name: str, base: dict, static_peers: bool = False,
-                    radio_only: bool = False) -> dict:
+                    radio_only: bool = False, local_domain: Optional[int] = None) -> dict:
         """
         Return base with what a ROS process on host name needs: discovery on its subnets.
 
         ROS_AUTOMATIC_DISCOVERY_RANGE=SUBNET (multicast on the links); with static_peers,
         ROS_STATIC_PEERS lists every address the host can reach (:meth:`static_peers`), or
         with radio_only its teammates' radio addresses only (:meth:`radio_peers`: the team
-        domain of radio mode, where the sim wire belongs to each robot's own graph).
+        domain of radio mode, where the sim wire belongs to each robot's own graph). On
+        Cyclone DDS, CYCLONEDDS_URI names the interfaces (:meth:`cyclone_uri`), for
+        local_domain too (a radio-mode robot process: its own graph on the wire).
         """
         env = dict(base)
         env.pop('ROS_LOCALHOST_ONLY', None)
@@ -526,7 +528,31 @@ class Hosts:
         if static_peers:
             env['ROS_STATIC_PEERS'] = (self.radio_peers(name) if radio_only
                                        else self.static_peers(name))
+        if env.get('RMW_IMPLEMENTATION') == 'rmw_cyclonedds_cpp':
+            uri = self.cyclone_uri(name, int(env.get('ROS_DOMAIN_ID', '0') or 0),
+                                   wire=not radio_only)
+            if local_domain is not None:        # a radio-mode robot's own graph
+                uri += ',' + self.cyclone_uri(name, local_domain, radio=False)
+            env['CYCLONEDDS_URI'] = uri
         return env
+
+    def cyclone_uri(self, name: str, domain: int, radio: bool = True,
+                    wire: bool = True) -> str:
+        """
+        Return a CYCLONEDDS_URI fragment: domain on host name's radio and/or sim wire.
+
+        Cyclone DDS uses one network interface unless told more: on a robot host (radio
+        eth0, sim wire eth1) it would announce one address for both, and the sim could not
+        reach it (or the teammates, for the other). The host's own processes reach each other
+        through these addresses too (Cyclone would take loopback for its only one, and then
+        reach nothing else).
+        """
+        host = self.hosts[name]
+        interfaces = [dev for dev in host.links
+                      if (dev == 'eth0' and radio) or (dev != 'eth0' and wire)]
+        listed = ''.join(f'<NetworkInterface name="{dev}"/>' for dev in interfaces)
+        return (f'<CycloneDDS><Domain id="{int(domain)}"><General><Interfaces>{listed}'
+                '</Interfaces></General></Domain></CycloneDDS>')
 
     def local_environment(self, name: str, base: dict, domain: int) -> dict:
         """
@@ -542,6 +568,8 @@ class Hosts:
         env['ROS_DOMAIN_ID'] = str(domain)
         env['ROS_AUTOMATIC_DISCOVERY_RANGE'] = 'LOCALHOST'
         env['ROS_STATIC_PEERS'] = self.wire_peers(name)
+        if env.get('RMW_IMPLEMENTATION') == 'rmw_cyclonedds_cpp':
+            env['CYCLONEDDS_URI'] = self.cyclone_uri(name, domain, radio=False)
         return env
 
     def close(self) -> None:
