@@ -264,6 +264,18 @@ def table(rows: list) -> str:
     return '\n'.join(lines)
 
 
+def cyclone_environment(base: dict) -> dict:
+    """Return base with the rmw-cyclonedds kit's environment (built onto this venv if new)."""
+    import subprocess
+    kit = os.path.join(os.path.dirname(os.path.dirname(HERE)), 'shared', 'rmw-cyclonedds',
+                       'build.sh')
+    env_sh = subprocess.run(['bash', kit, sys.executable], check=True, capture_output=True,
+                            text=True).stdout.strip().splitlines()[-1]
+    out = subprocess.run(['bash', '-c', 'source "$1" >/dev/null && env -0', '_', env_sh],
+                         check=True, capture_output=True, env=base).stdout
+    return dict(item.split('=', 1) for item in out.decode().split('\0') if '=' in item)
+
+
 def run() -> list:
     """For benchmarks/run_all.py: one short radio-mode team of 4 (root only), its numbers."""
     reason = hostlib.unavailable_reason()
@@ -303,6 +315,10 @@ def main() -> int:
     parser.add_argument('--out', default=os.path.join(HERE, 'radio_hosts.json'))
     parser.add_argument('--table', action='store_true',
                         help='only print the table of every result in --out')
+    parser.add_argument('--rmw', default='', choices=('', 'rmw_fastrtps_cpp',
+                                                      'rmw_cyclonedds_cpp'),
+                        help="the RMW (rmw_cyclonedds_cpp: built onto the venv by "
+                        "../shared/rmw-cyclonedds); '': the environment's")
     args = parser.parse_args()
     if args.table:
         with open(args.out, encoding='utf-8') as results:
@@ -312,12 +328,17 @@ def main() -> int:
     if reason:
         print(f'cannot run: {reason}', file=sys.stderr)
         return 1
+    base_env = dict(os.environ)
+    if args.rmw == 'rmw_cyclonedds_cpp':
+        base_env = cyclone_environment(base_env)
+    if args.rmw:
+        base_env['RMW_IMPLEMENTATION'] = args.rmw
     rows = []
     for size in args.sizes:
         for variant in args.variants:
             for limit in args.limits:
                 log_dir = tempfile.mkdtemp(prefix=f'radio_{size}_')
-                env = dict(os.environ, ROS_DOMAIN_ID=str(args.domain),
+                env = dict(base_env, ROS_DOMAIN_ID=str(args.domain),
                            ROS_HOME=os.path.join(log_dir, 'home'),
                            ROS_LOG_DIR=os.path.join(log_dir, 'home', 'log'),
                            PYTHONUNBUFFERED='1', RCUTILS_COLORIZED_OUTPUT='0')
