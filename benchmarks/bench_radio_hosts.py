@@ -34,17 +34,29 @@ robot apart (its sensor stream is not radio traffic, and not counted). Per run:
   every robot still plan for the whole team, the Observation over the window (the sim's
   /sim/observed_count / 12 targets, averaged), packets the link dropped, teammates forgotten.
 
-Variants: ``before`` (unicast, tracker_adapter broadcast_rate 5 Hz, the defaults before this
-benchmark), ``multicast`` (team topics by multicast: nodes/team_transport.py),
-``multicast+2.5Hz`` (also broadcast_rate 2.5 Hz, config/tracker_adapter.yaml's value now:
-the timer then only fills silences of the 5 Hz detections instead of adding reports).
+- the **joining robot's discovery bytes**: what it sent on the RTPS metatraffic ports from
+  before its process started to JOIN_COUNT_S after its "running" line (its whole join, plus
+  the periodic announcements of that time).
+
+Variants (:data:`VARIANTS`), flat mode: ``before`` (unicast, tracker_adapter broadcast_rate
+5 Hz, the defaults before this benchmark), ``multicast`` (team topics by multicast:
+nodes/team_transport.py), ``multicast+2.5Hz`` (also broadcast_rate 2.5 Hz,
+config/tracker_adapter.yaml's value now), ``flat+static`` (static peers, every multicast
+packet dropped on every link). Radio mode (``robot --radio``: each robot's own graph on a
+local domain with the sim on its wire, the team through its team_link): ``radio``,
+``radio+static`` (multicast dropped), ``+reliable`` (/team/reports reliable), ``-named``
+(no /<robot>/team/* on the team domain). With ``--limit`` a radio-mode robot is also told
+its link rate (team_link ``link_rate``).
 
     sudo python benchmarks/bench_radio_hosts.py [--sizes 2 4 6 9] [--variants before multicast]
-        [--limits ''] [--heal] [--window 20] [--out benchmarks/radio_hosts.json] [--table]
+        [--limits ''] [--heal] [--window 20] [--rmw rmw_cyclonedds_cpp]
+        [--out benchmarks/radio_hosts.json] [--table]
 
 Results are appended to --out (JSON lines) and the table printed (markdown). Not CI; heavy:
-run with nice on a quiet machine; numbers depend on the sim running at real time (the run
-reports the sim's real-time factor over the window).
+run alone on the machine (``flock /work/coord/machine.lock`` here); numbers depend on the sim
+running at real time (the run reports the sim's real-time factor over the window) and each
+row notes the load average before it. :func:`run` (benchmarks/run_all.py) runs one short
+radio-mode team of 4.
 """
 
 import argparse

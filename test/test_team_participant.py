@@ -117,7 +117,8 @@ def test_profiles_name_the_multicast_port_and_the_one_port_range():
     assert 'ignore_local_endpoints' not in tp.fastdds_profile(False, [], 7)
     static = tp.Network(7, 'SUBNET', ('10.0.0.2',))
     assert 'AllowMulticast>false' in tp.cyclone_fragment(static)
-    assert tp.cyclone_fragment(tp.Network(7, 'SUBNET', ())) == ''
+    multicast = tp.cyclone_fragment(tp.Network(7, 'SUBNET', ()))
+    assert 'AllowMulticast' not in multicast and '<SPDPInterval>2s' in multicast
 
 
 if __name__ == '__main__':

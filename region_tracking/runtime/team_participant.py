@@ -63,6 +63,8 @@ LOCALHOST_ONLY_ENV = 'ROS_LOCALHOST_ONLY'
 DEFAULT_LOCAL_DOMAIN = 231
 #: Highest Cyclone DDS participant index pinged on a team static peer (the team link is 0).
 CYCLONE_TEAM_PARTICIPANTS = 1
+#: Cyclone DDS participant announcements of the team participant (see cyclone_fragment).
+CYCLONE_SPDP_INTERVAL = '2s'
 #: The team domain's one shared topic: every robot writes its reports there, reads the others.
 REPORTS_TOPIC = '/team/reports'
 #: The Fast DDS data_reader profile that gives the team's reports a multicast locator.
@@ -143,17 +145,22 @@ def scoped_environment(values: Mapping[str, Optional[str]]) -> Iterator[None]:
 
 def cyclone_fragment(network: Network) -> str:
     """
-    Return the CYCLONEDDS_URI fragment for a team network (Cyclone DDS only).
+    Return the CYCLONEDDS_URI fragment of a team participant (Cyclone DDS only).
 
-    With static peers the radio is taken to drop multicast: Cyclone then sends everything by
-    unicast (it would otherwise send data to a multicast group nobody receives), and pings
-    a few participant ports per peer instead of rmw_cyclonedds's 32.
+    Participant announcements every CYCLONE_SPDP_INTERVAL (Cyclone's default is most of its
+    10 s lease): a robot back in range after its teammates dropped it is found again within
+    that, not 8 s later. With static peers the radio is taken to drop multicast: Cyclone
+    then sends everything by unicast (it would otherwise send data to a multicast group
+    nobody receives), and announces to the first participant ports of each peer instead of
+    rmw_cyclonedds's 32.
     """
-    if not network.static_peers:
-        return ''
-    return ('<CycloneDDS><Domain id="any"><General><AllowMulticast>false</AllowMulticast>'
-            '</General><Discovery><MaxAutoParticipantIndex>'
-            f'{CYCLONE_TEAM_PARTICIPANTS}</MaxAutoParticipantIndex></Discovery></Domain>'
+    general = discovery = ''
+    if network.static_peers:
+        general = '<General><AllowMulticast>false</AllowMulticast></General>'
+        discovery = (f'<MaxAutoParticipantIndex>{CYCLONE_TEAM_PARTICIPANTS}'
+                     '</MaxAutoParticipantIndex>')
+    return (f'<CycloneDDS><Domain id="any">{general}<Discovery><SPDPInterval>'
+            f'{CYCLONE_SPDP_INTERVAL}</SPDPInterval>{discovery}</Discovery></Domain>'
             '</CycloneDDS>')
 
 
