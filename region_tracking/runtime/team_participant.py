@@ -62,9 +62,11 @@ LOCALHOST_ONLY_ENV = 'ROS_LOCALHOST_ONLY'
 #: (7400 + 250 d + ...) above the Linux ephemeral range.
 DEFAULT_LOCAL_DOMAIN = 231
 #: Highest Cyclone DDS participant index pinged on a team static peer (the team link is 0).
-CYCLONE_TEAM_PARTICIPANTS = 1
-#: Cyclone DDS participant announcements of the team participant (see cyclone_fragment).
+CYCLONE_TEAM_PARTICIPANTS = 0
+#: Cyclone DDS participant announcements of the team participant (see cyclone_fragment): by
+#: multicast (one for the team), and by unicast to each static peer.
 CYCLONE_SPDP_INTERVAL = '2s'
+CYCLONE_SPDP_INTERVAL_UNICAST = '4s'
 #: The team domain's one shared topic: every robot writes its reports there, reads the others.
 REPORTS_TOPIC = '/team/reports'
 #: The Fast DDS data_reader profile that gives the team's reports a multicast locator.
@@ -151,16 +153,18 @@ def cyclone_fragment(network: Network) -> str:
     10 s lease): a robot back in range after its teammates dropped it is found again within
     that, not 8 s later. With static peers the radio is taken to drop multicast: Cyclone
     then sends everything by unicast (it would otherwise send data to a multicast group
-    nobody receives), and announces to the first participant ports of each peer instead of
-    rmw_cyclonedds's 32.
+    nobody receives), announces to the first participant port of each peer only (instead
+    of rmw_cyclonedds's 32), every CYCLONE_SPDP_INTERVAL_UNICAST (once per peer, each).
     """
     general = discovery = ''
+    interval = CYCLONE_SPDP_INTERVAL
     if network.static_peers:
+        interval = CYCLONE_SPDP_INTERVAL_UNICAST
         general = '<General><AllowMulticast>false</AllowMulticast></General>'
         discovery = (f'<MaxAutoParticipantIndex>{CYCLONE_TEAM_PARTICIPANTS}'
                      '</MaxAutoParticipantIndex>')
     return (f'<CycloneDDS><Domain id="any">{general}<Discovery><SPDPInterval>'
-            f'{CYCLONE_SPDP_INTERVAL}</SPDPInterval>{discovery}</Discovery></Domain>'
+            f'{interval}</SPDPInterval>{discovery}</Discovery></Domain>'
             '</CycloneDDS>')
 
 
@@ -214,7 +218,9 @@ def fastdds_profile(ignore_local_endpoints: bool, reader_topics: Sequence[str],
       on four (Fast DDS's default), each of which, closed, also sent back an ICMP error of
       the announcement's size. The team participant is the only one of its domain on a
       robot (so the first); other participants, with the default range, still find this
-      process's (and it answers them).
+      process's (and it answers them);
+    - two initial announcements instead of five: each goes to every static peer, and the
+      periodic ones (every 3 s) follow.
 
     reader_topics get a multicast locator (:func:`fastdds_reader_profiles`).
     """
@@ -247,6 +253,10 @@ def fastdds_profile(ignore_local_endpoints: bool, reader_topics: Sequence[str],
             '          <transport_id>region_tracking_shm</transport_id>\n'
             '        </userTransports>\n'
             '        <useBuiltinTransports>false</useBuiltinTransports>\n'
+            '        <builtin>\n          <discovery_config>\n'
+            '            <initialAnnouncements><count>2</count>'
+            '<period><nanosec>100000000</nanosec></period></initialAnnouncements>\n'
+            '          </discovery_config>\n        </builtin>\n'
             + properties + '      </rtps>\n    </participant>\n'
             + fastdds_reader_profiles(reader_topics, domain) + '  </profiles>\n</dds>\n')
 
