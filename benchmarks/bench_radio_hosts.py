@@ -249,6 +249,67 @@ def one_run(size: int, variant: str, limit: str, heal: bool, window: float,
     return result
 
 
+def observation_run(size: int, variant: str, limit: str, at_sim_s: float, env: dict,
+                    log_dir: str) -> dict:
+    """
+    Run the whole team from the start; return the sim's running Observation at at_sim_s.
+
+    /sim/observation is the paper's Eq. 1 since the sim started (the sim world's seed fixes
+    the targets' paths), so runs of the same seed compare on one number, taken when the sim
+    clock passes at_sim_s.
+    """
+    spec = VARIANTS[variant]
+    params = list(spec['params'])
+    names = robot_names(size)
+    result = {'robots': size, 'variant': variant, 'limit': limit or 'none',
+              'rmw': env.get('RMW_IMPLEMENTATION') or 'rmw_fastrtps_cpp',
+              'observation_sim_s': at_sim_s, 'load_before': os.getloadavg()[0],
+              'date': time.strftime('%Y-%m-%d %H:%M')}
+    if limit and spec.get('radio'):
+        params.append(f'link_rate:={hostlib.parse_rate(limit):.0f}')
+    with hostlib.Hosts(names, sim=True) as hosts:
+        team = HostTeam(hosts, env, log_dir, robot_params=[f'peer_timeout:={PEER_TIMEOUT}']
+                        + params, static_peers=bool(spec.get('static')),
+                        radio=bool(spec.get('radio')))
+        try:
+            if spec.get('static'):
+                hosts.drop_multicast()
+            if limit:
+                hosts.limit(limit)
+            team.start()                    # every robot, then the sim: its clock starts
+            echo = LoggedProcess('observation', hosts['sim'], [
+                sys.executable, '-m', 'region_tracking.tools.topic', 'echo', '/sim/observation',
+                'std_msgs/msg/Float64', '--reliable'], team.host_environment('sim'),
+                os.path.join(log_dir, 'observation.log'))
+            clock = LoggedProcess('clock', hosts['sim'], [
+                sys.executable, '-m', 'region_tracking.tools.topic', 'echo', '/clock',
+                'rosgraph_msgs/msg/Clock'], team.host_environment('sim'),
+                os.path.join(log_dir, 'clock.log'))
+            team.processes['observation'], team.processes['clock'] = echo, clock
+            w0 = time.monotonic()
+            deadline = w0 + 3.0 * at_sim_s + 60.0
+            while time.monotonic() < deadline:
+                clocks = sim_seconds(clock)
+                if clocks and clocks[-1] >= at_sim_s:
+                    break
+                time.sleep(0.5)
+            values = [float(json.loads(line)['data']) for line in echo.lines()
+                      if line.startswith('{')]
+            clocks = sim_seconds(clock)
+            result['observation_running_pct'] = round(values[-1], 2) if values else None
+            result['sim_s_reached'] = round(clocks[-1], 1) if clocks else None
+            result['real_time_factor'] = round(clocks[-1] / (time.monotonic() - w0), 2) \
+                if clocks else None
+            result['forgotten'] = sum(sum('forgot /' in line for line in team.processes[n].lines())
+                                      for n in names)
+        except AssertionError as error:
+            result['error'] = str(error).splitlines()[0][:300]
+        finally:
+            team.stop_all()
+    result['load_after'] = os.getloadavg()[0]
+    return result
+
+
 def table(rows: list) -> str:
     """Return the rows as a markdown table (the columns of docs/deployment.md)."""
     head = ('| RMW | robots | mode | limit | join s (from process start) | re-merge s | sent '
@@ -256,6 +317,12 @@ def table(rows: list) -> str:
             'B | Observation % | all plan for the team | rtf | load |')
     lines = [head, '|' + '---|' * 13]
     for r in rows:
+        if 'observation_sim_s' in r:
+            lines.append(f"| {r['rmw']} | {r['robots']} | {r['variant']} | {r['limit']} | "
+                         f"Observation at {r['observation_sim_s']:g} sim s: "
+                         f"{r.get('observation_running_pct')} | rtf {r.get('real_time_factor')}"
+                         f" | forgotten {r.get('forgotten')} |" + ' |' * 6)
+            continue
         rmw = {'rmw_fastrtps_cpp': 'Fast DDS', 'rmw_cyclonedds_cpp': 'Cyclone'}.get(
             r.get('rmw', 'rmw_fastrtps_cpp'), r.get('rmw'))
         lead = f"| {rmw} | {r['robots']} | {r['variant']} | {r['limit']} | "
@@ -321,6 +388,10 @@ def main() -> int:
     parser.add_argument('--limits', nargs='+', default=[''],
                         help="rates like 256kbit ('' = no limit)")
     parser.add_argument('--heal', action='store_true', help='measure a partition and heal')
+    parser.add_argument('--observation', type=float, default=0.0, metavar='SIM_S',
+                        help='instead: the whole team from the start, the running Observation '
+                        'at SIM_S sim seconds (same seed every run)')
+    parser.add_argument('--repeat', type=int, default=1, help='runs of each cell')
     parser.add_argument('--partition', type=float, default=30.0)
     parser.add_argument('--window', type=float, default=20.0)
     parser.add_argument('--domain', type=int, default=173)
@@ -354,13 +425,18 @@ def main() -> int:
                            ROS_HOME=os.path.join(log_dir, 'home'),
                            ROS_LOG_DIR=os.path.join(log_dir, 'home', 'log'),
                            PYTHONUNBUFFERED='1', RCUTILS_COLORIZED_OUTPUT='0')
-                row = one_run(size, variant, limit, args.heal, args.window, args.partition,
-                              env, log_dir)
-                row['logs'] = log_dir
-                rows.append(row)
-                with open(args.out, 'a', encoding='utf-8') as out:
-                    out.write(json.dumps(row) + '\n')
-                print(json.dumps(row), flush=True)
+                for _ in range(args.repeat):
+                    if args.observation > 0.0:
+                        row = observation_run(size, variant, limit, args.observation, env,
+                                              log_dir)
+                    else:
+                        row = one_run(size, variant, limit, args.heal, args.window,
+                                      args.partition, env, log_dir)
+                    row['logs'] = log_dir
+                    rows.append(row)
+                    with open(args.out, 'a', encoding='utf-8') as out:
+                        out.write(json.dumps(row) + '\n')
+                    print(json.dumps(row), flush=True)
     print(table(rows))
     return 0
 

@@ -61,8 +61,9 @@ LOCALHOST_ONLY_ENV = 'ROS_LOCALHOST_ONLY'
 #: Default robot-local domain of radio mode: above every team id in use here, with ports
 #: (7400 + 250 d + ...) above the Linux ephemeral range.
 DEFAULT_LOCAL_DOMAIN = 231
-#: Highest Cyclone DDS participant index pinged on a team static peer (the team link is 0).
-CYCLONE_TEAM_PARTICIPANTS = 0
+#: Cyclone DDS MaxAutoParticipantIndex of the team domain: indices below it are pinged on
+#: each static peer (the team link is index 0; Cyclone refuses 0 here).
+CYCLONE_TEAM_PARTICIPANTS = 1
 #: Cyclone DDS participant announcements of the team participant (see cyclone_fragment): by
 #: multicast (one for the team), and by unicast to each static peer.
 CYCLONE_SPDP_INTERVAL = '2s'
@@ -153,8 +154,8 @@ def cyclone_fragment(network: Network) -> str:
     10 s lease): a robot back in range after its teammates dropped it is found again within
     that, not 8 s later. With static peers the radio is taken to drop multicast: Cyclone
     then sends everything by unicast (it would otherwise send data to a multicast group
-    nobody receives), announces to the first participant port of each peer only (instead
-    of rmw_cyclonedds's 32), every CYCLONE_SPDP_INTERVAL_UNICAST (once per peer, each).
+    nobody receives), announces to the first two participant ports of each peer (instead
+    of rmw_cyclonedds's 33), every CYCLONE_SPDP_INTERVAL_UNICAST (once per peer, each).
     """
     general = discovery = ''
     interval = CYCLONE_SPDP_INTERVAL
