@@ -20,7 +20,7 @@ file, which wraps every callback its nodes create (GuardedNode's guard) and rclp
 `Publisher.publish` with `time.thread_time()` and writes the sums every 2 s. Over a window
 after warm-up it prints, per callback: share of a core, calls per second, CPU per call; and
 the process's whole CPU beside them (/proc). A callback that publishes to the same
-process's subscriptions (nodes/in_process.py) includes their callbacks, which are also
+process's subscriptions (runtime/same_process.py) includes their callbacks, which are also
 listed on their own: the rows overlap and do not add up to the process.
 
     python benchmarks/bench_callback_cpu.py [--window 30] [--out FILE]
@@ -72,7 +72,8 @@ def run_accounted_robot(path: str) -> int:
     import inspect
 
     import rclpy.publisher
-    from region_tracking.nodes import guard, robot
+    from region_tracking.nodes import robot
+    from region_tracking.ros import guarded_node as guard
 
     cpu: collections.Counter = collections.Counter()
     calls: collections.Counter = collections.Counter()

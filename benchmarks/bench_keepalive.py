@@ -59,7 +59,7 @@ def probe_team(size: float, teammates: int, targets: int) -> int:
     from nav_msgs.msg import Odometry
     import numpy as np
     import rclpy
-    from region_tracking.nodes.qos import RELIABLE_QOS
+    from region_tracking.ros.qos import RELIABLE_QOS
 
     rclpy.init()
     node = rclpy.create_node('team_probe', start_parameter_services=False)
@@ -126,8 +126,8 @@ def _instrument_priority() -> None:
     switch interval; without the privilege it stays as it is (and the numbers include its
     delays).
     """
-    from region_tracking.drivers.keepalive import (raise_thread_priority,
-                                                   shorten_switch_interval, SWITCH_INTERVAL)
+    from region_tracking.drivers.keepalive import (raise_thread_priority, shorten_switch_interval,
+                                                   SWITCH_INTERVAL)
     shorten_switch_interval(SWITCH_INTERVAL)
     raise_thread_priority(20, -10)
 
@@ -196,7 +196,7 @@ def measure(driver_process: bool, window: float = WINDOW, executor: str = 'event
     """Run robot --with-driver on the emulator under the 1 km team; return frame statistics."""
     from bench_robot import cpu_seconds
     from ros_harness import RosEnv
-    from region_tracking.nodes.runtime import EXECUTOR_ENV
+    from region_tracking.runtime.executor import EXECUTOR_ENV
     from region_tracking.tools.sim_team import robot_command
     server = _timed_emulator()
     env = RosEnv()

@@ -58,10 +58,10 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
 
-from region_tracking.nodes.team_transport import write_profile  # noqa: E402
 from region_tracking.tools import hosts as hostlib  # noqa: E402
 from region_tracking.tools.host_team import HostTeam, LoggedProcess  # noqa: E402
 from region_tracking.tools.sim_team import robot_names  # noqa: E402
+from region_tracking.tools.team_multicast_profile import write_profile  # noqa: E402
 
 #: name: (robot parameters, team topics by multicast). broadcast_rate is given explicitly:
 #: 5 Hz was the default before, 2.5 Hz is now config/tracker_adapter.yaml's value.

@@ -51,7 +51,7 @@ def probe_teammates(count: int) -> int:
     """Run as a child: publish team/pose and team/targets of `count` teammates at 5 Hz."""
     from geometry_msgs.msg import Pose, PoseArray, PoseWithCovarianceStamped
     import rclpy
-    from region_tracking.nodes.qos import RELIABLE_QOS
+    from region_tracking.ros.qos import RELIABLE_QOS
 
     rclpy.init()
     node = rclpy.create_node('teammates_probe', start_parameter_services=False)
@@ -186,7 +186,7 @@ def measure(window: float = WINDOW, profile: bool = False, extra: tuple = (),
             sim_extra: tuple = (), executor: str = 'events') -> dict:
     """Run the scenario once; return {'cpu': percent, 'load': ..., 'profile': ...}."""
     from ros_harness import RosEnv
-    from region_tracking.nodes.runtime import EXECUTOR_ENV
+    from region_tracking.runtime.executor import EXECUTOR_ENV
     from region_tracking.tools.sim_team import robot_command, sim_command
     env = RosEnv()
     env.env[EXECUTOR_ENV] = executor   # the robot's executor (the sim's too)

@@ -77,7 +77,7 @@ def survey(out_path: str) -> int:
     """Child: write the robot's subscriptions, publications, rates and samples as JSON."""
     import rclpy
     from rclpy.serialization import serialize_message
-    from region_tracking.nodes.qos import SENSOR_QOS
+    from region_tracking.ros.qos import SENSOR_QOS
 
     rclpy.init()
     node = rclpy.create_node('floor_survey', start_parameter_services=False)
@@ -140,8 +140,8 @@ def mirror(plan_path: str) -> int:
     import rclpy
     from rclpy.node import Node
     from rclpy.serialization import deserialize_message
-    from region_tracking.nodes.qos import SENSOR_QOS
-    from region_tracking.nodes.runtime import make_executor
+    from region_tracking.ros.qos import SENSOR_QOS
+    from region_tracking.runtime.executor import make_executor
 
     with open(plan_path, encoding='utf-8') as handle:
         plan = json.load(handle)
@@ -200,7 +200,7 @@ def mirror(plan_path: str) -> int:
 def measure(window: float, executor: str) -> dict:
     """Return {'robot': cpu result, 'mirror': cpu result, 'plan': survey} for one executor."""
     from ros_harness import RosEnv
-    from region_tracking.nodes.runtime import EXECUTOR_ENV
+    from region_tracking.runtime.executor import EXECUTOR_ENV
     from region_tracking.tools.sim_team import robot_command, sim_command
     env = RosEnv()
     env.env[EXECUTOR_ENV] = executor

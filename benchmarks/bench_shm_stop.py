@@ -78,7 +78,7 @@ def child(index: int, processes: int, teardown: str, node_class: str) -> int:
     from std_msgs.msg import ByteMultiArray
     from region_tracking.nodes import runtime
     from rclpy.node import Node
-    from region_tracking.nodes.guard import GuardedNode
+    from region_tracking.ros.guarded_node import GuardedNode
 
     class Traffic(GuardedNode if node_class == 'guarded' else Node):  # type: ignore[misc]
         def __init__(self) -> None:

@@ -49,7 +49,7 @@ GOAL_PERCENT = 30.0
 def probe_listen(robots: int) -> int:
     """Run as a child: take every robot's scan; print the sim's real-time factor every 5 s."""
     import rclpy
-    from region_tracking.nodes.qos import SENSOR_QOS
+    from region_tracking.ros.qos import SENSOR_QOS
     from sensor_msgs.msg import LaserScan
     rclpy.init()
     node = rclpy.create_node('sim_listener', start_parameter_services=False)

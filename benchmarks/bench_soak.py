@@ -81,7 +81,7 @@ def soak(sim_seconds: float, rtf: float, churn: float, peer_life: float,
     from nav_msgs.msg import Odometry
     import rclpy
     from rclpy.qos import QoSProfile, QoSReliabilityPolicy
-    from region_tracking.nodes.qos import RELIABLE_QOS
+    from region_tracking.ros.qos import RELIABLE_QOS
     from region_tracking.tools.sim_team import robot_command, robot_names, sim_command
     from ros_harness import RosEnv
     from rosgraph_msgs.msg import Clock

@@ -71,7 +71,7 @@ COUNTERS = ('cycles', 'deadline', 'sigterm_by_launch', 'sigkill_by_launch', 'tra
 
 def classify(output: str, code: int, escalated: bool, launched: bool) -> dict:
     """Return the fault counts of one stopped cycle from its output and exit code."""
-    from region_tracking.nodes.exit_deadline import EXIT_MARK
+    from region_tracking.runtime.exit_deadline import EXIT_MARK
     died = re.findall(r'process has died \[pid \d+, exit code (-?\d+)', output)
     return {
         'deadline': output.count(EXIT_MARK),

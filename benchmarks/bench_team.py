@@ -70,7 +70,7 @@ def probe_latency(jumps: int, period: float) -> int:
     from nav_msgs.msg import Odometry
     import rclpy
     from region_tracking.core.geometry import Pose2D, to_global
-    from region_tracking.nodes.qos import RELIABLE_QOS, SENSOR_QOS
+    from region_tracking.ros.qos import RELIABLE_QOS, SENSOR_QOS
 
     rclpy.init()
     node = rclpy.create_node('latency_probe', start_parameter_services=False)

@@ -47,7 +47,7 @@ def child(handlers: str, topics: int, index: int) -> int:
     from std_msgs.msg import String
     from rclpy.node import Node
     from region_tracking.nodes import runtime
-    from region_tracking.nodes.guard import GuardedNode
+    from region_tracking.ros.guarded_node import GuardedNode
     stop = runtime.init()
     cls = Node if handlers == 'default' else GuardedNode
     node = cls(f'teardown_{index}')

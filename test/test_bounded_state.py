@@ -14,7 +14,7 @@
 
 """Per-peer bookkeeping stays bounded: throttled-warning kinds named after peers."""
 
-from region_tracking.nodes.throttle import ThrottledWarnings
+from region_tracking.ros.throttle import ThrottledWarnings
 
 
 def test_throttled_warning_kinds_do_not_grow_without_bound():

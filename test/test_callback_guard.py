@@ -31,7 +31,7 @@ import os
 import re
 
 import pytest
-from region_tracking.nodes.guard import CallbackFailures, describe_entity
+from region_tracking.ros.guarded_node import CallbackFailures, describe_entity
 from region_tracking.tools.sim_team import sim_command
 
 pytestmark = pytest.mark.ros

@@ -28,7 +28,7 @@ from region_tracking.core.params import check
 from region_tracking.core.planner import PlannerConfig
 from region_tracking.core.vfh import VfhParams
 from region_tracking.nodes import robot
-from region_tracking.nodes.parameters import config_from
+from region_tracking.ros.parameters import config_from
 from region_tracking.sim.node_config import SimWorldNodeConfig
 from region_tracking.tools.param_reference import config_path, NODES, render_yaml
 import yaml

@@ -23,7 +23,7 @@ import numpy as np
 import pytest
 from rclpy.time import Time as RclpyTime
 from region_tracking.core.geometry import Pose2D
-from region_tracking.nodes import convert
+from region_tracking.ros import convert
 
 
 @pytest.mark.parametrize('yaw', [0.0, 0.3, -2.0, math.pi - 1e-9, 3.0])

@@ -17,7 +17,7 @@
 import numpy as np
 import pytest
 from region_tracking.core.grid import Grid
-from region_tracking.nodes import convert
+from region_tracking.ros import convert
 
 
 def test_grid_message_round_trip_keeps_cells_origin_and_frame():

@@ -13,7 +13,7 @@
 # limitations under the License.
 
 """
-nodes/exit_deadline.py: a stopping process ends even while native code holds the GIL.
+runtime/exit_deadline.py: a stopping process ends even while native code holds the GIL.
 
 The hang is stood in for by libc's sleep() called through ctypes.PyDLL, which keeps the GIL
 as rclpy's teardown does: no Python thread or signal handler runs until it returns.
@@ -38,10 +38,10 @@ def run(script: str) -> subprocess.CompletedProcess:
 
 
 def test_a_hang_with_the_gil_held_ends_with_the_message_and_its_own_code():
-    from region_tracking.nodes.exit_deadline import DEADLINE_EXIT_CODE
+    from region_tracking.runtime.exit_deadline import DEADLINE_EXIT_CODE
     result = run(
         'import ctypes, sys\n'
-        'from region_tracking.nodes import exit_deadline\n'
+        'from region_tracking.runtime import exit_deadline\n'
         'assert exit_deadline.arm(0.5, "clean-up hung: exiting")\n'
         'ctypes.PyDLL(None).sleep(45)\n'
         'print("the hang returned", file=sys.stderr)\n'
@@ -55,26 +55,47 @@ def test_a_hang_with_the_gil_held_ends_with_the_message_and_its_own_code():
 def test_a_process_that_ends_first_keeps_its_own_exit_status():
     result = run(
         'import sys\n'
-        'from region_tracking.nodes import exit_deadline\n'
+        'from region_tracking.runtime import exit_deadline\n'
         'assert exit_deadline.arm(30.0, "clean-up hung: exiting")\n'
         'sys.exit(3)\n')
     assert result.returncode == 3
     assert 'clean-up hung' not in result.stdout
 
 
-def test_the_stop_signal_arms_it(monkeypatch):
-    from region_tracking.nodes import exit_deadline, runtime
-    armed = []
-    monkeypatch.setattr(runtime.exit_deadline, 'arm', lambda after, text: armed.append(
-        (after, text)))
-    monkeypatch.setattr(runtime.faulthandler, 'dump_traceback_later', lambda *a, **k: None)
-    stop = runtime.StopRequest()
-    stop._on_signal(2, None)
-    assert not stop.repeated.is_set()
-    stop._on_signal(15, None)       # a second signal: noted, nothing more
-    runtime.STOPPING.clear()
-    assert stop.requested.is_set() and stop.repeated.is_set()
-    assert len(armed) == 1 and armed[0][0] == runtime.STOP_EXIT_AFTER
-    assert f'exiting with code {exit_deadline.DEADLINE_EXIT_CODE}' in armed[0][1]
-    assert str(os.getpid()) in armed[0][1]
-    assert exit_deadline.EXIT_MARK in armed[0][1]
+def test_the_first_stop_signal_arms_it_and_a_second_is_only_noted():
+    """Real SIGINT then SIGTERM to a process that then hangs with the GIL held."""
+    from region_tracking.runtime.exit_deadline import DEADLINE_EXIT_CODE, EXIT_MARK
+    result = run(
+        'import ctypes, os, signal, sys, time\n'
+        'from region_tracking.runtime import stop as stop_module\n'
+        'stop = stop_module.StopRequest(stacks_after=0.5, exit_after=1.5)\n'
+        'stop.install()\n'
+        'os.kill(os.getpid(), signal.SIGINT)\n'
+        'time.sleep(0.05)\n'
+        'print("first", stop.requested.is_set(), stop.repeated.is_set(),\n'
+        '      stop_module.STOPPING.is_set(), flush=True)\n'
+        'os.kill(os.getpid(), signal.SIGTERM)\n'
+        'time.sleep(0.05)\n'
+        'print("second", stop.requested.is_set(), stop.repeated.is_set(), flush=True)\n'
+        'ctypes.PyDLL(None).sleep(45)\n'
+        'print("the hang returned", flush=True)\n')
+    lines = result.stdout.splitlines()
+    assert lines[:2] == ['first True False True', 'second True True'], result.stdout
+    assert result.returncode == DEADLINE_EXIT_CODE, result.stdout + result.stderr
+    assert EXIT_MARK in lines[2] and f'exiting with code {DEADLINE_EXIT_CODE}' in lines[2]
+    assert 'the hang returned' not in result.stdout
+    # the stacks of the hanging process, printed before the exit
+    assert 'Thread' in result.stderr and 'line' in result.stderr, result.stderr
+
+
+def test_a_supervisor_without_deadline_is_not_ended():
+    result = run(
+        'import os, signal, sys, time\n'
+        'from region_tracking.runtime import stop as stop_module\n'
+        'stop = stop_module.StopRequest(deadline=False, stacks_after=0.2, exit_after=0.5)\n'
+        'stop.install()\n'
+        'os.kill(os.getpid(), signal.SIGINT)\n'
+        'time.sleep(1.5)\n'
+        'print("still here", stop.requested.is_set(), flush=True)\n'
+        'sys.exit(7)\n')
+    assert result.returncode == 7 and result.stdout.strip() == 'still here True', result

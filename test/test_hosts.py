@@ -32,9 +32,9 @@ import sys
 import time
 
 import pytest
-from region_tracking.nodes.team_transport import write_profile
 from region_tracking.tools import hosts as hostlib
 from region_tracking.tools.host_team import HostTeam, LoggedProcess
+from region_tracking.tools.team_multicast_profile import write_profile
 from ros_harness import json_messages
 
 REASON = hostlib.unavailable_reason()

@@ -18,7 +18,7 @@ import math
 
 import pytest
 from region_tracking.core.params import check, ParamSpec
-from region_tracking.nodes.throttle import ThrottledWarnings
+from region_tracking.ros.throttle import ThrottledWarnings
 
 
 def spec(default, **rule):

@@ -23,8 +23,8 @@ import rclpy
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from region_tracking.core.params import param
-from region_tracking.nodes.parameters import (add_combination_check, declare_parameters,
-                                              descriptor, param_specs, ParameterError)
+from region_tracking.ros.parameters import (add_combination_check, declare_parameters, descriptor,
+                                            param_specs, ParameterError)
 
 pytestmark = pytest.mark.ros
 

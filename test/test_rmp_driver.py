@@ -36,8 +36,8 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 from region_tracking.core import rmp_protocol as rp
 from region_tracking.core.rmp_kinematics import CommandShaper
-from region_tracking.nodes.qos import RELIABLE_QOS, SENSOR_QOS
 from region_tracking.nodes.rmp_driver_node import RmpDriverNode
+from region_tracking.ros.qos import RELIABLE_QOS, SENSOR_QOS
 from region_tracking.sim.rmp_base_model import RmpEmulator
 from region_tracking.tools.rmp_emulator import CanEmulator
 from std_srvs.srv import Trigger

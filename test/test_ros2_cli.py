@@ -40,7 +40,7 @@ import time
 
 import launch_output
 import pytest
-from region_tracking.nodes.exit_deadline import EXIT_MARK
+from region_tracking.runtime.exit_deadline import EXIT_MARK
 
 pytestmark = pytest.mark.ros
 

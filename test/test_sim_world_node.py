@@ -29,7 +29,7 @@ import math, sys, time
 import rclpy
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
-from region_tracking.nodes.qos import RELIABLE_QOS, SENSOR_QOS
+from region_tracking.ros.qos import RELIABLE_QOS, SENSOR_QOS
 rclpy.init()
 node = rclpy.create_node('drive_probe')
 pub = node.create_publisher(Twist, '/robot1/cmd_vel', RELIABLE_QOS)
@@ -68,7 +68,7 @@ import rclpy
 from geometry_msgs.msg import PoseArray
 from nav_msgs.msg import Odometry
 from region_tracking.core.geometry import Pose2D, to_global, yaw_from_quaternion
-from region_tracking.nodes.qos import SENSOR_QOS
+from region_tracking.ros.qos import SENSOR_QOS
 rclpy.init()
 node = rclpy.create_node('truth_probe')
 det, truth, targets = {}, {}, {}

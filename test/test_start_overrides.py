@@ -24,8 +24,8 @@ import pytest
 import rclpy
 from rclpy.parameter import Parameter
 
-from region_tracking.nodes.start_overrides import (ATTRIBUTE, CONTRACT, OverridesContractError,
-                                                   start_up_overrides)
+from region_tracking.ros.start_overrides import (ATTRIBUTE, CONTRACT, OverridesContractError,
+                                                 start_up_overrides)
 
 
 @pytest.fixture

@@ -18,8 +18,9 @@ The per-robot executable `robot`: four nodes (five with the driver) in one proce
 Over real DDS with the sim world as the robot's sensors: every node shows up under the
 namespace, each got its own config file, a command-line -p reaches the node that declares
 it, the chain produces goal_pose and cmd_vel, SIGINT exits 0. With --with-driver the RMP
-driver runs in the same process against the RMP emulator on a pty. A refused parameter
-stops it with exit code 2.
+driver runs against the RMP emulator on a pty, as a child process of its own (the default)
+or in the robot process (``driver_process:=false``), its cmd_vel and odom then carried by
+the same-process transport. A refused parameter stops it with exit code 2.
 """
 
 import json
@@ -50,7 +51,8 @@ def test_robot_runs_the_team_nodes_on_sim(ros_env):
               '/robot1/planner', '/robot1/navigator']
     names = ros_env.list_graph(['--nodes'], lambda lines: set(wanted) <= set(lines))
     assert set(wanted) <= set(names), names
-    # One /clock subscription in the process, on its hidden hub (nodes/sim_clock.py).
+    # One /clock subscription in the process, on its hidden hub
+    # (runtime/clock_subscription.py).
     hub = '/robot1/_sim_clock'
     readers = ros_env.list_graph(['--subscribers', '/clock'], lambda lines: hub in lines)
     assert [ln for ln in readers if ln.startswith('/robot1/')] == [hub], readers
@@ -67,17 +69,19 @@ def test_robot_runs_the_team_nodes_on_sim(ros_env):
     robot.stop()
     assert robot.popen.returncode == 0, robot.output[-3000:]
     assert 'Traceback' not in robot.output, robot.output[-3000:]
-    # Its DDS endpoints skip each other (nodes/local_endpoints.py), and nothing needed them.
-    assert 'DDS endpoints of this process match each other' not in robot.output
-    assert 'not handed in-process' not in robot.output, robot.output[-3000:]
+    # Its DDS endpoints skip each other (runtime/local_endpoints.py), its nodes' pairs all go
+    # through the same-process transport (else: exit code 2, above).
+    assert 'same-process transport: in-process' in robot.output, robot.output[-3000:]
 
 
-def test_robot_with_driver_on_emulated_rmp(ros_env):
+@pytest.mark.parametrize('driver_process', ['true', 'false'])
+def test_robot_with_driver_on_emulated_rmp(ros_env, driver_process):
     emulator = ros_env.start_module('region_tracking.tools.rmp_emulator', '--interface',
                                     'serial', name='emulator')
     tty = emulator.wait_for(r'ready on serial (\S+)', timeout=60).group(1)
     robot = ros_env.start_module('region_tracking.nodes.robot', '--with-driver', '--ros-args',
-                                 '-r', '__ns:=/robot1', '-p', f'port:={tty}', name='robot1')
+                                 '-r', '__ns:=/robot1', '-p', f'port:={tty}',
+                                 '-p', f'driver_process:={driver_process}', name='robot1')
     robot.wait_for(r'robot /robot1 running rmp_driver, localizer, tracker_adapter, planner, '
                    r'navigator', timeout=90)
     wanted = {'/robot1/rmp_driver', '/robot1/planner'}
@@ -86,6 +90,8 @@ def test_robot_with_driver_on_emulated_rmp(ros_env):
     echo = ros_env.start_module(TOPIC, 'echo', '/robot1/odom', 'nav_msgs/msg/Odometry',
                                 '--count', '3')
     assert echo.wait_exit(timeout=90) == 0, echo.output + robot.output[-3000:]
+    # In-process the driver's odom and cmd_vel pairs go through the transport (else exit 2).
+    assert 'same-process transport: in-process' in robot.output, robot.output[-3000:]
     robot.stop()
     assert robot.popen.returncode == 0, robot.output[-3000:]
     assert 'Traceback' not in robot.output, robot.output[-3000:]

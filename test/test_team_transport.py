@@ -17,8 +17,8 @@
 from xml.etree import ElementTree
 
 import pytest
-from region_tracking.nodes.team_transport import profile_xml, user_multicast_port
 from region_tracking.tools import hosts as hostlib
+from region_tracking.tools.team_multicast_profile import profile_xml, user_multicast_port
 
 
 def test_team_profile_names_every_team_reader():
@@ -29,6 +29,11 @@ def test_team_profile_names_every_team_reader():
                   '/scout/team/targets'):
         assert f'<data_reader profile_name="{topic}">' in text
     assert text.count(f'<port>{7400 + 250 * 7 + 1}</port>') == 4
+    namespace = '{http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles}'
+    participant = root.find(f'{namespace}profiles/{namespace}participant')
+    assert participant.get('is_default_profile') == 'true'
+    names = [p.findtext(f'{namespace}name') for p in participant.iter(f'{namespace}property')]
+    assert names == ['fastdds.ignore_local_endpoints']
     assert user_multicast_port(0) == 7401
     with pytest.raises(ValueError):
         user_multicast_port(233)

@@ -49,15 +49,14 @@ from region_tracking.core.frames import FrameConfig, Frames
 from region_tracking.core.geodesy import Datum, enu_from_geodetic
 from region_tracking.core.geometry import parent_of_odometry, Pose2D, yaw_from_quaternion
 from region_tracking.core.node_configs import LocalizerConfig
-from region_tracking.nodes import convert, in_process
-from region_tracking.nodes.guard import GuardedNode
-from region_tracking.nodes.parameters import (add_combination_check, config_from,
-                                              declare_parameters, param_specs, ParameterError,
-                                              validate_config)
-from region_tracking.nodes.qos import RELIABLE_QOS, SENSOR_QOS
-from region_tracking.nodes.runtime import run_node
-from region_tracking.nodes.tf import TfBroadcaster, transform as tf_transform
-from region_tracking.nodes.throttle import ThrottledWarnings
+from region_tracking.ros import convert
+from region_tracking.ros.guarded_node import GuardedNode
+from region_tracking.ros.parameters import (add_combination_check, config_from, declare_parameters,
+                                            param_specs, ParameterError, validate_config)
+from region_tracking.ros.qos import RELIABLE_QOS, SENSOR_QOS
+from region_tracking.ros.tf import TfBroadcaster, transform as tf_transform
+from region_tracking.ros.throttle import ThrottledWarnings
+from region_tracking.runtime.spin import run_node
 from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 
 #: How long the first GPS fix waits for an IMU heading before the filter starts without, s.
@@ -93,8 +92,7 @@ class LocalizerNode(GuardedNode):
         self.datum: Optional[Datum] = None
         if self.params['use_fixed_datum']:
             self.datum = Datum(*[float(v) for v in self.params['datum']])
-        self._pub = in_process.create_publisher(self, Odometry, 'odometry/filtered',
-                                                RELIABLE_QOS)
+        self._pub = self.create_publisher(Odometry, 'odometry/filtered', RELIABLE_QOS)
         self.create_subscription(NavSatFix, 'gps/fix', self._on_fix, SENSOR_QOS)
         self.create_subscription(Imu, 'imu/data', self._on_imu, SENSOR_QOS)
         if self.params['use_odom']:
@@ -290,7 +288,7 @@ class LocalizerNode(GuardedNode):
         Return the Odometry (frame map, child base_frame) of a state and covariance.
 
         A new message each time: the nodes of the same process that read it get this object
-        (nodes/in_process.py), and may keep it.
+        (runtime/same_process.py), and may keep it.
         """
         msg = Odometry()
         msg.header.stamp = stamp

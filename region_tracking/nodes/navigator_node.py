@@ -42,14 +42,13 @@ from region_tracking.core.frames import FrameConfig, Frames
 from region_tracking.core.geometry import compose, Pose2D
 from region_tracking.core.node_configs import NavigatorNodeConfig
 from region_tracking.core.vfh import VfhParams, VfhPlus
-from region_tracking.nodes import convert, in_process
-from region_tracking.nodes.guard import GuardedNode
-from region_tracking.nodes.parameters import (add_combination_check, config_from,
-                                              declare_parameters, param_specs, ParameterError,
-                                              validate_config)
-from region_tracking.nodes.qos import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS
-from region_tracking.nodes.runtime import run_node
-from region_tracking.nodes.throttle import ThrottledWarnings
+from region_tracking.ros import convert
+from region_tracking.ros.guarded_node import GuardedNode
+from region_tracking.ros.parameters import (add_combination_check, config_from, declare_parameters,
+                                            param_specs, ParameterError, validate_config)
+from region_tracking.ros.qos import LATCHED_QOS, RELIABLE_QOS, SENSOR_QOS
+from region_tracking.ros.throttle import ThrottledWarnings
+from region_tracking.runtime.spin import run_node
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import String
 
@@ -93,10 +92,8 @@ class NavigatorNode(GuardedNode):
         self._cmd_pub = self.create_publisher(self._cmd_type, 'cmd_vel', RELIABLE_QOS)
         self._status_pub = self.create_publisher(String, 'navigator/status', LATCHED_QOS)
         self._status_time = -math.inf
-        in_process.create_subscription(self, PoseStamped, 'goal_pose', self._on_goal,
-                                       RELIABLE_QOS)
-        in_process.create_subscription(self, Odometry, 'odometry/filtered', self._on_odom,
-                                       SENSOR_QOS)
+        self.create_subscription(PoseStamped, 'goal_pose', self._on_goal, RELIABLE_QOS)
+        self.create_subscription(Odometry, 'odometry/filtered', self._on_odom, SENSOR_QOS)
         self.create_subscription(LaserScan, 'scan', self._on_scan, SENSOR_QOS)
         self.create_timer(1.0 / self.params['control_rate'], self._on_timer)
         self.get_logger().info(

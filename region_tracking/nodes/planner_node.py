@@ -48,13 +48,13 @@ from region_tracking.core.node_configs import PlannerNodeConfig
 from region_tracking.core.occupancy import OccupancyMap
 from region_tracking.core.planner import Plan, PlannerConfig, RegionPlanner
 from region_tracking.core.team import TeamState, valid_covariance
-from region_tracking.nodes import convert, in_process
-from region_tracking.nodes.guard import GuardedNode
-from region_tracking.nodes.parameters import (add_combination_check, declare_parameters,
-                                              param_specs, ParameterError)
-from region_tracking.nodes.qos import MAP_QOS, RELIABLE_QOS, SENSOR_QOS
-from region_tracking.nodes.runtime import run_node
-from region_tracking.nodes.throttle import ThrottledWarnings
+from region_tracking.ros import convert
+from region_tracking.ros.guarded_node import GuardedNode
+from region_tracking.ros.parameters import (add_combination_check, declare_parameters, param_specs,
+                                            ParameterError)
+from region_tracking.ros.qos import MAP_QOS, RELIABLE_QOS, SENSOR_QOS
+from region_tracking.ros.throttle import ThrottledWarnings
+from region_tracking.runtime.spin import run_node
 from region_tracking.sim.radio import parse_radio, Radio, RadioParams
 
 POSE_TYPE = 'geometry_msgs/msg/PoseWithCovarianceStamped'
@@ -92,12 +92,10 @@ class PlannerNode(GuardedNode):
         ns = self.get_namespace()
         self.self_name = ns if ns else '/'
         self.frame = self.params['map_frame']
-        self.goal_pub = in_process.create_publisher(self, PoseStamped, 'goal_pose',
-                                                    RELIABLE_QOS)
+        self.goal_pub = self.create_publisher(PoseStamped, 'goal_pose', RELIABLE_QOS)
         self.urgency_pub = self.create_publisher(OccupancyGrid, 'planner/urgency', MAP_QOS)
         self.utility_pub = self.create_publisher(OccupancyGrid, 'planner/utility', MAP_QOS)
-        in_process.create_subscription(self, Odometry, 'odometry/filtered', self._on_odometry,
-                                       SENSOR_QOS)
+        self.create_subscription(Odometry, 'odometry/filtered', self._on_odometry, SENSOR_QOS)
         self.create_subscription(OccupancyGrid, 'map', self._on_map, MAP_QOS)
         self.team_subs: dict[str, Subscription] = {}
         self.heard: set[str] = set()
@@ -334,12 +332,12 @@ class PlannerNode(GuardedNode):
             if self.count_publishers(topic) == 0:
                 continue
             if kind == 'pose':
-                sub = in_process.create_subscription(
-                    self, PoseWithCovarianceStamped, topic,
+                sub = self.create_subscription(
+                    PoseWithCovarianceStamped, topic,
                     lambda msg, n=name: self._on_team_pose(n, msg), RELIABLE_QOS)
             else:
-                sub = in_process.create_subscription(
-                    self, PoseArray, topic, lambda msg, n=name: self._on_team_targets(n, msg),
+                sub = self.create_subscription(
+                    PoseArray, topic, lambda msg, n=name: self._on_team_targets(n, msg),
                     RELIABLE_QOS)
             self.team_subs[topic] = sub
             if name == self.self_name:  # our own broadcast: a fallback for our own pose

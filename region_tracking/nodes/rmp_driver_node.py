@@ -50,13 +50,14 @@ from region_tracking.drivers.keepalive import KeepAliveThread
 from region_tracking.drivers.link import RmpLink
 from region_tracking.drivers.serial_transport import SerialTransport
 from region_tracking.drivers.transport import Backoff
-from region_tracking.nodes import convert
-from region_tracking.nodes.guard import GuardedNode
-from region_tracking.nodes.parameters import (add_combination_check, config_from,
-                                              declare_parameters, param_specs, validate_config)
-from region_tracking.nodes.qos import DRIVER_QOS, RELIABLE_QOS
-from region_tracking.nodes.runtime import run_node, STOPPING
-from region_tracking.nodes.tf import TfBroadcaster, transform as tf_transform
+from region_tracking.ros import convert
+from region_tracking.ros.guarded_node import GuardedNode
+from region_tracking.ros.parameters import (add_combination_check, config_from, declare_parameters,
+                                            param_specs, validate_config)
+from region_tracking.ros.qos import DRIVER_QOS, RELIABLE_QOS
+from region_tracking.ros.tf import TfBroadcaster, transform as tf_transform
+from region_tracking.runtime.spin import run_node
+from region_tracking.runtime.stop import STOPPING
 from sensor_msgs.msg import BatteryState, Imu
 from std_srvs.srv import SetBool, Trigger
 

@@ -22,11 +22,12 @@ Every node gets its defaults from <config_dir>/<executable>.yaml (the package's 
 unless the `config_dir` parameter says otherwise) as node-local arguments, then the command
 line's --ros-args on top, so `/**` keys of one node's file never leak into another node of
 the same process. A `-p name:=value` on the command line reaches every node that declares
-that parameter. The team nodes share one executor (nodes/runtime.py spin_nodes), hand
-odometry/filtered, team/pose, team/targets and goal_pose to each other in-process
-(nodes/in_process.py) and, on sim time, share one /clock subscription
-(nodes/sim_clock.py); the RMP driver, when there, runs as a child process of its own
-(`driver_process`, :class:`DriverProcess`), so a long plan never delays its keep-alive,
+that parameter. The team nodes share one executor (runtime/spin.py), are built with the
+process's same-process transport (runtime/same_process.py: in-process delivery where the
+process's own DDS endpoints do not match, runtime/local_endpoints.py; a pair it cannot
+carry stops the process with exit code 2) and, on sim time, share one /clock subscription
+(runtime/clock_subscription.py); the RMP driver, when there, runs as a child process of its
+own (`driver_process`, :class:`DriverProcess`), so a long plan never delays its keep-alive,
 odometry or services.
 """
 
@@ -45,13 +46,19 @@ from typing import Optional
 
 import rclpy
 from rclpy.node import Node
+from rclpy.utilities import get_rmw_implementation_identifier
 
 from region_tracking.core.params import param
-from region_tracking.nodes import local_endpoints, runtime
-from region_tracking.nodes.guard import GuardedNode
-from region_tracking.nodes.parameters import (add_combination_check, declare_parameters,
-                                              param_specs, ParameterError, validate_config)
-from region_tracking.nodes.sim_clock import share_sim_clock
+from region_tracking.ros.guarded_node import GuardedNode
+from region_tracking.ros.parameters import (add_combination_check, declare_parameters, param_specs,
+                                            ParameterError, validate_config)
+from region_tracking.runtime import local_endpoints
+from region_tracking.runtime.clock_subscription import share_sim_clock
+from region_tracking.runtime.exit import finish
+from region_tracking.runtime.same_process import SameProcessTransport
+from region_tracking.runtime.spin import spin_nodes
+from region_tracking.runtime.stop import init, STOP_EXIT_AFTER, STOPPING
+from region_tracking.runtime.teardown import teardown
 
 #: (executable = config file stem, module, class) of the nodes every robot runs, in order.
 TEAM_NODES = (
@@ -138,7 +145,8 @@ class RobotNode(GuardedNode):
         add_combination_check(self, self.params, validate_config(RobotConfig))
 
 
-def build_nodes(robot: RobotNode, with_driver: bool, user_ros_args: list[str]) -> list[Node]:
+def build_nodes(robot: RobotNode, with_driver: bool, user_ros_args: list[str],
+                transport: Optional[SameProcessTransport] = None) -> list[Node]:
     """Construct the robot's team nodes (and driver); each reads its own config file first."""
     config_dir = robot.params['config_dir'] or default_config_dir()
     chosen = set(robot.params['nodes'])
@@ -155,12 +163,19 @@ def build_nodes(robot: RobotNode, with_driver: bool, user_ros_args: list[str]) -
             else:
                 robot.get_logger().warning(f'no {path}: {exe} starts with its built-in defaults')
             cli += user_ros_args
-            nodes.append(cls(cli_args=cli))
+            nodes.append(cls(cli_args=cli, same_process=transport))
     except BaseException:
         for node in nodes:
             node.destroy_node()
         raise
     return nodes
+
+
+def make_transport(robot: RobotNode) -> SameProcessTransport:
+    """Return the process's transport: in-process only where its own endpoints do not match."""
+    rmw = get_rmw_implementation_identifier()
+    in_process = rmw == 'rmw_fastrtps_cpp' and not local_endpoints.endpoints_match(robot)
+    return SameProcessTransport(in_process)
 
 
 def main(args: Optional[list[str]] = None) -> int:
@@ -170,21 +185,21 @@ def main(args: Optional[list[str]] = None) -> int:
     parser.add_argument('--with-driver', action='store_true',
                         help='also run the Segway RMP driver (or -p with_driver:=true)')
     options = parser.parse_args(rclpy.utilities.remove_ros_args(argv)[1:])
-    matching = local_endpoints.reason_to_match(ros_arguments(argv))
-    profile = local_endpoints.enable() if matching is None else None
-    stop = runtime.init(argv)
+    stop = init(argv)
+    not_asked = local_endpoints.reason_not_to_ask(get_rmw_implementation_identifier())
     nodes: list[Node] = []
     driver = None
     try:
-        robot = RobotNode()     # the first node: it makes the process's DDS participant
-        local_endpoints.settle(profile)
+        with local_endpoints.asked(not_asked is None):
+            robot = RobotNode()     # the first node: it makes the process's DDS participant
         nodes.append(robot)
+        transport = make_transport(robot)
         with_driver = options.with_driver or bool(robot.params['with_driver'])
-        in_process = with_driver and not robot.params['driver_process']
-        if with_driver and not in_process:
+        in_process_driver = with_driver and not robot.params['driver_process']
+        if with_driver and not in_process_driver:
             driver = DriverProcess.start(robot.params['config_dir'] or default_config_dir(),
                                          ros_arguments(argv), robot.get_logger())
-        nodes += build_nodes(robot, in_process, ros_arguments(argv))
+        nodes += build_nodes(robot, in_process_driver, ros_arguments(argv), transport)
         hub = share_sim_clock(nodes)
         if hub is not None:
             nodes.append(hub)
@@ -195,34 +210,36 @@ def main(args: Optional[list[str]] = None) -> int:
     except BaseException:
         _stop_all(nodes, driver)
         raise
+    if transport.refuse_unshared(nodes, robot.get_logger()):
+        _stop_all(nodes, driver)
+        return 2
     names = (['rmp_driver'] if driver is not None else []) + [
         n.get_name() for n in nodes[1:] if n is not hub]
-    if profile is None:
-        robot.get_logger().info(f'DDS endpoints of this process match each other ({matching})')
+    if transport.in_process:
+        robot.get_logger().info('same-process transport: in-process (the DDS endpoints of '
+                                'this process do not match each other)')
     else:
-        for pair in local_endpoints.unshared_local_pairs(nodes):
-            robot.get_logger().error(
-                f'{pair} is published in this process but not handed in-process, and this '
-                f"process's DDS endpoints do not match: it gets nothing from here; run with "
-                f'{local_endpoints.OFF_ENV}=1')
+        robot.get_logger().info('same-process transport: pass-through, DDS delivers (this '
+                                "process's endpoints match each other; "
+                                f'{not_asked or "Fast DDS ignored the property"})')
     robot.get_logger().info(f'robot {robot.get_namespace()} running ' + ', '.join(names))
     if driver is not None:
         robot.create_timer(1.0, driver.check)
     try:
         # Slices: its loop's own Python runs 5 times a second, not once per message (docs/
         # runtime.md). The single-node processes that `ros2 launch` runs keep spin_once.
-        runtime.spin_nodes(nodes, stop, slices=True)
+        spin_nodes(nodes, stop, slices=True, transport=transport)
     finally:
         if driver is not None:
             driver.stop()
-    return runtime.finish(0, args, stop)
+    return finish(2 if transport.refused else 0, args, stop)
 
 
 def _stop_all(nodes: list[Node], driver: Optional['DriverProcess']) -> None:
     """Undo a start that failed half-way: the driver process, the nodes, the context."""
     if driver is not None:
         driver.stop()
-    runtime.teardown(nodes)
+    teardown(nodes)
 
 
 class DriverProcess:
@@ -254,12 +271,12 @@ class DriverProcess:
     def check(self) -> None:
         """Log (once) that the driver process ended while the robot runs."""
         code = self.popen.poll()
-        if code is not None and not self._reported and not runtime.STOPPING.is_set():
+        if code is not None and not self._reported and not STOPPING.is_set():
             self._reported = True
             self.logger.error(f'the rmp_driver process (pid {self.popen.pid}) exited with '
                               f'code {code}: this robot has no driver now')
 
-    def stop(self, timeout: float = runtime.STOP_EXIT_AFTER + 2.0) -> Optional[int]:
+    def stop(self, timeout: float = STOP_EXIT_AFTER + 2.0) -> Optional[int]:
         """Send the driver process SIGINT and wait for its end (SIGKILL after timeout s)."""
         if self.popen.poll() is None:
             self.popen.send_signal(signal.SIGINT)

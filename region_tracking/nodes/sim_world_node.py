@@ -42,14 +42,13 @@ from rclpy.clock import Clock, ClockType
 from region_tracking.core.geodesy import Datum
 from region_tracking.core.geometry import Pose2D
 from region_tracking.core.grid import Grid
-from region_tracking.nodes import convert
-from region_tracking.nodes.guard import GuardedNode
-from region_tracking.nodes.parameters import (add_combination_check, declare_parameters,
-                                              param_specs, ParameterError, validate_config)
-from region_tracking.nodes.qos import DRIVER_QOS, MAP_QOS, RELIABLE_QOS
-from region_tracking.nodes.runtime import run_node
-from region_tracking.nodes.tf import (StaticTfBroadcaster, TfBroadcaster,
-                                      transform as tf_transform)
+from region_tracking.ros import convert
+from region_tracking.ros.guarded_node import GuardedNode
+from region_tracking.ros.parameters import (add_combination_check, declare_parameters, param_specs,
+                                            ParameterError, validate_config)
+from region_tracking.ros.qos import DRIVER_QOS, MAP_QOS, RELIABLE_QOS
+from region_tracking.ros.tf import StaticTfBroadcaster, TfBroadcaster, transform as tf_transform
+from region_tracking.runtime.spin import run_node
 from region_tracking.sim.node_config import NAME_RE, SimWorldNodeConfig
 from region_tracking.sim.obstacles import ObstacleMap
 from region_tracking.sim.sensors import (GpsSensor, ImuSensor, LaserScanner, TargetSensor,

@@ -46,13 +46,13 @@ from region_tracking.core.frames import FrameConfig
 from region_tracking.core.geometry import Pose2D
 from region_tracking.core.node_configs import TrackerAdapterConfig
 from region_tracking.core.pose_history import PoseHistory
-from region_tracking.nodes import convert, in_process
-from region_tracking.nodes.guard import GuardedNode
-from region_tracking.nodes.parameters import (add_combination_check, declare_parameters,
-                                              param_specs, validate_config)
-from region_tracking.nodes.qos import RELIABLE_QOS, SENSOR_QOS
-from region_tracking.nodes.runtime import run_node
-from region_tracking.nodes.throttle import ThrottledWarnings
+from region_tracking.ros import convert
+from region_tracking.ros.guarded_node import GuardedNode
+from region_tracking.ros.parameters import (add_combination_check, declare_parameters, param_specs,
+                                            validate_config)
+from region_tracking.ros.qos import RELIABLE_QOS, SENSOR_QOS
+from region_tracking.ros.throttle import ThrottledWarnings
+from region_tracking.runtime.spin import run_node
 
 #: Repeats of one kind of warning are logged at most this often, s (steady time).
 WARN_PERIOD = 5.0
@@ -76,12 +76,10 @@ class TrackerAdapterNode(GuardedNode):
         self.targets = TargetSet(self.params['detection_timeout'])
         self._odometry: Optional[Odometry] = None
         self._odometry_t = -math.inf
-        self._pub_pose = in_process.create_publisher(self, PoseWithCovarianceStamped,
-                                                     'team/pose', RELIABLE_QOS)
-        self._pub_targets = in_process.create_publisher(self, PoseArray, 'team/targets',
-                                                        RELIABLE_QOS)
-        in_process.create_subscription(self, Odometry, 'odometry/filtered', self._on_odometry,
-                                       SENSOR_QOS)
+        self._pub_pose = self.create_publisher(PoseWithCovarianceStamped, 'team/pose',
+                                               RELIABLE_QOS)
+        self._pub_targets = self.create_publisher(PoseArray, 'team/targets', RELIABLE_QOS)
+        self.create_subscription(Odometry, 'odometry/filtered', self._on_odometry, SENSOR_QOS)
         self.create_subscription(PoseArray, 'detections', self._on_detections, SENSOR_QOS)
         self._timer = self.create_timer(1.0 / self.params['broadcast_rate'], self._broadcast)
         self.get_logger().info(f'tracker_adapter up: broadcasting at '

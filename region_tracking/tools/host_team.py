@@ -251,7 +251,7 @@ def main(argv: Optional[list[str]] = None) -> int:
         return 1
     profile = None
     if args.team_profile:
-        from region_tracking.nodes.team_transport import write_profile
+        from region_tracking.tools.team_multicast_profile import write_profile
         profile = write_profile(os.path.join(log_dir, 'team_profile.xml'), names,
                                 int(env.get('ROS_DOMAIN_ID', '0')))
     team = HostTeam(hosts, env, log_dir, static_peers=args.static_peers,

@@ -59,11 +59,14 @@ from geometry_msgs.msg import PoseArray, PoseStamped, PoseWithCovarianceStamped
 from nav_msgs.msg import OccupancyGrid
 import rclpy
 from rclpy.clock import Clock, ClockType
-from region_tracking.nodes import runtime
-from region_tracking.nodes.convert import checked_yaw, pose_2d
-from region_tracking.nodes.guard import GuardedNode
-from region_tracking.nodes.qos import RELIABLE_QOS, SENSOR_QOS
-from region_tracking.nodes.tf import TF_QOS, TF_STATIC_LISTENER_QOS
+from region_tracking.ros.convert import checked_yaw, pose_2d
+from region_tracking.ros.guarded_node import GuardedNode
+from region_tracking.ros.qos import RELIABLE_QOS, SENSOR_QOS
+from region_tracking.ros.tf import TF_QOS, TF_STATIC_LISTENER_QOS
+from region_tracking.runtime.exit import finish
+from region_tracking.runtime.spin import spin_nodes
+from region_tracking.runtime.stop import init
+from region_tracking.runtime.teardown import teardown
 from region_tracking.tools import live_scene as ls
 from sensor_msgs.msg import LaserScan, NavSatFix
 from std_msgs.msg import Float64, Int32
@@ -352,22 +355,22 @@ def main(argv: Optional[list[str]] = None) -> int:
         print('[FATAL] live_view needs the foxglove-sdk package: '
               'pip install -r requirements-ros.txt', file=sys.stderr)
         return 2
-    stop = runtime.init(argv)
+    stop = init(argv)
     try:
         node = LiveView(options)
     except RuntimeError as error:           # e.g. the port is taken
         print(f'[FATAL] live_view: cannot serve on {options.host}:{options.port}: {error}',
               file=sys.stderr, flush=True)
-        runtime.teardown([])
+        teardown([])
         return 1
     node.server_host = options.host
     print(f'live_view: serving on {node.url} (Foxglove: Open connection -> Foxglove '
           'WebSocket)', flush=True)
     try:
-        runtime.spin_nodes([node], stop)
+        spin_nodes([node], stop)
     finally:
         node.close()
-    return runtime.finish(0, argv, stop)
+    return finish(0, argv, stop)
 
 
 if __name__ == '__main__':

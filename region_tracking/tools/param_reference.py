@@ -54,7 +54,7 @@ CONFIG_DIR = os.path.join(ROOT, 'config')
 
 def node_specs(module_name: str) -> list[ParamSpec]:
     """Return the ParamSpecs a node module declares (its PARAMS)."""
-    from region_tracking.nodes.parameters import param_specs
+    from region_tracking.ros.parameters import param_specs
     return param_specs(importlib.import_module(module_name).PARAMS)
 
 

@@ -41,7 +41,10 @@ from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.node import Node
 from rclpy.qos import (QoSDurabilityPolicy, QoSHistoryPolicy, QoSProfile,
                        QoSReliabilityPolicy)
-from region_tracking.nodes import runtime
+from region_tracking.runtime.exit import finish
+from region_tracking.runtime.spin import spin_nodes
+from region_tracking.runtime.stop import init
+from region_tracking.runtime.teardown import teardown
 from region_tracking.tools.topic import message_class
 from rosbags.interfaces import (Qos, QosDurability, QosHistory, QosLiveliness,
                                 QosReliability, QosTime)
@@ -241,19 +244,19 @@ def main(argv: Optional[list[str]] = None) -> int:
     if args.duration < 0:
         print('[FATAL] --duration must be >= 0', file=sys.stderr)
         return 2
-    stop = runtime.init(['record'] + argv)
+    stop = init(['record'] + argv)
     try:
         recorder = Recorder(args.output, args.topic or DEFAULT_PATTERNS, args.all,
                             args.duration)
     except FileExistsError as error:
         print(f'[FATAL] {error}', file=sys.stderr)
-        runtime.teardown([])
+        teardown([])
         return 2
     try:
-        runtime.spin_nodes([recorder], stop, done=lambda: recorder.done)
+        spin_nodes([recorder], stop, done=lambda: recorder.done)
     finally:
         recorder.close()
-    return runtime.finish(0, None if own_main else argv, stop)
+    return finish(0, None if own_main else argv, stop)
 
 
 if __name__ == '__main__':

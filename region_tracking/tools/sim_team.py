@@ -48,9 +48,12 @@ from geometry_msgs.msg import PoseArray, PoseWithCovarianceStamped
 import rclpy
 from region_tracking.core.metrics import observation
 from region_tracking.core.planner import STRATEGIES
-from region_tracking.nodes import runtime
-from region_tracking.nodes.guard import GuardedNode
-from region_tracking.nodes.qos import RELIABLE_QOS, SENSOR_QOS
+from region_tracking.ros.guarded_node import GuardedNode
+from region_tracking.ros.qos import RELIABLE_QOS, SENSOR_QOS
+from region_tracking.runtime.executor import make_executor
+from region_tracking.runtime.exit import finish
+from region_tracking.runtime.stop import init
+from region_tracking.runtime.teardown import teardown
 from region_tracking.tools.processes import stop_process
 from rosgraph_msgs.msg import Clock
 from std_msgs.msg import Float64, Int32
@@ -325,9 +328,9 @@ def run(args: argparse.Namespace) -> dict:
               'seed': args.seed, 'duration': args.duration, 'observation': None,
               'sim_observation': None, 'bag': None, 'report': None, 'output': output,
               'lost': []}
-    stop = runtime.init(['sim_team'], deadline=False)   # its children have theirs
+    stop = init(['sim_team'], deadline=False)   # its children have theirs
     monitor = Monitor(names)
-    executor = runtime.make_executor()
+    executor = make_executor()
     executor.add_node(monitor)
     children: list[Child] = []
     start: Optional[float] = None
@@ -414,8 +417,8 @@ def run(args: argparse.Namespace) -> dict:
             child.stop()
         executor.shutdown()
         executor.remove_node(monitor)
-        executor = None                  # dropped before the node: runtime.spin_nodes says why
-        runtime.teardown([monitor])
+        executor = None                  # dropped before the node: runtime/teardown.py says why
+        teardown([monitor])
     if not args.no_record and os.path.isfile(os.path.join(bag, 'metadata.yaml')):
         result['bag'] = bag
         if not args.no_report:
@@ -431,7 +434,7 @@ def main(argv: Optional[list[str]] = None) -> int:
         result = run(args)
     except RuntimeError as error:
         print(f'[FATAL] sim_team: {error}', file=sys.stderr, flush=True)
-        return runtime.finish(1, argv)
+        return finish(1, argv)
     obs, sim_obs = result['observation'], result['sim_observation']
     print(f'Observation: {obs:.1f} % over {args.duration:g} s '
           f'({args.robots} robots, {args.targets} targets, {args.strategy}, seed {args.seed})'
@@ -443,7 +446,7 @@ def main(argv: Optional[list[str]] = None) -> int:
     if result['report']:
         print(f"report: {result['report']}")
     print('result: ' + json.dumps(result), flush=True)
-    return runtime.finish(0 if obs is not None else 1, argv)
+    return finish(0 if obs is not None else 1, argv)
 
 
 if __name__ == '__main__':

@@ -35,7 +35,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 
-from region_tracking.nodes.guard import GuardedNode  # noqa: E402
+from region_tracking.ros.guarded_node import GuardedNode  # noqa: E402
 
 
 class InjectedFault(RuntimeError):

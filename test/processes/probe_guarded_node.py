@@ -32,8 +32,8 @@ from std_srvs.srv import Trigger
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 
-from region_tracking.nodes.guard import GuardedNode  # noqa: E402, I100
-from region_tracking.nodes.runtime import make_executor  # noqa: E402
+from region_tracking.ros.guarded_node import GuardedNode  # noqa: E402, I100
+from region_tracking.runtime.executor import make_executor  # noqa: E402
 
 
 class Faulty(GuardedNode):

@@ -25,8 +25,9 @@ import sys
 from rclpy.parameter import Parameter
 
 from region_tracking.nodes.localizer_node import LocalizerNode
-from region_tracking.nodes.runtime import init, spin_nodes
 from region_tracking.nodes.tracker_adapter_node import TrackerAdapterNode
+from region_tracking.runtime.spin import spin_nodes
+from region_tracking.runtime.stop import init
 
 
 def main() -> int:

@@ -146,7 +146,7 @@ def main(argv=None) -> int:
     from rclpy.time import Time
     from sensor_msgs.msg import Imu, NavSatFix, NavSatStatus
 
-    from region_tracking.nodes.qos import SENSOR_QOS
+    from region_tracking.ros.qos import SENSOR_QOS
 
     argv = sys.argv if argv is None else argv
     parser = argparse.ArgumentParser(description='synthetic gps/imu/odom/detections')

@@ -40,7 +40,7 @@ from rclpy.qos import QoSProfile, QoSReliabilityPolicy
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 
 from region_tracking.nodes.planner_node import PlannerNode  # noqa: E402
-from region_tracking.nodes.runtime import make_executor  # noqa: E402
+from region_tracking.runtime.executor import make_executor  # noqa: E402
 
 RELIABLE = QoSProfile(depth=10, reliability=QoSReliabilityPolicy.RELIABLE)
 

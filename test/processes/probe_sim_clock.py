@@ -33,9 +33,10 @@ from rosgraph_msgs.msg import Clock
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 
-from region_tracking.nodes.guard import GuardedNode  # noqa: E402, I100
-from region_tracking.nodes.runtime import make_executor  # noqa: E402
-from region_tracking.nodes.sim_clock import clock_subscriptions, share_sim_clock  # noqa: E402
+from region_tracking.ros.guarded_node import GuardedNode  # noqa: E402, I100
+from region_tracking.runtime.clock_subscription import (  # noqa: E402
+    clock_subscriptions, share_sim_clock)
+from region_tracking.runtime.executor import make_executor  # noqa: E402
 
 
 def main() -> int:

@@ -27,7 +27,12 @@ each with the multicast locator 239.255.0.1 at the RTPS user multicast port of t
 team topic not in the file (a robot name not listed) falls back to unicast, and nothing
 else breaks. Readers of other topics keep unicast (the sim's sensors, /clock, maps).
 
-    python -m region_tracking.nodes.team_transport [--robots 9 | --names a b ...]
+The file's default participant profile also carries ``fastdds.ignore_local_endpoints``
+(runtime/local_endpoints.py): a robot process with it hands its nodes' messages to each
+other in-process, as without the file. So does every other process that reads the file: a
+process of yours that subscribes to its own publications must not use this file.
+
+    python -m region_tracking.tools.team_multicast_profile [--robots 9 | --names a b ...]
         [--domain 0] [-o team_profile.xml]
 
 writes the file; each robot then runs with ``FASTRTPS_DEFAULT_PROFILES_FILE`` set to it.
@@ -41,6 +46,8 @@ import os
 import sys
 from typing import Optional, Sequence
 from xml.sax.saxutils import quoteattr
+
+from region_tracking.runtime.local_endpoints import PROPERTY_XML
 
 #: The team topics of every robot (README topic contract), relative to its namespace.
 TEAM_TOPICS = ('team/pose', 'team/targets')
@@ -59,7 +66,7 @@ def profile_xml(names: Sequence[str], domain: int, group: str = GROUP) -> str:
     port = user_multicast_port(domain)
     lines = ['<?xml version="1.0" encoding="UTF-8" ?>',
              '<!-- region_tracking team topics by multicast '
-             '(python -m region_tracking.nodes.team_transport) -->',
+             '(python -m region_tracking.tools.team_multicast_profile) -->',
              '<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">',
              '  <profiles>']
     for name in names:
@@ -70,7 +77,9 @@ def profile_xml(names: Sequence[str], domain: int, group: str = GROUP) -> str:
                       f'<port>{port}</port></udpv4></locator>',
                       '      </multicastLocatorList>',
                       '    </data_reader>']
-    lines += ['  </profiles>', '</dds>', '']
+    lines += ['    <participant profile_name="region_tracking_team" is_default_profile="true">',
+              '      <rtps>', PROPERTY_XML.rstrip('\n'), '      </rtps>', '    </participant>',
+              '  </profiles>', '</dds>', '']
     return '\n'.join(lines)
 
 

@@ -33,7 +33,7 @@ from rclpy.clock import ROSClock
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.time_source import CLOCK_TOPIC, TimeSource
-from region_tracking.nodes.guard import GuardedNode
+from region_tracking.ros.guarded_node import GuardedNode
 
 #: The hidden node that holds a process's one /clock subscription (a leading _ hides it;
 #: one per namespace, as every robot process has its own; a fixed name, so an SROS2 policy

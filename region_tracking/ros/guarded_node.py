@@ -117,7 +117,16 @@ class GuardedNode(Node):
     and would end spin() on an exception). Subscriptions made
     later (the planner's per-teammate ones) and rclpy's own (/clock for use_sim_time, the
     parameter services) go through the same methods and are guarded too.
+
+    ``same_process``: the :class:`~region_tracking.runtime.same_process.SameProcessTransport`
+    of the process that composes this node with others (``robot``); every publisher and
+    subscription of the node is then made through it. Without one they are plain rclpy.
     """
+
+    def __init__(self, node_name: str, *, same_process=None, **kwargs) -> None:
+        # Set before Node.__init__, which creates the /parameter_events publisher.
+        self.same_process = same_process
+        super().__init__(node_name, **kwargs)
 
     def _failures(self) -> CallbackFailures:
         failures = self.__dict__.get('_callback_failures')
@@ -165,17 +174,39 @@ class GuardedNode(Node):
     def create_subscription(self, msg_type, topic, callback, qos_profile, **kwargs):
         """Create a subscription whose callback is guarded (no default QoS event handlers)."""
         what = f'subscription {topic}'
-        guarded = (self._guard(callback, what) if _takes_message_only(callback)
+        message_only = _takes_message_only(callback)
+        guarded = (self._guard(callback, what) if message_only
                    else self._guard_with_info(callback, what))
         if kwargs.get('event_callbacks') is None:
             kwargs['event_callbacks'] = SubscriptionEventCallbacks(use_default_callbacks=False)
-        return super().create_subscription(msg_type, topic, guarded, qos_profile, **kwargs)
+        subscription = super().create_subscription(msg_type, topic, guarded, qos_profile,
+                                                   **kwargs)
+        transport = getattr(self, 'same_process', None)
+        if transport is not None and not kwargs.get('raw'):
+            transport.add_subscription(self, subscription, guarded)
+        return subscription
 
     def create_publisher(self, msg_type, topic, qos_profile, **kwargs):
         """Create a publisher without rclpy's default QoS event handlers (module docstring)."""
         if kwargs.get('event_callbacks') is None:
             kwargs['event_callbacks'] = PublisherEventCallbacks(use_default_callbacks=False)
-        return super().create_publisher(msg_type, topic, qos_profile, **kwargs)
+        publisher = super().create_publisher(msg_type, topic, qos_profile, **kwargs)
+        transport = getattr(self, 'same_process', None)
+        return publisher if transport is None else transport.add_publisher(publisher)
+
+    def destroy_subscription(self, subscription) -> bool:
+        """Destroy a subscription (and its same-process side)."""
+        transport = getattr(self, 'same_process', None)
+        if transport is not None:
+            transport.forget_subscription(subscription)
+        return super().destroy_subscription(subscription)
+
+    def destroy_publisher(self, publisher) -> bool:
+        """Destroy a publisher, given as made by create_publisher or as the rclpy one."""
+        transport = getattr(self, 'same_process', None)
+        if transport is not None:
+            transport.forget_publisher(publisher)
+        return super().destroy_publisher(getattr(publisher, 'publisher', publisher))
 
     def create_timer(self, timer_period_sec, callback, *args, **kwargs):
         """Create a timer whose callback is guarded."""

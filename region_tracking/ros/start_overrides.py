@@ -38,7 +38,7 @@ from rclpy.parameter import Parameter
 #: The private attribute read, and what it must be.
 ATTRIBUTE = '_parameter_overrides'
 CONTRACT = (f'rclpy.node.Node.{ATTRIBUTE} is no longer a dict of rclpy.parameter.Parameter '
-            'by name: region_tracking/nodes/start_overrides.py needs a new way to read a '
+            'by name: region_tracking/ros/start_overrides.py needs a new way to read a '
             "node's start-up parameter overrides (whole numbers for float parameters)")
 
 

@@ -36,7 +36,7 @@ from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValu
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from region_tracking.core.params import check, coerce, ParamSpec, specs
-from region_tracking.nodes.start_overrides import start_up_overrides
+from region_tracking.ros.start_overrides import start_up_overrides
 
 
 class ParameterError(RuntimeError):
@@ -123,7 +123,7 @@ def declare_parameters(node: Node, *sources: Source,
     fields) and/or lists of ParamSpec. Each parameter is declared with a ParameterDescriptor
     built by :func:`descriptor` (so ``ros2 param describe`` shows description, unit, range and
     read-only). Whole numbers are accepted for float parameters, at start-up (``-p rate:=2``,
-    a YAML ``2``: :mod:`~region_tracking.nodes.start_overrides`) and at run time (``ros2
+    a YAML ``2``: :mod:`~region_tracking.ros.start_overrides`) and at run time (``ros2
     param set ... 2``: a pre-set callback). A bad start-up value raises
     :class:`ParameterError` with the reason. A bad run-time value is refused: outside the
     descriptor's closed range by rclpy itself, with its own message ("... out of range"),
