@@ -14,7 +14,10 @@
 
 """Shared pytest fixtures."""
 
+import fcntl
 import os
+import pathlib
+import shutil
 import sys
 
 import pytest
@@ -44,13 +47,27 @@ def pytest_runtest_makereport(item, call):
         report.sections.append(('DDS state at the failure', env.state()))
 
 
+def shared_tmp(tmp_path_factory) -> pathlib.Path:
+    """Return a temporary directory that every pytest-xdist worker of this run shares."""
+    base = tmp_path_factory.getbasetemp()
+    return base.parent if os.environ.get('PYTEST_XDIST_WORKER') else base
+
+
 @pytest.fixture(scope='session')
 def colcon_install(tmp_path_factory):
-    """Build the package once per session with colcon in a temporary workspace."""
+    """Build the package with colcon once per test run (the workers share the build)."""
     from ros2_cli import colcon_build
-    import pathlib
-    install = colcon_build(str(tmp_path_factory.mktemp('colcon_ws')))
-    return pathlib.Path(install) / 'region_tracking'
+    shared = shared_tmp(tmp_path_factory)
+    workspace, done = shared / 'colcon_ws', shared / 'colcon_ws.done'
+    with open(shared / 'colcon_ws.lock', 'w') as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not done.exists():
+            if workspace.exists():
+                shutil.rmtree(workspace)     # a build that failed half-way
+            workspace.mkdir()
+            colcon_build(str(workspace))
+            done.touch()
+    return workspace / 'install' / 'region_tracking'
 
 
 @pytest.fixture(scope='session')

@@ -120,15 +120,20 @@ def run_parallel(ros2, commands: list, timeout: float = 90.0) -> list:
 
 
 def param_cli(ros2, *args: str) -> str:
-    """Return `ros2 param ...` output (no daemon; again if the node was not discovered yet)."""
+    """
+    Return `ros2 param ...` output (no daemon; again if the node was not discovered yet).
+
+    Only "Node not found" is asked again (`ros2 param` has no discovery wait of its own, and
+    a loaded machine is slow to discover); a call that hangs fails the test.
+    """
     deadline = time.monotonic() + 120.0
-    while True:  # `ros2 param` has no discovery wait of its own; a loaded machine is slow
+    while True:
         try:
             out = ros2.run('ros2', 'param', *args[:1], '--no-daemon', *args[1:],
                            timeout=60).stdout.strip()
-        except subprocess.TimeoutExpired:
-            out = 'timed out'
-        if out not in ('Node not found', 'timed out') or time.monotonic() > deadline:
+        except subprocess.TimeoutExpired as hung:
+            raise AssertionError(f'`ros2 param {" ".join(args)}` hung for 60 s') from hung
+        if out != 'Node not found' or time.monotonic() > deadline:
             return out
         time.sleep(1.0)
 
@@ -195,7 +200,8 @@ def test_ros2_run_every_node_with_params_file_and_overrides(ros2, emulator):
         results = run_parallel(ros2, [['ros2', 'param', 'get', '--no-daemon', f'{ns}/{name}',
                                        param] for _, ns, name, param, _ in gets])
         for (exe, ns, name, param, pattern), (_, out) in zip(gets, results):
-            if 'Node not found' in out or out == 'timed out':  # not discovered yet: alone
+            assert out != 'timed out', f'`ros2 param get {ns}/{name} {param}` hung for 90 s'
+            if 'Node not found' in out:  # not discovered yet: alone, again
                 out = param_get(ros2, f'{ns}/{name}', param)
             assert re.search(pattern, out.strip(), re.M), f'{exe} {param}: {out}'
         # the driver's topics reach a default-QoS subscriber (REP 2003), and its TF

@@ -35,10 +35,13 @@ from region_tracking.tools import security_policy as policy
 from region_tracking.tools.sim_team import robot_command, sim_command
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SOURCES = {'robot': 'robot.py', 'localizer': 'localizer_node.py',
-           'tracker_adapter': 'tracker_adapter_node.py', 'planner': 'planner_node.py',
-           'navigator': 'navigator_node.py', 'rmp_driver': 'rmp_driver_node.py',
-           '_sim_clock': 'sim_clock.py'}
+#: Where each node's endpoints are named, relative to region_tracking/.
+SOURCES = {'robot': ['nodes/robot.py', 'runtime/local_endpoints.py'],
+           'localizer': ['nodes/localizer_node.py'],
+           'tracker_adapter': ['nodes/tracker_adapter_node.py'],
+           'planner': ['nodes/planner_node.py'], 'navigator': ['nodes/navigator_node.py'],
+           'rmp_driver': ['nodes/rmp_driver_node.py'],
+           '_sim_clock': ['runtime/clock_subscription.py']}
 INTROSPECT = """
 import json, sys, time
 import rclpy
@@ -96,9 +99,10 @@ def test_shipped_policy_is_generated_and_well_formed():
 
 def test_every_listed_name_is_in_the_node_code():
     for node, endpoints in policy.ENDPOINTS.items():
-        with open(os.path.join(ROOT, 'region_tracking', 'nodes', SOURCES[node]),
-                  encoding='utf-8') as handle:
-            code = handle.read()
+        code = ''
+        for source in SOURCES[node]:
+            with open(os.path.join(ROOT, 'region_tracking', source), encoding='utf-8') as handle:
+                code += handle.read()
         for kind, names in endpoints.items():
             for name in names:
                 if name in ('/tf',) or '*' in name or name == '/map':

@@ -53,10 +53,11 @@ process that does not go through the transport: in-process, such a pair gets not
 from __future__ import annotations
 
 from collections import deque
-from typing import Callable, Iterable, Optional, Sequence
+from typing import Any, Callable, Iterable, Optional, Sequence
 
 from rclpy.callback_groups import CallbackGroup
 from rclpy.executors import Executor
+from rclpy.guard_condition import GuardCondition
 from rclpy.node import Node
 from rclpy.publisher import Publisher
 from rclpy.qos import (DurabilityPolicy, HistoryPolicy, qos_check_compatible,
@@ -66,7 +67,7 @@ from rclpy.subscription import Subscription
 #: The most messages a keep-all subscription holds for delivery.
 KEEP_ALL_LIMIT = 1000
 
-Key = tuple[str, type]
+Key = tuple[str, Any]
 
 
 def _depth(qos: QoSProfile) -> int:
@@ -91,7 +92,7 @@ class _Subscriber:
         self.qos = qos
         self.group = group
         self.waiting: deque = deque(maxlen=_depth(qos))
-        self.guard = None
+        self.guard: Optional[GuardCondition] = None
         self.closed = False
 
     def deliver(self) -> None:
@@ -179,7 +180,7 @@ class SameProcessTransport:
             return
         subscriber.closed = True
         subscriber.waiting.clear()
-        key = (subscription.topic_name, subscription.msg_type)
+        key: Key = (subscription.topic_name, subscription.msg_type)
         self._subscribers[key] = [s for s in self._subscribers.get(key, ())
                                   if s is not subscriber]
         if subscriber.guard is not None:
@@ -243,7 +244,7 @@ class SameProcessTransport:
         publishers: dict[Key, list[tuple[Node, bool]]] = {}
         for node in nodes:
             for publisher in node.publishers:
-                key = (publisher.topic_name, publisher.msg_type)
+                key: Key = (publisher.topic_name, publisher.msg_type)
                 publishers.setdefault(key, []).append(
                     (node, id(publisher) in shared_publishers))
         pairs = []

@@ -50,7 +50,9 @@ COMMON = {
 
 #: What each node of a robot process uses, beyond COMMON (names as in the node code).
 ENDPOINTS = {
-    'robot': {},
+    # the probe pair of runtime/local_endpoints.py, made and destroyed at start-up
+    'robot': {'publish': ['_local_endpoints_probe'],
+              'subscribe': ['_local_endpoints_probe']},
     'localizer': {
         'publish': ['odometry/filtered', '/tf'],
         'subscribe': ['gps/fix', 'imu/data', 'odom'],
@@ -72,7 +74,7 @@ ENDPOINTS = {
         'subscribe': ['cmd_vel'],
         'reply': ['~/stop', '~/enable', '~/reset_integrators'],
     },
-    # The robot process's one /clock subscription (nodes/sim_clock.py): COMMON is its all.
+    # The robot process's one /clock subscription (runtime/clock_subscription.py): COMMON.
     '_sim_clock': {},
 }
 
@@ -98,7 +100,7 @@ def node_endpoints(node: str) -> dict:
 
 def sim_endpoints(robots: Sequence[str]) -> dict:
     """Return the sim world's endpoints for these robots."""
-    out = node_endpoints('robot')
+    out = {kind: list(COMMON.get(kind, [])) for kind in ('publish', 'subscribe', 'reply')}
     out['publish'] = out['publish'] + SIM_ENDPOINTS['publish'] + [
         f'/{r}/{t}' for r in robots for t in SIM_ENDPOINTS['per_robot_publish']]
     out['subscribe'] = out['subscribe'] + SIM_ENDPOINTS['subscribe'] + [

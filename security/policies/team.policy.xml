@@ -9,10 +9,12 @@
           <topics publish="ALLOW">
             <topic>/rosout</topic>
             <topic>/parameter_events</topic>
+            <topic>_local_endpoints_probe</topic>
           </topics>
           <topics subscribe="ALLOW">
             <topic>/parameter_events</topic>
             <topic>/clock</topic>
+            <topic>_local_endpoints_probe</topic>
           </topics>
           <services reply="ALLOW">
             <service>~/describe_parameters</service>
@@ -176,10 +178,12 @@
           <topics publish="ALLOW">
             <topic>/rosout</topic>
             <topic>/parameter_events</topic>
+            <topic>_local_endpoints_probe</topic>
           </topics>
           <topics subscribe="ALLOW">
             <topic>/parameter_events</topic>
             <topic>/clock</topic>
+            <topic>_local_endpoints_probe</topic>
           </topics>
           <services reply="ALLOW">
             <service>~/describe_parameters</service>
@@ -343,10 +347,12 @@
           <topics publish="ALLOW">
             <topic>/rosout</topic>
             <topic>/parameter_events</topic>
+            <topic>_local_endpoints_probe</topic>
           </topics>
           <topics subscribe="ALLOW">
             <topic>/parameter_events</topic>
             <topic>/clock</topic>
+            <topic>_local_endpoints_probe</topic>
           </topics>
           <services reply="ALLOW">
             <service>~/describe_parameters</service>

@@ -160,7 +160,7 @@ def deliver(kind: str) -> dict:
 
 
 def groups() -> dict:
-    """Does a subscription callback run alongside its node's own timer (MultiThreaded)?"""
+    """Count overlaps of a subscription callback with its node's timer (MultiThreaded)."""
     transport = SameProcessTransport(in_process=True)
     source = GuardedNode('source', same_process=transport)
     publisher = source.create_publisher(Odometry, TOPIC, RELIABLE_QOS)
