@@ -24,13 +24,43 @@ import pytest
 
 sys.path.insert(0, os.path.dirname(__file__))
 
+import rmw_kits  # noqa: E402
 from ros_harness import RosEnv  # noqa: E402
 
 
+def pytest_configure(config):
+    config.addinivalue_line(
+        'markers', 'both_rmws: run on Fast DDS and on Cyclone DDS (the rmw fixture, '
+        'test/rmw_kits.py)')
+
+
+def pytest_generate_tests(metafunc):
+    """A test marked both_rmws runs once per open Tier-1 RMW of Jazzy."""
+    if 'rmw' in metafunc.fixturenames and metafunc.definition.get_closest_marker('both_rmws'):
+        metafunc.parametrize('rmw', rmw_kits.RMWS, ids=['fastdds', 'cyclonedds'],
+                             scope='session')
+
+
+def _unavailable(reason: str):
+    """Skip for a reason this machine has; in CI (CI set) that is a failure instead."""
+    if os.environ.get('CI'):
+        pytest.fail(f'CI must run this test: {reason}')
+    pytest.skip(reason)
+
+
+@pytest.fixture(scope='session')
+def rmw():
+    """The RMW of a test's processes: Fast DDS unless the test is marked both_rmws."""
+    return rmw_kits.FASTDDS
+
+
 @pytest.fixture
-def ros_env():
-    """Yield an isolated :class:`RosEnv`; every process it started is stopped afterwards."""
-    env = RosEnv()
+def ros_env(rmw):
+    """Yield an isolated :class:`RosEnv` on rmw; every process it started is stopped after."""
+    try:
+        env = RosEnv(rmw)
+    except rmw_kits.Unavailable as reason:
+        _unavailable(str(reason))
     try:
         yield env
     finally:
@@ -71,7 +101,7 @@ def colcon_install(tmp_path_factory):
 
 
 @pytest.fixture(scope='session')
-def ros2(colcon_install):
+def ros2(colcon_install, rmw):
     """
     Yield a :class:`ros2_cli.Ros2`: the colcon-built package on a real `ros2` CLI.
 
@@ -81,8 +111,9 @@ def ros2(colcon_install):
     from ros2_cli import Ros2, ros2_base_env, Unavailable
     try:
         base, origin = ros2_base_env()
-    except Unavailable as reason:
-        pytest.skip(str(reason))
+        base = rmw_kits.rmw_environment(rmw, base)
+    except (Unavailable, rmw_kits.Unavailable) as reason:
+        _unavailable(str(reason))
     session = Ros2(base, str(colcon_install.parent), origin)
     try:
         yield session

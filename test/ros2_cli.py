@@ -37,6 +37,7 @@ import tempfile
 import time
 from typing import Optional
 
+from rmw_kits import source
 from ros_harness import _claim_domain, RosProcess
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -77,17 +78,6 @@ def colcon_build(workspace: str) -> str:
     return os.path.join(workspace, 'install')
 
 
-def _source(scripts: list[str], base: dict) -> dict:
-    """Return the environment after sourcing scripts (bash) on top of base."""
-    command = ' && '.join(f'source "${i + 1}" >/dev/null' for i in range(len(scripts)))
-    result = subprocess.run(['bash', '-c', command + ' && env -0', '_'] + scripts, env=base,
-                            capture_output=True, timeout=120)
-    if result.returncode != 0:
-        raise AssertionError(f'sourcing {scripts} failed: {result.stderr.decode()[-2000:]}')
-    pairs = (item.split('=', 1) for item in result.stdout.decode().split('\0') if '=' in item)
-    return dict(pairs)
-
-
 def ros2_base_env() -> tuple[dict, str]:
     """
     Return (environment with a ros2 CLI, where it comes from).
@@ -107,7 +97,7 @@ def ros2_base_env() -> tuple[dict, str]:
                               + result.stderr.strip().splitlines()[-1])
         raise AssertionError(f'{build} failed:\n{result.stderr[-3000:]}')
     env_sh = result.stdout.strip().splitlines()[-1]
-    return _source([env_sh], dict(os.environ)), f'ros2-cli kit ({env_sh})'
+    return source([env_sh], dict(os.environ)), f'ros2-cli kit ({env_sh})'
 
 
 class Ros2:
@@ -119,7 +109,7 @@ class Ros2:
         self.install = install
         self.domain_id, self._lock_fd = _claim_domain()
         self.home = tempfile.mkdtemp(prefix='rt_ros2_home_')
-        env = _source([os.path.join(install, 'setup.bash')], base)
+        env = source([os.path.join(install, 'setup.bash')], base)
         env.update({
             'ROS_DOMAIN_ID': str(self.domain_id), 'ROS_HOME': self.home,
             'ROS_LOG_DIR': os.path.join(self.home, 'log'),

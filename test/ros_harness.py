@@ -43,6 +43,7 @@ from typing import Callable, Optional
 import warnings
 
 from region_tracking.tools.processes import remove_orphan_shm, stop_process
+from rmw_kits import FASTDDS, rmw_environment
 
 DOMAIN_RANGE = range(20, 101)
 _LOCK_DIR = os.path.join(tempfile.gettempdir(), 'region_tracking_domains')
@@ -167,17 +168,18 @@ class RosProcess:
 class RosEnv:
     """An isolated ROS 2 environment for one test: own domain, own ROS_HOME, own processes."""
 
-    def __init__(self) -> None:
+    def __init__(self, rmw: str = FASTDDS) -> None:
+        """Claim a domain and make the environment of the processes (on rmw, test/rmw_kits.py)."""
+        self.rmw = rmw
         self.domain_id, self._lock_fd = _claim_domain()
         remove_orphan_shm()   # what earlier SIGKILLed processes left (on any domain)
         self.home = tempfile.mkdtemp(prefix='rt_ros_home_')
-        self.env = dict(os.environ)
+        self.env = rmw_environment(rmw, dict(os.environ))
         self.env.update({
             'ROS_DOMAIN_ID': str(self.domain_id),
             'ROS_HOME': self.home,
             'ROS_LOG_DIR': os.path.join(self.home, 'log'),
             'ROS_AUTOMATIC_DISCOVERY_RANGE': 'LOCALHOST',
-            'RMW_IMPLEMENTATION': 'rmw_fastrtps_cpp',
             'PYTHONUNBUFFERED': '1',
             'PYTHONFAULTHANDLER': '1',  # a crash prints every thread's Python stack
             'RCUTILS_COLORIZED_OUTPUT': '0',

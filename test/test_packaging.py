@@ -69,6 +69,7 @@ def test_every_console_script_installed(colcon_install):
 NODES = [exe for exe, module in console_scripts() if module.startswith('region_tracking.nodes')]
 
 
+@pytest.mark.both_rmws
 @pytest.mark.parametrize('exe', NODES)
 def test_node_starts_and_stops_cleanly(exe, colcon_install, ros_env):
     site = glob.glob(str(colcon_install / 'lib' / 'python3*' / 'site-packages'))

@@ -42,7 +42,7 @@ import launch_output
 import pytest
 from region_tracking.runtime.exit_deadline import EXIT_MARK
 
-pytestmark = pytest.mark.ros
+pytestmark = [pytest.mark.ros, pytest.mark.both_rmws]
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 #: Subscribe as a tool with the default profile does (reliable, volatile, keep last 10).

@@ -24,6 +24,7 @@ import os
 
 import pytest
 from region_tracking.runtime import local_endpoints
+import rmw_kits
 
 PROBE = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'processes',
                      'probe_same_process.py')
@@ -106,8 +107,11 @@ def test_the_team_multicast_profile_keeps_the_transport_in_process(ros_env, tmp_
 
 
 @pytest.mark.ros
-def test_where_the_endpoints_match_dds_delivers_everything_once(ros_env):
-    result = run_deliver(ros_env, 'events', **{local_endpoints.OFF_ENV: '1'})
+@pytest.mark.both_rmws
+def test_where_the_endpoints_match_dds_delivers_everything_once(ros_env, rmw):
+    # Fast DDS with the property turned off; Cyclone DDS as it is (detected: pass-through)
+    off = {local_endpoints.OFF_ENV: '1'} if rmw == rmw_kits.FASTDDS else {}
+    result = run_deliver(ros_env, 'events', **off)
     assert result['in_process'] is False and result['unshared'] == []
     seen = result['seen']
     assert seen['near'] == [1.0, 2.0, 3.0, 5.0]
@@ -118,6 +122,7 @@ def test_where_the_endpoints_match_dds_delivers_everything_once(ros_env):
 
 
 @pytest.mark.ros
+@pytest.mark.both_rmws
 def test_callback_groups_hold_on_a_multithreaded_executor(ros_env):
     _, result = ros_env.run_probe([PROBE, 'groups'])
     assert result['exclusive']['calls'] >= 3 and result['reentrant']['calls'] >= 3
@@ -129,6 +134,7 @@ def test_callback_groups_hold_on_a_multithreaded_executor(ros_env):
 
 
 @pytest.mark.ros
+@pytest.mark.both_rmws
 @pytest.mark.parametrize('when', ['at_start', 'later'])
 def test_a_pair_the_transport_cannot_carry_stops_the_spin(ros_env, when):
     probe, result = ros_env.run_probe([PROBE, 'refuse', when])

@@ -29,8 +29,9 @@ import re
 import pytest
 from region_tracking.nodes.robot import ros_arguments
 from region_tracking.tools.sim_team import robot_command, sim_command
+import rmw_kits
 
-pytestmark = pytest.mark.ros
+pytestmark = [pytest.mark.ros, pytest.mark.both_rmws]
 
 TOPIC = 'region_tracking.tools.topic'
 
@@ -41,7 +42,13 @@ def test_ros_arguments():
     assert ros_arguments(argv) == ['-r', '__ns:=/r1', '-p', 'a:=1', '-p', 'b:=2']
 
 
-def test_robot_runs_the_team_nodes_on_sim(ros_env):
+def transport_mode(rmw: str) -> str:
+    """The robot's log line of its same-process transport on rmw (runtime/same_process.py)."""
+    mode = 'in-process' if rmw == rmw_kits.FASTDDS else 'pass-through'
+    return f'same-process transport: {mode}'
+
+
+def test_robot_runs_the_team_nodes_on_sim(ros_env, rmw):
     ros_env.start(sim_command(['robot1'], 4, 1, 1.0), name='sim')
     robot = ros_env.start(robot_command('robot1', 'cog_following', ['peer_timeout:=4.5']),
                           name='robot1')
@@ -69,13 +76,13 @@ def test_robot_runs_the_team_nodes_on_sim(ros_env):
     robot.stop()
     assert robot.popen.returncode == 0, robot.output[-3000:]
     assert 'Traceback' not in robot.output, robot.output[-3000:]
-    # Its DDS endpoints skip each other (runtime/local_endpoints.py), its nodes' pairs all go
-    # through the same-process transport (else: exit code 2, above).
-    assert 'same-process transport: in-process' in robot.output, robot.output[-3000:]
+    # On Fast DDS its endpoints skip each other (runtime/local_endpoints.py) and its nodes'
+    # pairs all go through the same-process transport (else: exit code 2, above).
+    assert transport_mode(rmw) in robot.output, robot.output[-3000:]
 
 
 @pytest.mark.parametrize('driver_process', ['true', 'false'])
-def test_robot_with_driver_on_emulated_rmp(ros_env, driver_process):
+def test_robot_with_driver_on_emulated_rmp(ros_env, rmw, driver_process):
     emulator = ros_env.start_module('region_tracking.tools.rmp_emulator', '--interface',
                                     'serial', name='emulator')
     tty = emulator.wait_for(r'ready on serial (\S+)', timeout=60).group(1)
@@ -91,7 +98,7 @@ def test_robot_with_driver_on_emulated_rmp(ros_env, driver_process):
                                 '--count', '3')
     assert echo.wait_exit(timeout=90) == 0, echo.output + robot.output[-3000:]
     # In-process the driver's odom and cmd_vel pairs go through the transport (else exit 2).
-    assert 'same-process transport: in-process' in robot.output, robot.output[-3000:]
+    assert transport_mode(rmw) in robot.output, robot.output[-3000:]
     robot.stop()
     assert robot.popen.returncode == 0, robot.output[-3000:]
     assert 'Traceback' not in robot.output, robot.output[-3000:]

@@ -31,7 +31,7 @@ import numpy as np
 import pytest
 from region_tracking.tools.report import load_run
 
-pytestmark = pytest.mark.ros
+pytestmark = [pytest.mark.ros, pytest.mark.both_rmws]
 
 SEED = 3
 DURATION = 60.0
