@@ -35,7 +35,7 @@ robot apart (its sensor stream is not radio traffic, and not counted). Per run:
   /sim/observed_count / 12 targets, averaged), packets the link dropped, teammates forgotten.
 
 Variants: ``before`` (unicast, tracker_adapter broadcast_rate 5 Hz, the defaults before this
-benchmark), ``multicast`` (team topics by multicast: nodes/team_transport.py),
+benchmark), ``multicast`` (team topics by multicast: tools/team_multicast_profile.py),
 ``multicast+2.5Hz`` (also broadcast_rate 2.5 Hz, config/tracker_adapter.yaml's value now:
 the timer then only fills silences of the 5 Hz detections instead of adding reports).
 

@@ -15,7 +15,7 @@
 """
 Stalls on Fast DDS shared-memory ports when a group of package processes stops at once.
 
-Each cycle starts PROCESSES processes of the package runtime (nodes/runtime.py) on a fresh
+Each cycle starts PROCESSES processes of the package runtime (region_tracking/runtime) on a fresh
 domain: each publishes 2 KB messages at 100 Hz on 3 topics and subscribes to everyone's, so
 shared-memory traffic is under way in every direction. Process 0 has 40 publishers and
 destroys them 0.1 s apart at its stop, as the sim world's long teardown does. After a few
@@ -24,15 +24,15 @@ process is **stalled** when its stop took more than STALL_AFTER s longer than it
 teardown needs (a write blocked on a port whose interprocess mutex a process that has exited
 still holds: `SharedMemManager::Port::try_push` -> `interprocess_mutex::lock`, which gives
 up only after its timeout); a **deadline exit** is the package's own last resort (exit code
-124, nodes/exit_deadline.py).
+124, runtime/exit_deadline.py).
 
 Three teardowns, alternated cycle by cycle:
 
-- ``delete``: the package's teardown (runtime.teardown): the last node deletes the DDS
+- ``delete``: the package's teardown (runtime/teardown.py): the last node deletes the DDS
   participant, which closes its ports and joins its threads before the process ends; the
-  process's threads share one CPU meanwhile (runtime.threads_on_one_cpu);
+  process's threads share one CPU meanwhile (runtime/affinity.py threads_on_one_cpu);
 - ``spread``: the same, with the threads on every CPU: Fast DDS's participant deletion can
-  then spin for ever against a discovery callback (docs/runtime.md#stops, cause 4);
+  then spin for ever against a discovery callback (docs/reliability.md, "Stops", cause 4);
 - ``keep``: the teardown of the revisions before (2026-12-22): a hidden node kept the
   participant alive to the ``os._exit``, so Fast DDS threads were still reading and
   writing ports at the moment the process ended (cause 5).
@@ -105,7 +105,7 @@ def child(index: int, processes: int, teardown: str, node_class: str) -> int:
                 KEPT.append(rclpy.create_node(
                     f'_keeper_{os.getpid()}', use_global_arguments=False, enable_rosout=False,
                     start_parameter_services=False))
-            if teardown in ('keep', 'spread'):   # undo runtime.threads_on_one_cpu
+            if teardown in ('keep', 'spread'):   # undo threads_on_one_cpu
                 runtime.set_affinity_of_every_thread(set(range(os.cpu_count() or 1)))
             super().destroy_node()
 

@@ -26,7 +26,7 @@ Three kinds of cycle, each on a fresh ROS domain of its own:
   SIGTERM and SIGINT (either order) 0-100 ms apart, as `timeout`, systemd or a terminal plus
   a supervisor deliver them.
 
-Counted per cycle: exits by the stop deadline (nodes/exit_deadline.py's message), SIGKILLs or
+Counted per cycle: exits by the stop deadline (runtime/exit_deadline.py's message), SIGKILLs or
 SIGTERMs sent by launch, tracebacks, non-zero exit codes (of launch, and of every node launch
 reports), and cycles that needed the harness's own escalation. Goal: 0 of each.
 

@@ -16,7 +16,7 @@
 Teardown on rclpy's EventsExecutor when a whole group of processes stops at once.
 
 Each cycle starts PROCESSES processes on one fresh domain; each spins one node on the
-package's executor (nodes/runtime.py) with TOPICS publishers and TOPICS subscriptions on
+package's executor (runtime/executor.py) with TOPICS publishers and TOPICS subscriptions on
 shared topics, all matched with each other. After a few seconds every process gets SIGINT at
 the same moment (as `ros2 launch` stops a team) and the exit codes are counted. Twice: with
 rclpy's default QoS event handlers on every publisher and subscription (plain rclpy Node) and

@@ -16,7 +16,7 @@
 No exception inside a callback or timer kills a node or its process-mates.
 
 Over real DDS, every node executable runs as shipped (its own main(), spin_nodes and its
-executor, the callbacks guarded by nodes/guard.py's GuardedNode) under
+executor, the callbacks guarded by ros/guarded_node.py's GuardedNode) under
 test/processes/probe_faults.py, which makes every subscription, timer and service callback
 it creates raise on its 1st, 4th, 7th, ... call:
 the sim world, the four nodes of one `robot` process, and the RMP driver executable (the

@@ -12,7 +12,7 @@
 # See the License for the specific language governing permissions and
 # limitations under the License.
 
-"""nodes/convert.py: message <-> core conversions (message classes only, no running ROS)."""
+"""ros/convert.py: message <-> core conversions (message classes only, no running ROS)."""
 
 import math
 

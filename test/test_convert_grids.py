@@ -12,7 +12,7 @@
 # See the License for the specific language governing permissions and
 # limitations under the License.
 
-"""nodes/convert.py grids: nav_msgs/OccupancyGrid <-> planner grid cells and OccupancyMap."""
+"""ros/convert.py grids: nav_msgs/OccupancyGrid <-> planner grid cells and OccupancyMap."""
 
 import numpy as np
 import pytest

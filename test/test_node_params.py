@@ -12,7 +12,7 @@
 # See the License for the specific language governing permissions and
 # limitations under the License.
 
-"""nodes/parameters.declare_parameters: descriptors with ranges, int-for-float, reasons."""
+"""ros/parameters.declare_parameters: descriptors with ranges, int-for-float, reasons."""
 
 import array
 from dataclasses import dataclass

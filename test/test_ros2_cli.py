@@ -94,7 +94,7 @@ def assert_clean_exit(proc, code: int, what: str) -> None:
     out = proc.output
     hung = out.find(EXIT_MARK)
     assert hung < 0, (f'{what}: a node hung in its clean-up and was ended by its stop deadline '
-                      f'(nodes/exit_deadline.py):\n{out[max(0, hung - 3000):hung + 300]}')
+                      f'(runtime/exit_deadline.py):\n{out[max(0, hung - 3000):hung + 300]}')
     faults = launch_output.faults(out, launched=launch_output.is_launch(what))
     assert not faults, f'{what}: traceback on Ctrl-C:\n{faults[0]}\n\n{out[-6000:]}'
     assert not re.search(r'process has died|exit code -?[1-9]', out), \

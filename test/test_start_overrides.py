@@ -14,7 +14,7 @@
 
 
 """
-Contract test of the package's one private rclpy use (nodes/start_overrides.py).
+Contract test of the package's one private rclpy use (ros/start_overrides.py).
 
 If rclpy renames ``Node._parameter_overrides`` or changes what it holds, these tests fail with
 the module's CONTRACT message, which says what to change.

@@ -23,7 +23,7 @@ measure is NaN), all reliable (REP 2003: a driver publishes sensor data with the
 reliable profile; subscribers choose best effort), covariances from parameters, and
 /diagnostics. Services ~/stop (Trigger), ~/enable (SetBool) and ~/reset_integrators
 (Trigger). The protocol lives in core/rmp_protocol.py, odometry and command shaping in
-core/rmp_kinematics.py, the link in drivers/, the messages in nodes/convert.py; this file is
+core/rmp_kinematics.py, the link in drivers/, the messages in ros/convert.py; this file is
 plumbing.
 """
 

@@ -24,7 +24,7 @@ Python thread or signal handler can run again; `ros2 launch` then SIGKILLs the n
 whose expiry runs a C function in a new native thread, without the interpreter: the first
 prints a message with ``puts`` (C stdout made unbuffered), the second calls ``_exit`` with
 :data:`DEADLINE_EXIT_CODE`.
-Armed only once a stop was asked for (nodes/runtime.py StopRequest): by then the nodes have
+Armed only once a stop was asked for (runtime/stop.py StopRequest): by then the nodes have
 stopped acting, the RMP keep-alive commands zero (STOPPING), and the operating system frees
 what the teardown did not. Where the C library has no ``timer_create`` (not Linux) nothing is
 armed and :func:`arm` returns False.

@@ -219,7 +219,7 @@ class SameProcessTransport:
         self._schedule([s for s in subscribers if s.waiting])
 
     def detach(self) -> None:
-        """Let go of the executor (before it is dropped, module runtime.teardown)."""
+        """Let go of the executor (before it is dropped, runtime/teardown.py)."""
         for subscriber in self._by_subscription.values():
             if subscriber.guard is not None:
                 try:

@@ -25,7 +25,7 @@ namespace, own /dev/shm, so DDS goes over UDP, ROS_AUTOMATIC_DISCOVERY_RANGE=SUB
 data apart; the sim's sensor stream to a robot is on a wire of its own and not counted).
 ``--no-multicast`` drops multicast on every link (discovery then needs ``--static-peers``),
 ``--limit`` rate-limits each robot's radio, ``--team-profile`` runs the robots with the
-Fast DDS profile of nodes/team_transport.py (team topics by multicast). It runs on its own
+Fast DDS profile of tools/team_multicast_profile.py (team topics by multicast). It runs on its own
 ROS_DOMAIN_ID (the caller's, default 0) in namespaces nothing else can reach; at the end, or
 on Ctrl-C, every process is stopped and the namespaces are deleted. Logs go to DIR.
 """
@@ -218,7 +218,7 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
                         help='drop multicast on every link (use with --static-peers)')
     parser.add_argument('--limit', default='', help="rate-limit each robot's radio (256kbit)")
     parser.add_argument('--team-profile', action='store_true',
-                        help='team topics by multicast (nodes/team_transport.py profile)')
+                        help='team topics by multicast (tools/team_multicast_profile.py profile)')
     parser.add_argument('--robot-param', action='append', default=[], metavar='NAME:=VALUE')
     parser.add_argument('--startup-timeout', type=float, default=120.0)
     parser.add_argument('--output', default='', help='log directory (default: a temporary one)')

@@ -19,7 +19,7 @@ Probe: run a node executable with a fault injected into every callback it create
         [executable arguments ...]
 
 Before the executable's main() runs, the create_subscription / create_timer / create_service
-methods of GuardedNode (nodes/guard.py: the node class of every node of the package) are
+methods of GuardedNode (ros/guarded_node.py: the node class of every node of the package) are
 wrapped so that every callback they are given raises RuntimeError ('injected fault') on its
 1st, (1+N)th, (1+2N)th, ... call and works normally otherwise, inside the nodes' own guard.
 The executable then runs exactly as shipped (its own main(), spin_nodes and its executor).
