@@ -35,7 +35,7 @@ def pytest_configure(config):
 
 
 def pytest_generate_tests(metafunc):
-    """A test marked both_rmws runs once per open Tier-1 RMW of Jazzy."""
+    """Run a test marked both_rmws once per open Tier-1 RMW of Jazzy."""
     if 'rmw' in metafunc.fixturenames and metafunc.definition.get_closest_marker('both_rmws'):
         metafunc.parametrize('rmw', rmw_kits.RMWS, ids=['fastdds', 'cyclonedds'],
                              scope='session')
@@ -50,7 +50,7 @@ def _unavailable(reason: str):
 
 @pytest.fixture(scope='session')
 def rmw():
-    """The RMW of a test's processes: Fast DDS unless the test is marked both_rmws."""
+    """Return the RMW of a test's processes: Fast DDS unless the test is marked both_rmws."""
     return rmw_kits.FASTDDS
 
 

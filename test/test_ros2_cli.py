@@ -102,20 +102,27 @@ def assert_clean_exit(proc, code: int, what: str) -> None:
     assert code == 0, f'{what}: exit code {code}:\n{out[-4000:]}'
 
 
-def run_parallel(ros2, commands: list, timeout: float = 90.0) -> list:
-    """Run commands at the same time; return their CompletedProcess-like (code, output)."""
-    procs = [subprocess.Popen(c, env=ros2.env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                              stdin=subprocess.DEVNULL, text=True, cwd=ros2.home)
-             for c in commands]
-    results = []
-    for proc in procs:
-        try:
-            out, _ = proc.communicate(timeout=timeout)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.communicate()
-            out = 'timed out'    # as param_cli says it
-        results.append((proc.returncode, out))
+def run_parallel(ros2, commands: list, timeout: float = 90.0, at_once: int = 8) -> list:
+    """
+    Run commands, at_once at a time; return their (code, output) pairs in order.
+
+    A bound on the processes at once: Cyclone DDS on localhost discovery has room for about
+    32 participants per domain (the team's 13 included), and the machine has 2 cores.
+    """
+    results: list = []
+    for first in range(0, len(commands), at_once):
+        procs = [subprocess.Popen(c, env=ros2.env, stdout=subprocess.PIPE,
+                                  stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, text=True,
+                                  cwd=ros2.home)
+                 for c in commands[first:first + at_once]]
+        for proc in procs:
+            try:
+                out, _ = proc.communicate(timeout=timeout)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.communicate()
+                out = 'timed out'
+            results.append((proc.returncode, out))
     return results
 
 

@@ -43,7 +43,7 @@ def test_ros_arguments():
 
 
 def transport_mode(rmw: str) -> str:
-    """The robot's log line of its same-process transport on rmw (runtime/same_process.py)."""
+    """Return the robot's log line of its same-process transport on rmw."""
     mode = 'in-process' if rmw == rmw_kits.FASTDDS else 'pass-through'
     return f'same-process transport: {mode}'
 

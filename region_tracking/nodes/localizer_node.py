@@ -253,7 +253,7 @@ class LocalizerNode(GuardedNode):
         now = self.get_clock().now()
         now_s = now.nanoseconds * 1e-9
         if now.nanoseconds == 0 or not self.ekf.initialized:
-            self.get_logger().info('waiting for a GPS fix', throttle_duration_sec=WARN_PERIOD)
+            self._warn('waiting for a GPS fix', level='info')
             return
         if now_s < self.ekf.t - max(5.0, 2.0 * self.params['max_lag']):
             self.get_logger().warning(f'the clock jumped back ({now_s:.2f} s < filter time '

@@ -56,6 +56,7 @@ from region_tracking.ros.parameters import (add_combination_check, config_from, 
                                             param_specs, validate_config)
 from region_tracking.ros.qos import DRIVER_QOS, RELIABLE_QOS
 from region_tracking.ros.tf import TfBroadcaster, transform as tf_transform
+from region_tracking.ros.throttle import ThrottledWarnings
 from region_tracking.runtime.spin import run_node
 from region_tracking.runtime.stop import STOPPING
 from sensor_msgs.msg import BatteryState, Imu
@@ -100,6 +101,9 @@ class RmpDriverNode(GuardedNode):
     def __init__(self, **kwargs):
         """Declare parameters, open the link in the background, start the timers."""
         super().__init__('rmp_driver', **kwargs)
+        self._warn = ThrottledWarnings(self.get_logger(), 5.0)
+        self._warn_link = ThrottledWarnings(self.get_logger(), 30.0)
+        self._warn_line = ThrottledWarnings(self.get_logger(), 10.0)
         self.params = declare_parameters(self, PARAMS, on_change=self._on_params)
         add_combination_check(self, self.params, validate_config(RmpDriverConfig))
         add_combination_check(self, self.params, validate_config(FrameConfig))
@@ -227,7 +231,7 @@ class RmpDriverNode(GuardedNode):
         if level == 'info':
             logger.info(text)
         elif throttled:
-            logger.warning(text, throttle_duration_sec=30.0)
+            self._warn_link(text)
         elif level == 'warn':
             logger.warning(text)
         else:
@@ -246,7 +250,7 @@ class RmpDriverNode(GuardedNode):
             reason = self.shaper.request(linear, angular, self._now())
         if reason is not None:
             self._dropped_cmds += 1
-            self.get_logger().warning(f'cmd_vel dropped: {reason}', throttle_duration_sec=5.0)
+            self._warn(f'cmd_vel dropped: {reason}', key='cmd_vel dropped')
             return
         # the request made the prepared frame stale: prepare the next deadline's again, here
         # rather than in the keep-alive tick
@@ -343,8 +347,8 @@ class RmpDriverNode(GuardedNode):
             return rp.command_message(velocities[0], velocities[1], self.rmp, config_id,
                                       config_param, self.layout)
         except rp.ProtocolError as error:  # cannot happen with finite shaped values
-            self.get_logger().error(f'command not encoded: {error}',
-                                    throttle_duration_sec=5.0)
+            self._warn(f'command not encoded: {error}', key='command not encoded',
+                       level='error')
             return None
 
     def _prepare(self, deadline: Optional[float]) -> None:
@@ -422,8 +426,8 @@ class RmpDriverNode(GuardedNode):
             publisher.publish(msg)
         except Exception as error:  # noqa: B902 - rclpy raises RCLError (private type)
             if self.context.ok():
-                self.get_logger().error(f'publish on {publisher.topic_name} failed: {error}',
-                                        throttle_duration_sec=5.0)
+                self._warn(f'publish on {publisher.topic_name} failed: {error}',
+                           key=f'publish {publisher.topic_name}', level='error')
 
     def _on_publish(self) -> None:
         latest = None
@@ -516,10 +520,10 @@ class RmpDriverNode(GuardedNode):
                   + stats.get('bad_frames', 0), stats.get('garbage_bytes', 0),
                   stats.get('incomplete_cycles', 0))
         if any(now > before for now, before in zip(errors, self._reported_errors)):
-            self.get_logger().warning(
+            self._warn_line(
                 f'line errors on {self.link.transport.description}: {errors[0]} bad frames, '
                 f'{errors[1]} stray bytes, {errors[2]} incomplete status cycles so far '
-                '(dropped; see /diagnostics)', throttle_duration_sec=10.0)
+                '(dropped; see /diagnostics)')
         self._reported_errors = errors
 
     def _battery_msg(self, s: rp.RmpStatus, stamp) -> BatteryState:

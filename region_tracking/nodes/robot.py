@@ -276,8 +276,13 @@ class DriverProcess:
             self.logger.error(f'the rmp_driver process (pid {self.popen.pid}) exited with '
                               f'code {code}: this robot has no driver now')
 
-    def stop(self, timeout: float = STOP_EXIT_AFTER + 2.0) -> Optional[int]:
-        """Send the driver process SIGINT and wait for its end (SIGKILL after timeout s)."""
+    def stop(self, timeout: float = STOP_EXIT_AFTER - 3.0) -> Optional[int]:
+        """
+        Send the driver process SIGINT and wait for its end (SIGKILL after timeout s).
+
+        The default wait ends before this process's own stop deadline (runtime/stop.py), so
+        a driver that hangs is killed rather than outliving a robot ended with code 124.
+        """
         if self.popen.poll() is None:
             self.popen.send_signal(signal.SIGINT)
             try:

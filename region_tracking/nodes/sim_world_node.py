@@ -48,6 +48,7 @@ from region_tracking.ros.parameters import (add_combination_check, declare_param
                                             ParameterError, validate_config)
 from region_tracking.ros.qos import DRIVER_QOS, MAP_QOS, RELIABLE_QOS
 from region_tracking.ros.tf import StaticTfBroadcaster, TfBroadcaster, transform as tf_transform
+from region_tracking.ros.throttle import ThrottledWarnings
 from region_tracking.runtime.spin import run_node
 from region_tracking.sim.node_config import NAME_RE, SimWorldNodeConfig
 from region_tracking.sim.obstacles import ObstacleMap
@@ -72,6 +73,9 @@ class SimWorldNode(GuardedNode):
     def __init__(self, **kwargs) -> None:
         """Declare parameters, build the world and its robots, start the timer."""
         super().__init__('sim_world', **kwargs)
+        self._warn = ThrottledWarnings(self.get_logger(), 5.0)
+        self._warn_input = ThrottledWarnings(self.get_logger(), 1.0)
+        self._warn_slow = ThrottledWarnings(self.get_logger(), 10.0)
         self.params = p = declare_parameters(self, PARAMS, on_change=self._on_params)
         add_combination_check(self, p, validate_config(SimWorldNodeConfig))
         self.sim = self._build(p)
@@ -222,9 +226,8 @@ class SimWorldNode(GuardedNode):
             if time.monotonic() - start > 0.2:
                 break
         if target - self.sim.time > 1.0:
-            self.get_logger().warning(
-                f'sim_world cannot keep {self.params["real_time_factor"]}x real time; '
-                'slipping', throttle_duration_sec=10.0)
+            self._warn_slow(f'sim_world cannot keep {self.params["real_time_factor"]}x real '
+                            'time; slipping')
             self._rebase()
         if self._pub_clock is not None and self.sim.time > self._clock_sent:
             self._clock_sent = self.sim.time  # only when time moved: /clock never repeats
@@ -401,8 +404,7 @@ class SimWorldNode(GuardedNode):
     def _on_cmd(self, name: str, msg: Twist) -> None:
         v, w = msg.linear.x, msg.angular.z
         if not (math.isfinite(v) and math.isfinite(w)):
-            self.get_logger().warning(f'{name}/cmd_vel: non-finite command dropped',
-                                      throttle_duration_sec=5.0)
+            self._warn(f'{name}/cmd_vel: non-finite command dropped')
             return
         self.sim.world.command(name, v, w)
 
@@ -415,8 +417,7 @@ class SimWorldNode(GuardedNode):
             pose = Pose2D(*map(float, parts[1:])) if len(parts) == 4 else None
             pose = self.sim.add_robot(name, pose)
         except (ValueError, RuntimeError) as error:
-            self.get_logger().warning(f'sim/spawn {msg.data!r} refused: {error}',
-                                      throttle_duration_sec=1.0)
+            self._warn_input(f'sim/spawn {msg.data!r} refused: {error}')
             return
         self._open_robot(name)
         self.get_logger().info(f'spawned robot {name} at ({pose.x:.2f}, {pose.y:.2f}, '
@@ -425,8 +426,7 @@ class SimWorldNode(GuardedNode):
     def _on_remove(self, msg: String) -> None:
         name = msg.data.strip()
         if not self.sim.remove_robot(name):
-            self.get_logger().warning(f'sim/remove: no robot {name!r}',
-                                      throttle_duration_sec=1.0)
+            self._warn_input(f'sim/remove: no robot {name!r}')
             return
         self._close_robot(name)
         self.get_logger().info(f'removed robot {name}')
@@ -438,8 +438,7 @@ class SimWorldNode(GuardedNode):
                 raise ValueError('expected "" or "x y"')
             tid = self.sim.world.add_target([float(v) for v in parts] if parts else None)
         except (ValueError, RuntimeError) as error:
-            self.get_logger().warning(f'sim/spawn_target {msg.data!r} refused: {error}',
-                                      throttle_duration_sec=1.0)
+            self._warn_input(f'sim/spawn_target {msg.data!r} refused: {error}')
             return
         self.get_logger().info(f'spawned target {tid}')
 
@@ -449,8 +448,7 @@ class SimWorldNode(GuardedNode):
         except ValueError:
             tid = None
         if tid is None or not self.sim.world.remove_target(tid):
-            self.get_logger().warning(f'sim/remove_target: no target {msg.data!r}',
-                                      throttle_duration_sec=1.0)
+            self._warn_input(f'sim/remove_target: no target {msg.data!r}')
             return
         self.get_logger().info(f'removed target {tid}')
 

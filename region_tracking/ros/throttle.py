@@ -39,8 +39,8 @@ class ThrottledWarnings:
         self.period = period
         self._last: dict = {}
 
-    def __call__(self, text: str, key: Optional[str] = None) -> bool:
-        """Log text as a warning unless its kind was logged less than period ago."""
+    def __call__(self, text: str, key: Optional[str] = None, level: str = 'warning') -> bool:
+        """Log text (level 'warning', 'error', 'info') unless its kind was logged < period ago."""
         kind = _NUMBERS.sub('#', text) if key is None else key
         now = time.monotonic()
         if now - self._last.get(kind, -math.inf) < self.period:
@@ -48,5 +48,11 @@ class ThrottledWarnings:
         if len(self._last) >= 1000:     # kinds named after peers: keep only the live ones
             self._last = {k: t for k, t in self._last.items() if now - t < self.period}
         self._last[kind] = now
-        self.logger.warning(text)
+        # one call line per severity: rclpy refuses two severities from one call site
+        if level == 'error':
+            self.logger.error(text)
+        elif level == 'info':
+            self.logger.info(text)
+        else:
+            self.logger.warning(text)
         return True

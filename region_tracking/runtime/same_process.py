@@ -36,9 +36,9 @@ Delivery goes through the executor the process spins (:meth:`~SameProcessTranspo
 never inside ``publish()``: on rclpy's executors (single- or multi-threaded) each
 subscription has a guard condition in the subscription's own callback group, so its callback
 runs as that node's other callbacks do (a MultiThreadedExecutor keeps a mutually exclusive
-group exclusive); on rclpy's C++ EventsExecutor (one thread; it has no guard conditions) one
-executor task per publish delivers to every subscription. What is published before the
-transport is attached waits for it.
+group exclusive); on rclpy's C++ EventsExecutor (one thread; it has no guard conditions) an
+executor task delivers to every subscription what waits for it, and a publish schedules one
+only when none is pending. What is published before the transport is attached waits for it.
 
 DDS rules kept: a subscription gets a message only if its QoS is compatible with the
 publisher's, at most its history depth waits for it (keep last; keep all: up to
@@ -138,7 +138,7 @@ class SameProcessTransport:
         self._executor = None
         self._guarded = False          # the executor has guard conditions (rclpy's own)
         self._task_pending = False
-        self._entities = -1            # publishers + subscriptions at the last check
+        self._entities: Optional[frozenset] = None   # the entities at the last check
         #: The pairs that made the process refuse to run (exit code 2), if any.
         self.refused: list[str] = []
 
@@ -272,9 +272,10 @@ class SameProcessTransport:
 
     def entities_changed(self, nodes: Iterable[Node]) -> bool:
         """Return True if the nodes' publishers and subscriptions changed since last asked."""
-        count = sum(sum(1 for _ in node.publishers) + sum(1 for _ in node.subscriptions)
-                    for node in nodes)
-        changed, self._entities = count != self._entities, count
+        # the entities themselves, not their ids: held, no id is reused by a new one
+        entities = frozenset(entity for node in nodes
+                             for entity in (*node.publishers, *node.subscriptions))
+        changed, self._entities = entities != self._entities, entities
         return changed
 
     # --- delivery -------------------------------------------------------------------------
