@@ -2,7 +2,7 @@
 #   make sim    run the simulated team (3 robots, 12 targets) and print the Observation
 #   make test   run the whole test suite (what CI runs)
 #   make test-fast  the tests that start no ROS processes (pytest -m "not ros"): a quick loop
-#   make bench  run every benchmark under benchmarks/, results in benchmarks/results.{json,md}
+#   make bench  run every benchmark under benchmarks/, results in benchmarks/results/ (suite.json, suite.md)
 #   make soak   the team over DDS with peer churn, 180 sim s (SOAK_ARGS=--long: 30 sim min)
 PY := .venv/bin/python
 SIM_ARGS ?=
@@ -33,4 +33,4 @@ lint: venv
 	$(PY) -m pytest test/test_flake8.py test/test_pep257.py test/test_copyright.py
 
 clean:
-	rm -rf build install log .pytest_cache benchmarks/results.json benchmarks/results.md
+	rm -rf build install log .pytest_cache benchmarks/results/suite.json benchmarks/results/suite.md

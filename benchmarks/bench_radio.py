@@ -21,7 +21,8 @@ radio model of region_tracking.sim.radio: loss 0, 10, 30, 50 % and delay 0, 0.5,
 a quarter of the delay), plus a partition that splits robot1 from the others from 100 to
 300 s and heals. Seeds 2000..2000+runs-1 (a block nobody tuned on), 600 s each.
 
-    python benchmarks/bench_radio.py [--runs 5] [--duration 600] [--out docs/results/radio.md]
+    python benchmarks/bench_radio.py [--runs 5] [--duration 600] \
+        [--out benchmarks/results/radio.md]
 
 "Smooth" (the goal): from each cell to the next worse loss or delay the mean Observation
 drops by at most 5 points, and the worst cell keeps at least 80 % of the perfect radio's.

@@ -17,7 +17,7 @@ Soak: the simulated team over real DDS for a long simulated time, with peer chur
 
     python benchmarks/bench_soak.py              # short: 180 sim s at 4x (make soak)
     python benchmarks/bench_soak.py --long       # 1800 sim s (30 min) at 4x
-    python benchmarks/bench_soak.py --sim-seconds 600 --rtf 6 --out docs/results/soak
+    python benchmarks/bench_soak.py --sim-seconds 600 --rtf 6 --out benchmarks/results/soak
 
 The sim world (3 robots, 12 targets) and three `robot` processes on sim time, in their own
 ROS domain. This process watches them and churns fake teammates: every `churn` wall seconds

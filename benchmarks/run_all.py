@@ -18,7 +18,8 @@ Run every benchmark under benchmarks/ and write one JSON file and one readable t
 A benchmark is a module benchmarks/bench_<topic>.py with a function `run() -> list[dict]`;
 each dict is one measurement: {'name': str, 'value': float, 'unit': str} plus optional
 'goal' (text such as '< 1 ms'), 'met' (bool) and 'note'. Results go to
-benchmarks/results.json and benchmarks/results.md (or --out-dir).
+benchmarks/results/suite.json and benchmarks/results/suite.md (or --out-dir), beside the
+logs of the longer benchmarks and investigations (benchmarks/investigations/).
 
     python benchmarks/run_all.py [--only planner] [--out-dir DIR]
 """
@@ -70,7 +71,7 @@ def main(argv=None):
     parser = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
     parser.add_argument('--only', action='append', default=[],
                         help='run only bench_<ONLY>.py (repeatable)')
-    parser.add_argument('--out-dir', default=HERE)
+    parser.add_argument('--out-dir', default=os.path.join(HERE, 'results'))
     args = parser.parse_args(argv)
     sys.path.insert(0, os.path.dirname(HERE))
     sys.path.insert(0, HERE)
@@ -101,15 +102,15 @@ def main(argv=None):
             # the machine's speed before and after (bench_machine.py): compare days by it
             'machine_reference_before': machine_before, 'machine_reference_after': reference()}
     os.makedirs(args.out_dir, exist_ok=True)
-    with open(os.path.join(args.out_dir, 'results.json'), 'w', encoding='utf-8') as handle:
+    with open(os.path.join(args.out_dir, 'suite.json'), 'w', encoding='utf-8') as handle:
         json.dump({'meta': meta, 'results': results, 'failed': failed}, handle, indent=2)
-    with open(os.path.join(args.out_dir, 'results.md'), 'w', encoding='utf-8') as handle:
+    with open(os.path.join(args.out_dir, 'suite.md'), 'w', encoding='utf-8') as handle:
         handle.write(f"# Benchmarks ({meta['date']}, {meta['cpus']} CPUs, "
                      f"Python {meta['python']})\n\n{table(results)}\n")
         if failed:
             handle.write('\nFAILED: ' + ', '.join(failed) + '\n')
     print(table(results))
-    print(f"wrote {os.path.join(args.out_dir, 'results.json')} and results.md")
+    print(f"wrote {os.path.join(args.out_dir, 'suite.json')} and suite.md")
     return 1 if failed else 0
 
 

@@ -26,7 +26,8 @@ its busiest subscription (every k-th message), so it adds no timer wake-ups of i
 its CPU is a floor under any rclpy robot process with this traffic, whatever its
 callbacks compute. Both are measured on the chosen executor(s), CPU time from /proc.
 
-    python benchmarks/bench_robot_floor.py [--executor events|single|both] [--window 20]
+    python benchmarks/investigations/bench_robot_floor.py [--executor events|single|both] \
+        [--window 20]
 """
 
 from __future__ import annotations
@@ -41,10 +42,11 @@ import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
+BENCHMARKS = os.path.dirname(HERE)
+ROOT = os.path.dirname(BENCHMARKS)
 sys.path.insert(0, os.path.join(ROOT, 'test'))
 sys.path.insert(0, ROOT)
-sys.path.insert(0, HERE)
+sys.path.insert(0, BENCHMARKS)
 
 import bench_robot  # noqa: E402 - the scenario and the CPU sampling are bench_robot's
 from region_tracking.tools.topic import message_class  # noqa: E402
@@ -209,7 +211,7 @@ def measure(window: float, executor: str) -> dict:
     try:
         env.start(sim_command([ROBOT], 12, 3, 1.0, ['publish_clock:=false', 'odom_rate:=50.0'],
                               poses=[25.0, 10.0, 1.57]), name='sim')
-        env.start([os.path.join(HERE, 'bench_robot.py'), '--teammates',
+        env.start([os.path.join(BENCHMARKS, 'bench_robot.py'), '--teammates',
                    str(bench_robot.TEAMMATES)], name='team')
         robot = env.start(robot_command(ROBOT, 'global_max', sim_time=False), name=ROBOT)
         robot.wait_for(r'goal \(', timeout=120)

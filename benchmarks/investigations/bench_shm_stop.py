@@ -26,18 +26,17 @@ still holds: `SharedMemManager::Port::try_push` -> `interprocess_mutex::lock`, w
 up only after its timeout); a **deadline exit** is the package's own last resort (exit code
 124, runtime/exit_deadline.py).
 
-Three teardowns, alternated cycle by cycle:
+Two teardowns, alternated cycle by cycle:
 
 - ``delete``: the package's teardown (runtime/teardown.py): the last node deletes the DDS
-  participant, which closes its ports and joins its threads before the process ends; the
-  process's threads share one CPU meanwhile (runtime/affinity.py threads_on_one_cpu);
-- ``spread``: the same, with the threads on every CPU: Fast DDS's participant deletion can
-  then spin for ever against a discovery callback (docs/reliability.md, "Stops", cause 4);
-- ``keep``: the teardown of the revisions before (2026-12-22): a hidden node kept the
-  participant alive to the ``os._exit``, so Fast DDS threads were still reading and
-  writing ports at the moment the process ended (cause 5).
+  participant, which closes its ports and joins its threads before the process ends; where
+  the Fast DDS build needs it, the process's threads share one CPU meanwhile
+  (runtime/affinity.py);
+- ``spread``: the same with ``REGION_TRACKING_TEARDOWN_ONE_CPU=off``, the threads on every
+  CPU: the wheels' Fast DDS participant deletion can then spin for ever against a discovery
+  callback (docs/reliability.md, "Stops").
 
-    python benchmarks/bench_shm_stop.py [--cycles 25] [--processes 8] [--out FILE]
+    python benchmarks/investigations/bench_shm_stop.py [--cycles 25] [--processes 8] [--out FILE]
 """
 
 from __future__ import annotations
@@ -54,7 +53,8 @@ import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
+BENCHMARKS = os.path.dirname(HERE)
+ROOT = os.path.dirname(BENCHMARKS)
 sys.path.insert(0, ROOT)
 
 from region_tracking.tools.processes import remove_orphan_shm  # noqa: E402
@@ -65,20 +65,17 @@ SLOW_PUBLISHERS = 40
 SLOW_STEP = 0.1
 #: A stop this much longer than the process's own teardown is a stall, s.
 STALL_AFTER = 1.5
-#: The keeper nodes of the 'keep' teardown: a node nothing refers to is destroyed at once.
-KEPT: list = []
 #: Payload of every message: a serialized std_msgs/ByteMultiArray of 2000 bytes.
 PAYLOAD = b'\x00\x01\x00\x00' + (2000).to_bytes(4, 'little') + b'x' * 2000
 
 
 def child(index: int, processes: int, teardown: str, node_class: str) -> int:
     """One process: publishers at 100 Hz, subscriptions to every process's topics."""
-    import rclpy
     from rclpy.qos import QoSProfile
     from std_msgs.msg import ByteMultiArray
-    from region_tracking.nodes import runtime
     from rclpy.node import Node
     from region_tracking.ros.guarded_node import GuardedNode
+    from region_tracking.runtime.spin import run_node
 
     class Traffic(GuardedNode if node_class == 'guarded' else Node):  # type: ignore[misc]
         def __init__(self) -> None:
@@ -101,15 +98,11 @@ def child(index: int, processes: int, teardown: str, node_class: str) -> int:
                 for pub in self.pubs:
                     time.sleep(SLOW_STEP)
                     self.destroy_publisher(pub)
-            if teardown == 'keep':   # the participant outlives every node, to os._exit
-                KEPT.append(rclpy.create_node(
-                    f'_keeper_{os.getpid()}', use_global_arguments=False, enable_rosout=False,
-                    start_parameter_services=False))
-            if teardown in ('keep', 'spread'):   # undo threads_on_one_cpu
-                runtime.set_affinity_of_every_thread(set(range(os.cpu_count() or 1)))
             super().destroy_node()
 
-    return runtime.run_node(Traffic)
+    if teardown == 'spread':        # read when the teardown starts (runtime/affinity.py)
+        os.environ['REGION_TRACKING_TEARDOWN_ONE_CPU'] = 'off'
+    return run_node(Traffic)
 
 
 def native_stacks(pid: int) -> str:
@@ -208,35 +201,21 @@ def measure(kinds: list[str], cycles: int, processes: int, log_dir: str,
     return {kind: dict(count) for kind, count in counts.items()}
 
 
-def run() -> list:
-    """Benchmark entry for run_all.py: 5 cycles of the package's teardown and of 'keep'."""
-    rows = []
-    counts = measure(['delete', 'keep'], 5, 8, tempfile.mkdtemp(prefix='rt_bench_shm_logs_'))
-    for kind, count in counts.items():
-        faults = count['stalled'] + count['deadline exits'] + count['other non-zero exits']
-        rows.append({'name': f'group stop, {kind} teardown ({count["cycles"]} cycles of 8 '
-                             'processes)', 'value': faults, 'unit': 'faulty processes',
-                     'goal': '0' if kind == 'delete' else '',
-                     'met': faults == 0 if kind == 'delete' else None,
-                     'note': json.dumps(count)})
-    return rows
-
-
 def main(argv=None) -> int:
     """Alternate the teardowns for the cycles; print and append the counts to --out."""
     parser = argparse.ArgumentParser(description=__doc__.strip().splitlines()[0])
     parser.add_argument('--child', type=int)
     parser.add_argument('--processes', type=int, default=8)
-    parser.add_argument('--teardown', choices=('delete', 'spread', 'keep'), default='delete')
+    parser.add_argument('--teardown', choices=('delete', 'spread'), default='delete')
     parser.add_argument('--cycles', type=int, default=25)
-    parser.add_argument('--kinds', default='delete,spread,keep')
+    parser.add_argument('--kinds', default='delete,spread')
     parser.add_argument('--node', choices=('guarded', 'rclpy'), default='guarded',
                         help="the nodes' class: the package's GuardedNode or rclpy's Node "
                         '(with its default QoS event handlers)')
     parser.add_argument('--same-domain', action='store_true',
                         help='each kind on one domain for all its cycles')
     parser.add_argument('--note', default='')
-    parser.add_argument('--out', default=os.path.join(HERE, 'shm_stop.json'))
+    parser.add_argument('--out', default=os.path.join(BENCHMARKS, 'results', 'shm_stop.json'))
     parser.add_argument('--log-dir', default=tempfile.gettempdir())
     args = parser.parse_args(argv)
     if args.child is not None:

@@ -20,11 +20,11 @@ two bench_team runs one after the other compare the machine as much as the code.
 the 3-robot sim team of bench_team (12 targets, 1x, sim time) once per git revision, all at
 once on separate DDS domains, and measures every robot process over the same window:
 
-    python benchmarks/cpu_pairs.py [--rounds 3] [--window 40] REV [REV ...]
+    python benchmarks/investigations/cpu_pairs.py [--rounds 3] [--window 40] REV [REV ...]
 
 Each REV (a commit, a branch, or `.` for the working tree) is exported to a temporary
 directory (`git archive`) and run from there with PYTHONPATH pointing at it. Prints one line
-per round and appends the rounds as JSON lines to benchmarks/cpu_pairs.json.
+per round and appends the rounds as JSON lines to benchmarks/results/cpu_pairs.json.
 """
 
 from __future__ import annotations
@@ -41,14 +41,15 @@ import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
+BENCHMARKS = os.path.dirname(HERE)
+ROOT = os.path.dirname(BENCHMARKS)
 sys.path.insert(0, os.path.join(ROOT, 'test'))
 sys.path.insert(0, ROOT)
-sys.path.insert(0, HERE)
+sys.path.insert(0, BENCHMARKS)
 
 from bench_robot import cpu_seconds as _cpu_seconds  # noqa: E402 - one /proc CPU reader
 
-RESULTS = os.path.join(HERE, 'cpu_pairs.json')
+RESULTS = os.path.join(BENCHMARKS, 'results', 'cpu_pairs.json')
 WARMUP = 6.0   # s after every robot planned
 
 

@@ -23,9 +23,9 @@ the process's whole CPU beside them (/proc). A callback that publishes to the sa
 process's subscriptions (runtime/same_process.py) includes their callbacks, which are also
 listed on their own: the rows overlap and do not add up to the process.
 
-    python benchmarks/bench_callback_cpu.py [--window 30] [--out FILE]
+    python benchmarks/investigations/bench_callback_cpu.py [--window 30] [--out FILE]
 
-Rows go to benchmarks/callback_cpu.json (one JSON line per run).
+Rows go to benchmarks/results/callback_cpu.json (one JSON line per run).
 """
 
 from __future__ import annotations
@@ -41,12 +41,13 @@ import threading
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
+BENCHMARKS = os.path.dirname(HERE)
+ROOT = os.path.dirname(BENCHMARKS)
 sys.path.insert(0, os.path.join(ROOT, 'test'))
 sys.path.insert(0, ROOT)
-sys.path.insert(0, HERE)
+sys.path.insert(0, BENCHMARKS)
 
-RESULTS = os.path.join(HERE, 'callback_cpu.json')
+RESULTS = os.path.join(BENCHMARKS, 'results', 'callback_cpu.json')
 SUMS_ENV = 'REGION_TRACKING_CALLBACK_CPU_FILE'
 WARMUP = 6.0      # s after every robot planned
 DUMP_PERIOD = 2.0
