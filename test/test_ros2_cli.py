@@ -353,6 +353,11 @@ class Team:
             self.code = self.ros2.interrupt(self.proc)
 
 
+#: The tests of the launched team share it: on one pytest-xdist worker (--dist loadgroup), in
+#: this order, the last one stopping it.
+TEAM_GROUP = pytest.mark.xdist_group('test_ros2_cli_team')
+
+
 @pytest.fixture(scope='module')
 def team(ros2):
     """Launch two robots, three targets; yield once they plan; stop at the end."""
@@ -365,6 +370,7 @@ def team(ros2):
         team.stop()
 
 
+@TEAM_GROUP
 def test_team_follows_the_launch_arguments(team):
     out = team.proc.output
     assert re.search(r"sim_world: 2 robots \['robot1', 'robot2'\], 3 targets .*clock on", out), \
@@ -376,6 +382,7 @@ def test_team_follows_the_launch_arguments(team):
     assert len(yaws) == 2 and all(abs(float(y) - math.pi / 2) < 0.2 for y in yaws), yaws
 
 
+@TEAM_GROUP
 def test_team_topics_reach_a_default_qos_subscriber(team):
     """`ros2 topic echo` with the default QoS gets a message on every published topic."""
     ros2 = team.ros2
@@ -422,6 +429,7 @@ def _echo_transforms(ros2, topic: str, seconds: float, qos: list) -> set:
     return {(parent.strip("'"), child.strip("'")) for parent, child in pairs}
 
 
+@TEAM_GROUP
 def test_team_tf_tree(team):
     """REP 105 per robot: map -> robotN/odom -> robotN/base_link, laser mount static."""
     ros2 = team.ros2
@@ -436,6 +444,7 @@ def test_team_tf_tree(team):
     assert 'frame_id: robot1/laser' in scan, scan
 
 
+@TEAM_GROUP
 def test_team_record_line_from_readme(team):
     """Run the README's record line on the running team: a bag with the offered QoS in it."""
     ros2 = team.ros2
@@ -460,6 +469,7 @@ def test_team_record_line_from_readme(team):
     assert re.search(r'Min value: .*\n.*Max value: ', described), described
 
 
+@TEAM_GROUP
 def test_teammate_joins_the_launched_team(team):
     """
     robot.launch.py for robot3 plus a /sim/spawn: both sides see each other, it plans.
@@ -485,6 +495,7 @@ def test_teammate_joins_the_launched_team(team):
         assert not itself, itself.group(0)
 
 
+@TEAM_GROUP
 def test_ctrl_c_stops_every_node_cleanly(team):
     team.stop()
     if team.joined is not None:
