@@ -23,12 +23,21 @@ DOCS = sorted(glob.glob(os.path.join(ROOT, 'docs', '*.md'))) + [
     os.path.join(ROOT, 'README.md'), os.path.join(ROOT, 'CONTRIBUTING.md')]
 #: region_tracking/<...>.py, benchmarks/<...>.py, test/<...>.py, config/<...>.yaml, launch/...
 PATH = re.compile(r'(?<![\w/.])((?:region_tracking|benchmarks|test|config|launch|scripts|docs)'
-                  r'/[\w/.*<>-]*[\w*>/])')
+                  r'/[\w/.*<>{},-]*[\w*>/}])')
 #: region_tracking.a.b (a module, maybe followed by an attribute)
 MODULE = re.compile(r'(?<![\w/.])(region_tracking(?:\.\w+)+)')
 #: short forms the docs use: nodes/x.py, runtime/x.py, core/x.py ... inside the package
 SHORT = re.compile(r'(?<![\w/.])((?:core|sim|nodes|ros|runtime|drivers|experiments|tools)'
                    r'/[\w/]+\.py)')
+
+
+def _expand(path: str) -> list[str]:
+    """Expand one {a,b,...} of a path (a shell brace list), recursively."""
+    match = re.search(r'\{([^{}]*)\}', path)
+    if not match:
+        return [path]
+    return [expanded for choice in match.group(1).split(',')
+            for expanded in _expand(path[:match.start()] + choice + path[match.end():])]
 
 
 def _module_exists(dotted: str) -> bool:
@@ -47,7 +56,7 @@ def test_every_named_path_and_module_exists():
         name = os.path.relpath(doc, ROOT)
         for path in set(PATH.findall(text)):
             pattern = re.sub(r'<\w+>', '*', path)     # a placeholder: bench_<area>.py
-            if not glob.glob(os.path.join(ROOT, pattern)):
+            if not all(glob.glob(os.path.join(ROOT, p)) for p in _expand(pattern)):
                 missing.append(f'{name}: {path}')
         for path in set(SHORT.findall(text)):
             if not os.path.exists(os.path.join(ROOT, 'region_tracking', path)):
