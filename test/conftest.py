@@ -41,6 +41,21 @@ def pytest_generate_tests(metafunc):
                              scope='session')
 
 
+def pytest_collection_modifyitems(config, items):
+    """
+    Run the slow tests first: those that start ROS processes, the ros2 CLI ones after them.
+
+    Spread over pytest-xdist workers, the quick plain tests then fill the gaps at the end
+    instead of a long DDS test starting last; the ros2 CLI kit (built in the background by
+    scripts/test.sh) has the longest to get ready. The order within each kind is kept.
+    """
+    def kind(item) -> int:
+        if item.get_closest_marker('ros') is None:
+            return 2
+        return 1 if 'ros2' in item.fixturenames else 0
+    items.sort(key=kind)
+
+
 def _unavailable(reason: str):
     """Skip for a reason this machine has; in CI (CI set) that is a failure instead."""
     if os.environ.get('CI'):

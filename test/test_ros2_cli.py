@@ -21,9 +21,10 @@ the reason), `ros2 launch` of both launch files with and without arguments and w
 ones (nothing starts, nothing is left running), `ros2 topic echo` with the default (reliable,
 volatile) QoS on every published topic of a launched team, its TF tree on /tf and
 /tf_static, a teammate joining it, and Ctrl-C to the process group (every node exits 0, no
-traceback). The team is launched once and several checks run against it. The `ros2` CLI is a
-full ROS install's when there is one, else the ros2-cli kit beside the project
-(test/ros2_cli.py); without either these tests are skipped with the reason.
+traceback). The team is launched once and several checks run against it. The tests that
+exercise DDS (marked both_rmws) run on Fast DDS and on Cyclone DDS. The `ros2` CLI is a full
+ROS install's when there is one, else the ros2-cli kit beside the project (test/ros2_cli.py);
+without either these tests are skipped with the reason (in CI: they fail).
 """
 
 from __future__ import annotations
@@ -42,7 +43,7 @@ import launch_output
 import pytest
 from region_tracking.runtime.exit_deadline import EXIT_MARK
 
-pytestmark = [pytest.mark.ros, pytest.mark.both_rmws]
+pytestmark = pytest.mark.ros
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 #: Subscribe as a tool with the default profile does (reliable, volatile, keep last 10).
@@ -183,6 +184,7 @@ def emulator(ros2):
     ros2.interrupt(proc)
 
 
+@pytest.mark.both_rmws
 def test_ros2_run_every_node_with_params_file_and_overrides(ros2, emulator):
     scripts = console_scripts()
     nodes = [exe for exe, module in scripts.items() if module.startswith('region_tracking.nodes')]
@@ -275,6 +277,7 @@ def test_ros2_launch_wrong_argument_starts_nothing(ros2, launch, argument):
     assert 'Traceback' not in result.stdout, result.stdout
 
 
+@pytest.mark.both_rmws
 def test_ros2_launch_sim_team_without_arguments(ros2):
     """The defaults: 3 robots, 12 targets, /clock ticking (every robot plans on sim time)."""
     proc = ros2.start('ros2', 'launch', 'region_tracking', 'sim_team.launch.py',
@@ -289,6 +292,7 @@ def test_ros2_launch_sim_team_without_arguments(ros2):
     assert proc.output.count('process has finished cleanly') == 13, proc.output[-6000:]
 
 
+@pytest.mark.both_rmws
 def test_ros2_launch_robot_from_readme(ros2):
     """Run the README's robot.launch.py line (driver on CAN without a bus: it keeps retrying)."""
     proc = ros2.start(*bash(README_ROBOT_LAUNCH), name='robot.launch.py')
@@ -304,6 +308,7 @@ def test_ros2_launch_robot_from_readme(ros2):
     assert proc.output.count('process has finished cleanly') == 5, proc.output[-6000:]
 
 
+@pytest.mark.both_rmws
 def test_ros2_run_from_readme(ros2):
     """Run the README's `ros2 run ... robot --with-driver` and `ros2 run ... planner` lines."""
     shutil.copy(ros2.share('config', 'examples', 'two_robot_team', 'robot1.yaml'),
@@ -353,9 +358,14 @@ class Team:
             self.code = self.ros2.interrupt(self.proc)
 
 
-#: The tests of the launched team share it: on one pytest-xdist worker (--dist loadgroup), in
-#: this order, the last one stopping it.
-TEAM_GROUP = pytest.mark.xdist_group('test_ros2_cli_team')
+def team_test(test):
+    """
+    Mark a test of the launched team: on both RMWs, and with the others on one worker.
+
+    They share the team (pytest-xdist --dist loadgroup keeps a group on one worker, in this
+    order, the last one stopping it).
+    """
+    return pytest.mark.both_rmws(pytest.mark.xdist_group('test_ros2_cli_team')(test))
 
 
 @pytest.fixture(scope='module')
@@ -370,7 +380,7 @@ def team(ros2):
         team.stop()
 
 
-@TEAM_GROUP
+@team_test
 def test_team_follows_the_launch_arguments(team):
     out = team.proc.output
     assert re.search(r"sim_world: 2 robots \['robot1', 'robot2'\], 3 targets .*clock on", out), \
@@ -382,7 +392,7 @@ def test_team_follows_the_launch_arguments(team):
     assert len(yaws) == 2 and all(abs(float(y) - math.pi / 2) < 0.2 for y in yaws), yaws
 
 
-@TEAM_GROUP
+@team_test
 def test_team_topics_reach_a_default_qos_subscriber(team):
     """`ros2 topic echo` with the default QoS gets a message on every published topic."""
     ros2 = team.ros2
@@ -429,7 +439,7 @@ def _echo_transforms(ros2, topic: str, seconds: float, qos: list) -> set:
     return {(parent.strip("'"), child.strip("'")) for parent, child in pairs}
 
 
-@TEAM_GROUP
+@team_test
 def test_team_tf_tree(team):
     """REP 105 per robot: map -> robotN/odom -> robotN/base_link, laser mount static."""
     ros2 = team.ros2
@@ -444,7 +454,7 @@ def test_team_tf_tree(team):
     assert 'frame_id: robot1/laser' in scan, scan
 
 
-@TEAM_GROUP
+@team_test
 def test_team_record_line_from_readme(team):
     """Run the README's record line on the running team: a bag with the offered QoS in it."""
     ros2 = team.ros2
@@ -469,7 +479,7 @@ def test_team_record_line_from_readme(team):
     assert re.search(r'Min value: .*\n.*Max value: ', described), described
 
 
-@TEAM_GROUP
+@team_test
 def test_teammate_joins_the_launched_team(team):
     """
     robot.launch.py for robot3 plus a /sim/spawn: both sides see each other, it plans.
@@ -495,7 +505,7 @@ def test_teammate_joins_the_launched_team(team):
         assert not itself, itself.group(0)
 
 
-@TEAM_GROUP
+@team_test
 def test_ctrl_c_stops_every_node_cleanly(team):
     team.stop()
     if team.joined is not None:
@@ -552,6 +562,7 @@ def test_on_sim_time_without_clock_a_node_says_so(ros_env):
     assert planner.stop() == 0 and 'Traceback' not in planner.output, planner.output[-3000:]
 
 
+@pytest.mark.both_rmws
 def test_repeated_ctrl_c_during_clean_up_still_exits_0(ros_env):
     """Ctrl-C in a terminal plus launch's own SIGINT: more SIGINTs while the node cleans up."""
     planner = ros_env.start_module('region_tracking.nodes.planner_node', '--ros-args', '-r',

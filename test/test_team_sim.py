@@ -16,8 +16,8 @@
 The simulated team end to end: `sim_team` with 3 robots and 12 targets for 60 s of sim time.
 
 Everything runs over real DDS in separate processes (sim world, three `robot` processes,
-recorder). Global Max and COG Following run on the same seed (same target trajectories) and
-both Observations are printed. From each bag: every robot moves, its goals move, and the
+recorder). Global Max (on Fast DDS and on Cyclone DDS) and COG Following run on the same seed
+(same target trajectories) and each Observation is printed. From each bag: every robot moves, its goals move, and the
 goals made while there was something to track lie nearer the true targets of the moment than
 random points do.
 Global Max beating COG Following is NOT asserted: at 60 s (and 120 s) the order is not
@@ -31,7 +31,7 @@ import numpy as np
 import pytest
 from region_tracking.tools.report import load_run
 
-pytestmark = [pytest.mark.ros, pytest.mark.both_rmws]
+pytestmark = pytest.mark.ros
 
 SEED = 3
 DURATION = 60.0
@@ -107,16 +107,22 @@ def check_run(run, name_prefix='', own_only=False):
     return travelled
 
 
-@pytest.mark.timeout(900)
-def test_team_global_max_and_cog_following(ros_env, tmp_path):
-    gm = run_team(ros_env, tmp_path, 'global_max', report=True)
-    cog = run_team(ros_env, tmp_path, 'cog_following', report=False)
-    gm_obs, cog_obs = gm['observation'], cog['observation']
-    # Reported, not asserted: on this machine the order of the two is not stable at 60 s
-    # (seed 3 gave 27.9/24.2 and 25.7/31.5 %, seed 1 47.1/53.1 %); see docs/team.md.
-    print(f'\nObservation over {DURATION:g} s, seed {SEED}: Global Max {gm_obs:.1f} %, '
-          f'COG Following {cog_obs:.1f} %')
-    assert 0.0 < gm_obs <= 100.0 and 0.0 < cog_obs <= 100.0
-    check_run(load_run(gm['bag']), 'global_max ')
-    check_run(load_run(cog['bag']), 'cog_following ', own_only=True)
-    assert os.path.isfile(gm['report'])
+@pytest.mark.both_rmws
+@pytest.mark.timeout(600)
+def test_team_with_global_max(ros_env, rmw, tmp_path):
+    result = run_team(ros_env, tmp_path, 'global_max', report=True)
+    print(f'\nObservation over {DURATION:g} s, seed {SEED}, {rmw}: Global Max '
+          f'{result["observation"]:.1f} %')
+    assert 0.0 < result['observation'] <= 100.0
+    check_run(load_run(result['bag']), 'global_max ')
+    assert os.path.isfile(result['report'])
+
+
+@pytest.mark.timeout(600)
+def test_team_with_cog_following(ros_env, tmp_path):
+    """The same seed with COG Following (own targets only); the order of the two: docs/team.md."""
+    result = run_team(ros_env, tmp_path, 'cog_following', report=False)
+    print(f'\nObservation over {DURATION:g} s, seed {SEED}: COG Following '
+          f'{result["observation"]:.1f} %')
+    assert 0.0 < result['observation'] <= 100.0
+    check_run(load_run(result['bag']), 'cog_following ', own_only=True)
