@@ -17,9 +17,9 @@ The simulated team end to end: `sim_team` with 3 robots and 12 targets for 60 s 
 
 Everything runs over real DDS in separate processes (sim world, three `robot` processes,
 recorder). Global Max (on Fast DDS and on Cyclone DDS) and COG Following run on the same seed
-(same target trajectories) and each Observation is printed. From each bag: every robot moves, its goals move, and the
-goals made while there was something to track lie nearer the true targets of the moment than
-random points do.
+(same target trajectories) and each Observation is printed. From each bag: every robot moves,
+its goals move, and the goals made while there was something to track lie nearer the true
+targets of the moment than random points do.
 Global Max beating COG Following is NOT asserted: at 60 s (and 120 s) the order is not
 stable here (docs/team.md has the numbers).
 """
