@@ -260,7 +260,7 @@ def main(argv=None) -> int:
     parser.add_argument('--launch', type=int, default=50)
     parser.add_argument('--sim-team', type=int, default=50)
     parser.add_argument('--pairs', type=int, default=2, help='sets of 12 signal pairs')
-    parser.add_argument('--out', default=os.path.join(HERE, 'stops.json'))
+    parser.add_argument('--out', default=os.path.join(HERE, 'results', 'stops.json'))
     parser.add_argument('--log-dir', default=None)
     args = parser.parse_args(argv)
     log_dir = args.log_dir or tempfile.mkdtemp(prefix='rt_bench_stops_logs_')
