@@ -241,20 +241,21 @@ class SameProcessTransport:
             return []
         nodes = list(nodes)
         shared_publishers = {id(p.publisher) for ps in self._publishers.values() for p in ps}
-        publishers: dict[Key, list[tuple[Node, bool]]] = {}
+        # (context, topic, type): nodes of another context (another domain) never pair
+        publishers: dict[tuple, list[tuple[Node, bool]]] = {}
         for node in nodes:
             for publisher in node.publishers:
-                key: Key = (publisher.topic_name, publisher.msg_type)
+                key: tuple = (id(node.context), publisher.topic_name, publisher.msg_type)
                 publishers.setdefault(key, []).append(
                     (node, id(publisher) in shared_publishers))
         pairs = []
         for node in nodes:
             for subscription in node.subscriptions:
-                key = (subscription.topic_name, subscription.msg_type)
+                key = (id(node.context), subscription.topic_name, subscription.msg_type)
                 shared = id(subscription) in self._by_subscription
                 for source, source_shared in publishers.get(key, ()):
                     if not (shared and source_shared):
-                        pairs.append(f'{key[0]} ({getattr(key[1], "__name__", key[1])}) '
+                        pairs.append(f'{key[1]} ({getattr(key[2], "__name__", key[2])}) '
                                      f'from {source.get_fully_qualified_name()} to '
                                      f'{node.get_fully_qualified_name()}')
         return pairs
