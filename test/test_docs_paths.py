@@ -65,3 +65,8 @@ def test_every_named_path_and_module_exists():
             if not _module_exists(dotted):
                 missing.append(f'{name}: {dotted}')
     assert not missing, 'the docs name what does not exist:\n' + '\n'.join(sorted(missing))
+
+
+def test_the_runtime_page_is_a_reference_not_a_notebook():
+    with open(os.path.join(ROOT, 'docs', 'runtime.md'), encoding='utf-8') as page:
+        assert len(page.read().splitlines()) <= 200
