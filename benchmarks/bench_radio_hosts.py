@@ -40,7 +40,7 @@ robot apart (its sensor stream is not radio traffic, and not counted). Per run:
 
 Variants (:data:`VARIANTS`), flat mode: ``before`` (unicast, tracker_adapter broadcast_rate
 5 Hz, the defaults before this benchmark), ``multicast`` (team topics by multicast:
-nodes/team_transport.py), ``multicast+2.5Hz`` (also broadcast_rate 2.5 Hz,
+tools/team_multicast_profile.py), ``multicast+2.5Hz`` (also broadcast_rate 2.5 Hz,
 config/tracker_adapter.yaml's value now), ``flat+static`` (static peers, every multicast
 packet dropped on every link). Radio mode (``robot --radio``: each robot's own graph on a
 local domain with the sim on its wire, the team through its team_link): ``radio``,
@@ -70,10 +70,10 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.dirname(HERE))
 
-from region_tracking.nodes.team_transport import write_profile  # noqa: E402
 from region_tracking.tools import hosts as hostlib  # noqa: E402
 from region_tracking.tools.host_team import HostTeam, LoggedProcess  # noqa: E402
 from region_tracking.tools.sim_team import robot_names  # noqa: E402
+from region_tracking.tools.team_multicast_profile import write_profile  # noqa: E402
 
 #: name: robot parameters, team topics by the multicast profile (flat mode), radio mode,
 #: static peers with every multicast packet dropped on every link. broadcast_rate is given
@@ -311,7 +311,7 @@ def observation_run(size: int, variant: str, limit: str, at_sim_s: float, env: d
 
 
 def table(rows: list) -> str:
-    """Return the rows as a markdown table (the columns of docs/deployment.md)."""
+    """Return the rows as a markdown table, the columns of docs/deployment.md."""
     head = ('| RMW | robots | mode | limit | join s (from process start) | re-merge s | sent '
             'B/s per robot: discovery + data = total | per teammate B/s | joiner discovery '
             'B | Observation % | all plan for the team | rtf | load |')
@@ -400,7 +400,7 @@ def main() -> int:
                         help='only print the table of every result in --out')
     parser.add_argument('--rmw', default='', choices=('', 'rmw_fastrtps_cpp',
                                                       'rmw_cyclonedds_cpp'),
-                        help="the RMW (rmw_cyclonedds_cpp: built onto the venv by "
+                        help='the RMW (rmw_cyclonedds_cpp: built onto the venv by '
                         "../shared/rmw-cyclonedds); '': the environment's")
     args = parser.parse_args()
     if args.table:

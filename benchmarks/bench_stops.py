@@ -26,7 +26,7 @@ Three kinds of cycle, each on a fresh ROS domain of its own:
   SIGTERM and SIGINT (either order) 0-100 ms apart, as `timeout`, systemd or a terminal plus
   a supervisor deliver them.
 
-Counted per cycle: exits by the stop deadline (nodes/exit_deadline.py's message), SIGKILLs or
+Counted per cycle: exits by the stop deadline (runtime/exit_deadline.py's message), SIGKILLs or
 SIGTERMs sent by launch, tracebacks, non-zero exit codes (of launch, and of every node launch
 reports), and cycles that needed the harness's own escalation. Goal: 0 of each.
 
@@ -71,7 +71,7 @@ COUNTERS = ('cycles', 'deadline', 'sigterm_by_launch', 'sigkill_by_launch', 'tra
 
 def classify(output: str, code: int, escalated: bool, launched: bool) -> dict:
     """Return the fault counts of one stopped cycle from its output and exit code."""
-    from region_tracking.nodes.exit_deadline import EXIT_MARK
+    from region_tracking.runtime.exit_deadline import EXIT_MARK
     died = re.findall(r'process has died \[pid \d+, exit code (-?\d+)', output)
     return {
         'deadline': output.count(EXIT_MARK),
@@ -260,7 +260,7 @@ def main(argv=None) -> int:
     parser.add_argument('--launch', type=int, default=50)
     parser.add_argument('--sim-team', type=int, default=50)
     parser.add_argument('--pairs', type=int, default=2, help='sets of 12 signal pairs')
-    parser.add_argument('--out', default=os.path.join(HERE, 'stops.json'))
+    parser.add_argument('--out', default=os.path.join(HERE, 'results', 'stops.json'))
     parser.add_argument('--log-dir', default=None)
     args = parser.parse_args(argv)
     log_dir = args.log_dir or tempfile.mkdtemp(prefix='rt_bench_stops_logs_')

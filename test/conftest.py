@@ -14,20 +14,68 @@
 
 """Shared pytest fixtures."""
 
+import fcntl
 import os
+import pathlib
+import shutil
 import sys
 
 import pytest
 
 sys.path.insert(0, os.path.dirname(__file__))
 
+import rmw_kits  # noqa: E402
 from ros_harness import RosEnv  # noqa: E402
 
 
+def pytest_configure(config):
+    config.addinivalue_line(
+        'markers', 'both_rmws: run on Fast DDS and on Cyclone DDS (the rmw fixture, '
+        'test/rmw_kits.py)')
+
+
+def pytest_generate_tests(metafunc):
+    """Run a test marked both_rmws once per open Tier-1 RMW of Jazzy."""
+    if 'rmw' in metafunc.fixturenames and metafunc.definition.get_closest_marker('both_rmws'):
+        metafunc.parametrize('rmw', rmw_kits.RMWS, ids=['fastdds', 'cyclonedds'],
+                             scope='session')
+
+
+def pytest_collection_modifyitems(config, items):
+    """
+    Run the slow tests first: those that start ROS processes, the ros2 CLI ones after them.
+
+    Spread over pytest-xdist workers, the quick plain tests then fill the gaps at the end
+    instead of a long DDS test starting last; the ros2 CLI kit (built in the background by
+    scripts/test.sh) has the longest to get ready. The order within each kind is kept.
+    """
+    def kind(item) -> int:
+        if item.get_closest_marker('ros') is None:
+            return 2
+        return 1 if 'ros2' in item.fixturenames else 0
+    items.sort(key=kind)
+
+
+def _unavailable(reason: str):
+    """Skip for a reason this machine has; in CI (CI set) that is a failure instead."""
+    if os.environ.get('CI'):
+        pytest.fail(f'CI must run this test: {reason}')
+    pytest.skip(reason)
+
+
+@pytest.fixture(scope='session')
+def rmw():
+    """Return the RMW of a test's processes: Fast DDS unless the test is marked both_rmws."""
+    return rmw_kits.FASTDDS
+
+
 @pytest.fixture
-def ros_env():
-    """Yield an isolated :class:`RosEnv`; every process it started is stopped afterwards."""
-    env = RosEnv()
+def ros_env(rmw):
+    """Yield an isolated :class:`RosEnv` on rmw; every process it started is stopped after."""
+    try:
+        env = RosEnv(rmw)
+    except rmw_kits.Unavailable as reason:
+        _unavailable(str(reason))
     try:
         yield env
     finally:
@@ -44,17 +92,31 @@ def pytest_runtest_makereport(item, call):
         report.sections.append(('DDS state at the failure', env.state()))
 
 
+def shared_tmp(tmp_path_factory) -> pathlib.Path:
+    """Return a temporary directory that every pytest-xdist worker of this run shares."""
+    base = tmp_path_factory.getbasetemp()
+    return base.parent if os.environ.get('PYTEST_XDIST_WORKER') else base
+
+
 @pytest.fixture(scope='session')
 def colcon_install(tmp_path_factory):
-    """Build the package once per session with colcon in a temporary workspace."""
+    """Build the package with colcon once per test run (the workers share the build)."""
     from ros2_cli import colcon_build
-    import pathlib
-    install = colcon_build(str(tmp_path_factory.mktemp('colcon_ws')))
-    return pathlib.Path(install) / 'region_tracking'
+    shared = shared_tmp(tmp_path_factory)
+    workspace, done = shared / 'colcon_ws', shared / 'colcon_ws.done'
+    with open(shared / 'colcon_ws.lock', 'w') as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not done.exists():
+            if workspace.exists():
+                shutil.rmtree(workspace)     # a build that failed half-way
+            workspace.mkdir()
+            colcon_build(str(workspace))
+            done.touch()
+    return workspace / 'install' / 'region_tracking'
 
 
 @pytest.fixture(scope='session')
-def ros2(colcon_install):
+def ros2(colcon_install, rmw):
     """
     Yield a :class:`ros2_cli.Ros2`: the colcon-built package on a real `ros2` CLI.
 
@@ -64,8 +126,9 @@ def ros2(colcon_install):
     from ros2_cli import Ros2, ros2_base_env, Unavailable
     try:
         base, origin = ros2_base_env()
-    except Unavailable as reason:
-        pytest.skip(str(reason))
+        base = rmw_kits.rmw_environment(rmw, base)
+    except (Unavailable, rmw_kits.Unavailable) as reason:
+        _unavailable(str(reason))
     session = Ros2(base, str(colcon_install.parent), origin)
     try:
         yield session

@@ -12,7 +12,7 @@
 # See the License for the specific language governing permissions and
 # limitations under the License.
 
-"""nodes/convert.py: message <-> core conversions (message classes only, no running ROS)."""
+"""ros/convert.py: message <-> core conversions (message classes only, no running ROS)."""
 
 import math
 
@@ -23,7 +23,7 @@ import numpy as np
 import pytest
 from rclpy.time import Time as RclpyTime
 from region_tracking.core.geometry import Pose2D
-from region_tracking.nodes import convert
+from region_tracking.ros import convert
 
 
 @pytest.mark.parametrize('yaw', [0.0, 0.3, -2.0, math.pi - 1e-9, 3.0])

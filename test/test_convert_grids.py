@@ -12,12 +12,12 @@
 # See the License for the specific language governing permissions and
 # limitations under the License.
 
-"""nodes/convert.py grids: nav_msgs/OccupancyGrid <-> planner grid cells and OccupancyMap."""
+"""ros/convert.py grids: nav_msgs/OccupancyGrid <-> planner grid cells and OccupancyMap."""
 
 import numpy as np
 import pytest
 from region_tracking.core.grid import Grid
-from region_tracking.nodes import convert
+from region_tracking.ros import convert
 
 
 def test_grid_message_round_trip_keeps_cells_origin_and_frame():

@@ -21,9 +21,10 @@ the reason), `ros2 launch` of both launch files with and without arguments and w
 ones (nothing starts, nothing is left running), `ros2 topic echo` with the default (reliable,
 volatile) QoS on every published topic of a launched team, its TF tree on /tf and
 /tf_static, a teammate joining it, and Ctrl-C to the process group (every node exits 0, no
-traceback). The team is launched once and several checks run against it. The `ros2` CLI is a
-full ROS install's when there is one, else the ros2-cli kit beside the project
-(test/ros2_cli.py); without either these tests are skipped with the reason.
+traceback). The team is launched once and several checks run against it. The tests that
+exercise DDS (marked both_rmws) run on Fast DDS and on Cyclone DDS. The `ros2` CLI is a full
+ROS install's when there is one, else the ros2-cli kit beside the project (test/ros2_cli.py);
+without either these tests are skipped with the reason (in CI: they fail).
 """
 
 from __future__ import annotations
@@ -40,7 +41,7 @@ import time
 
 import launch_output
 import pytest
-from region_tracking.nodes.exit_deadline import EXIT_MARK
+from region_tracking.runtime.exit_deadline import EXIT_MARK
 
 pytestmark = pytest.mark.ros
 
@@ -94,7 +95,7 @@ def assert_clean_exit(proc, code: int, what: str) -> None:
     out = proc.output
     hung = out.find(EXIT_MARK)
     assert hung < 0, (f'{what}: a node hung in its clean-up and was ended by its stop deadline '
-                      f'(nodes/exit_deadline.py):\n{out[max(0, hung - 3000):hung + 300]}')
+                      f'(runtime/exit_deadline.py):\n{out[max(0, hung - 3000):hung + 300]}')
     faults = launch_output.faults(out, launched=launch_output.is_launch(what))
     assert not faults, f'{what}: traceback on Ctrl-C:\n{faults[0]}\n\n{out[-6000:]}'
     assert not re.search(r'process has died|exit code -?[1-9]', out), \
@@ -102,33 +103,45 @@ def assert_clean_exit(proc, code: int, what: str) -> None:
     assert code == 0, f'{what}: exit code {code}:\n{out[-4000:]}'
 
 
-def run_parallel(ros2, commands: list, timeout: float = 90.0) -> list:
-    """Run commands at the same time; return their CompletedProcess-like (code, output)."""
-    procs = [subprocess.Popen(c, env=ros2.env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                              stdin=subprocess.DEVNULL, text=True, cwd=ros2.home)
-             for c in commands]
-    results = []
-    for proc in procs:
-        try:
-            out, _ = proc.communicate(timeout=timeout)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.communicate()
-            out = 'timed out'    # as param_cli says it
-        results.append((proc.returncode, out))
+def run_parallel(ros2, commands: list, timeout: float = 90.0, at_once: int = 8) -> list:
+    """
+    Run commands, at_once at a time; return their (code, output) pairs in order.
+
+    A bound on the processes at once: Cyclone DDS on localhost discovery has room for about
+    32 participants per domain (the team's 13 included), and the machine has 2 cores.
+    """
+    results: list = []
+    for first in range(0, len(commands), at_once):
+        procs = [subprocess.Popen(c, env=ros2.env, stdout=subprocess.PIPE,
+                                  stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL, text=True,
+                                  cwd=ros2.home)
+                 for c in commands[first:first + at_once]]
+        for proc in procs:
+            try:
+                out, _ = proc.communicate(timeout=timeout)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+                proc.communicate()
+                out = 'timed out'
+            results.append((proc.returncode, out))
     return results
 
 
 def param_cli(ros2, *args: str) -> str:
-    """Return `ros2 param ...` output (no daemon; again if the node was not discovered yet)."""
+    """
+    Return `ros2 param ...` output (no daemon; again if the node was not discovered yet).
+
+    Only "Node not found" is asked again (`ros2 param` has no discovery wait of its own, and
+    a loaded machine is slow to discover); a call that hangs fails the test.
+    """
     deadline = time.monotonic() + 120.0
-    while True:  # `ros2 param` has no discovery wait of its own; a loaded machine is slow
+    while True:
         try:
             out = ros2.run('ros2', 'param', *args[:1], '--no-daemon', *args[1:],
                            timeout=60).stdout.strip()
-        except subprocess.TimeoutExpired:
-            out = 'timed out'
-        if out not in ('Node not found', 'timed out') or time.monotonic() > deadline:
+        except subprocess.TimeoutExpired as hung:
+            raise AssertionError(f'`ros2 param {" ".join(args)}` hung for 60 s') from hung
+        if out != 'Node not found' or time.monotonic() > deadline:
             return out
         time.sleep(1.0)
 
@@ -171,6 +184,7 @@ def emulator(ros2):
     ros2.interrupt(proc)
 
 
+@pytest.mark.both_rmws
 def test_ros2_run_every_node_with_params_file_and_overrides(ros2, emulator):
     scripts = console_scripts()
     nodes = [exe for exe, module in scripts.items() if module.startswith('region_tracking.nodes')]
@@ -195,7 +209,8 @@ def test_ros2_run_every_node_with_params_file_and_overrides(ros2, emulator):
         results = run_parallel(ros2, [['ros2', 'param', 'get', '--no-daemon', f'{ns}/{name}',
                                        param] for _, ns, name, param, _ in gets])
         for (exe, ns, name, param, pattern), (_, out) in zip(gets, results):
-            if 'Node not found' in out or out == 'timed out':  # not discovered yet: alone
+            assert out != 'timed out', f'`ros2 param get {ns}/{name} {param}` hung for 90 s'
+            if 'Node not found' in out:  # not discovered yet: alone, again
                 out = param_get(ros2, f'{ns}/{name}', param)
             assert re.search(pattern, out.strip(), re.M), f'{exe} {param}: {out}'
         # the driver's topics reach a default-QoS subscriber (REP 2003), and its TF
@@ -262,6 +277,7 @@ def test_ros2_launch_wrong_argument_starts_nothing(ros2, launch, argument):
     assert 'Traceback' not in result.stdout, result.stdout
 
 
+@pytest.mark.both_rmws
 def test_ros2_launch_sim_team_without_arguments(ros2):
     """The defaults: 3 robots, 12 targets, /clock ticking (every robot plans on sim time)."""
     proc = ros2.start('ros2', 'launch', 'region_tracking', 'sim_team.launch.py',
@@ -276,6 +292,7 @@ def test_ros2_launch_sim_team_without_arguments(ros2):
     assert proc.output.count('process has finished cleanly') == 13, proc.output[-6000:]
 
 
+@pytest.mark.both_rmws
 def test_ros2_launch_robot_from_readme(ros2):
     """Run the README's robot.launch.py line (driver on CAN without a bus: it keeps retrying)."""
     proc = ros2.start(*bash(README_ROBOT_LAUNCH), name='robot.launch.py')
@@ -291,6 +308,7 @@ def test_ros2_launch_robot_from_readme(ros2):
     assert proc.output.count('process has finished cleanly') == 5, proc.output[-6000:]
 
 
+@pytest.mark.both_rmws
 def test_ros2_run_from_readme(ros2):
     """Run the README's `ros2 run ... robot --with-driver` and `ros2 run ... planner` lines."""
     shutil.copy(ros2.share('config', 'examples', 'two_robot_team', 'robot1.yaml'),
@@ -340,6 +358,16 @@ class Team:
             self.code = self.ros2.interrupt(self.proc)
 
 
+def team_test(test):
+    """
+    Mark a test of the launched team: on both RMWs, and with the others on one worker.
+
+    They share the team (pytest-xdist --dist loadgroup keeps a group on one worker, in this
+    order, the last one stopping it).
+    """
+    return pytest.mark.both_rmws(pytest.mark.xdist_group('test_ros2_cli_team')(test))
+
+
 @pytest.fixture(scope='module')
 def team(ros2):
     """Launch two robots, three targets; yield once they plan; stop at the end."""
@@ -352,6 +380,7 @@ def team(ros2):
         team.stop()
 
 
+@team_test
 def test_team_follows_the_launch_arguments(team):
     out = team.proc.output
     assert re.search(r"sim_world: 2 robots \['robot1', 'robot2'\], 3 targets .*clock on", out), \
@@ -363,6 +392,7 @@ def test_team_follows_the_launch_arguments(team):
     assert len(yaws) == 2 and all(abs(float(y) - math.pi / 2) < 0.2 for y in yaws), yaws
 
 
+@team_test
 def test_team_topics_reach_a_default_qos_subscriber(team):
     """`ros2 topic echo` with the default QoS gets a message on every published topic."""
     ros2 = team.ros2
@@ -409,6 +439,7 @@ def _echo_transforms(ros2, topic: str, seconds: float, qos: list) -> set:
     return {(parent.strip("'"), child.strip("'")) for parent, child in pairs}
 
 
+@team_test
 def test_team_tf_tree(team):
     """REP 105 per robot: map -> robotN/odom -> robotN/base_link, laser mount static."""
     ros2 = team.ros2
@@ -423,6 +454,7 @@ def test_team_tf_tree(team):
     assert 'frame_id: robot1/laser' in scan, scan
 
 
+@team_test
 def test_team_record_line_from_readme(team):
     """Run the README's record line on the running team: a bag with the offered QoS in it."""
     ros2 = team.ros2
@@ -447,6 +479,7 @@ def test_team_record_line_from_readme(team):
     assert re.search(r'Min value: .*\n.*Max value: ', described), described
 
 
+@team_test
 def test_teammate_joins_the_launched_team(team):
     """
     robot.launch.py for robot3 plus a /sim/spawn: both sides see each other, it plans.
@@ -472,6 +505,7 @@ def test_teammate_joins_the_launched_team(team):
         assert not itself, itself.group(0)
 
 
+@team_test
 def test_ctrl_c_stops_every_node_cleanly(team):
     team.stop()
     if team.joined is not None:
@@ -528,6 +562,7 @@ def test_on_sim_time_without_clock_a_node_says_so(ros_env):
     assert planner.stop() == 0 and 'Traceback' not in planner.output, planner.output[-3000:]
 
 
+@pytest.mark.both_rmws
 def test_repeated_ctrl_c_during_clean_up_still_exits_0(ros_env):
     """Ctrl-C in a terminal plus launch's own SIGINT: more SIGINTs while the node cleans up."""
     planner = ros_env.start_module('region_tracking.nodes.planner_node', '--ros-args', '-r',

@@ -58,12 +58,12 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from region_tracking.core import team_link, team_report
 from region_tracking.core.frames import FrameConfig
 from region_tracking.core.team_link import TeamLinkConfig
-from region_tracking.nodes import convert, in_process
-from region_tracking.nodes.guard import GuardedNode
-from region_tracking.nodes.parameters import (add_combination_check, declare_parameters,
-                                              param_specs, ParameterError, validate_config)
-from region_tracking.nodes.qos import RELIABLE_QOS
-from region_tracking.nodes.throttle import ThrottledWarnings
+from region_tracking.ros import convert
+from region_tracking.ros.guarded_node import GuardedNode
+from region_tracking.ros.parameters import (add_combination_check, declare_parameters,
+                                            param_specs, ParameterError, validate_config)
+from region_tracking.ros.qos import RELIABLE_QOS
+from region_tracking.ros.throttle import ThrottledWarnings
 from region_tracking.runtime import team_participant
 from std_msgs.msg import UInt8MultiArray
 
@@ -133,10 +133,9 @@ class _Mirror:
     """One teammate on the local graph: its two topics, published by this node."""
 
     def __init__(self, node: 'TeamLinkNode', name: str) -> None:
-        self.pose = in_process.create_publisher(node, PoseWithCovarianceStamped,
-                                                f'{name}/team/pose', RELIABLE_QOS)
-        self.targets = in_process.create_publisher(node, PoseArray, f'{name}/team/targets',
-                                                   RELIABLE_QOS)
+        self.pose = node.create_publisher(PoseWithCovarianceStamped, f'{name}/team/pose',
+                                          RELIABLE_QOS)
+        self.targets = node.create_publisher(PoseArray, f'{name}/team/targets', RELIABLE_QOS)
         self.heard = -math.inf
 
 
@@ -184,7 +183,10 @@ class TeamLinkNode(GuardedNode):
         self._flush_timer = self.create_timer(FLUSH_PERIOD, self._flush, clock=self.steady)
         self._flush_timer.cancel()
         self.create_timer(GRAPH_PERIOD, self._watch_team, clock=self.steady)
-        self._local_started = False
+        # the robot's own team topics: from its tracker_adapter (same-process in `robot`)
+        self.create_subscription(PoseWithCovarianceStamped, 'team/pose', self._on_own_pose,
+                                 RELIABLE_QOS)
+        self.create_subscription(PoseArray, 'team/targets', self._on_own_targets, RELIABLE_QOS)
         self.get_logger().info(
             f'team link of {self.name}: team domain {self.network.domain} '
             f'({self.network.discovery_range}'
@@ -195,16 +197,6 @@ class TeamLinkNode(GuardedNode):
             + (f' within {self.params["link_rate"]:g} bit/s x {self.params["link_share"]:g}'
                if self.params['link_rate'] > 0 else '')
             + f"; this robot's own graph on domain {self.context.get_domain_id()}")
-
-    def start_local(self) -> None:
-        """Subscribe to the robot's own team topics (after their publishers exist here)."""
-        if self._local_started:
-            return
-        self._local_started = True
-        in_process.create_subscription(self, PoseWithCovarianceStamped, 'team/pose',
-                                       self._on_own_pose, RELIABLE_QOS)
-        in_process.create_subscription(self, PoseArray, 'team/targets', self._on_own_targets,
-                                       RELIABLE_QOS)
 
     def nodes(self) -> list[Node]:
         """Return the nodes an executor must spin for the link: this one and the team node."""
@@ -334,7 +326,6 @@ class TeamLinkNode(GuardedNode):
         mirror.targets.publish(targets_message(report, self.frame))
 
 
-
 def main(args=None) -> int:
     """
     Run the team link as a process of its own (``ros2 launch ... radio:=true`` does).
@@ -345,15 +336,15 @@ def main(args=None) -> int:
     """
     import argparse
     import rclpy
-    from region_tracking.nodes import runtime
     from region_tracking.nodes.robot import ros_arguments
+    from region_tracking.runtime.exit import finish
+    from region_tracking.runtime.spin import spin_nodes
+    from region_tracking.runtime.stop import init
+    from region_tracking.runtime.teardown import teardown
     argv = sys.argv if args is None else ['team_link'] + list(args)
-    parser = argparse.ArgumentParser(prog='team_link', description=__doc__.strip().splitlines()[0])
-    parser.add_argument('--local-domain', type=int,
-                        default=team_participant.DEFAULT_LOCAL_DOMAIN,
-                        help="the domain of this robot's own graph")
-    parser.add_argument('--local-peers', default='',
-                        help="static peers of this robot's own graph, ';'-separated")
+    parser = argparse.ArgumentParser(prog='team_link',
+                                     description=__doc__.strip().splitlines()[0])
+    team_participant.add_local_arguments(parser)
     options = parser.parse_args(rclpy.utilities.remove_ros_args(argv)[1:])
     try:
         radio = team_participant.RadioProcess(options.local_domain, options.local_peers)
@@ -361,30 +352,31 @@ def main(args=None) -> int:
         print(f'[FATAL] team_link: {error}', file=sys.stderr)
         return 2
     with radio.local_environment():
-        stop = runtime.init(argv)
+        stop = init(argv)
     team = None
     link: Optional[TeamLinkNode] = None
     try:
-        team = radio.open_team(team_participant.namespace_of(ros_arguments(argv)),
-                               GuardedNode)
-        link = TeamLinkNode(team)
-        link.start_local()
+        # one node of its own graph, no same-process pairs: the robot's endpoints may match
+        with team_participant.first_participants(radio, 'a process of its own'):
+            team = radio.open_team(team_participant.namespace_of(ros_arguments(argv)),
+                                   GuardedNode)
+            link = TeamLinkNode(team)
     except (ParameterError, ValueError) as error:
         print(f'[FATAL] {error}', file=sys.stderr)
-        runtime.teardown(([link] if link else []) + ([team.node] if team else []))
+        teardown(([link] if link else []) + ([team.node] if team else []))
         if team is not None:
             team.close()
         return 2
     except BaseException:
-        runtime.teardown(([link] if link else []) + ([team.node] if team else []))
+        teardown(([link] if link else []) + ([team.node] if team else []))
         if team is not None:
             team.close()
         raise
     try:
-        runtime.spin_nodes(link.nodes(), stop)
+        spin_nodes(link.nodes(), stop)
     finally:
         team.close()
-    return runtime.finish(0, args, stop)
+    return finish(0, args, stop)
 
 
 if __name__ == '__main__':

@@ -13,7 +13,22 @@
 # limitations under the License.
 
 """
-The process runtime.
+The process runtime: how every executable of the package runs, one concern per module.
 
-- :mod:`.team_participant`: radio mode's robot-local context and its team participant.
+- :mod:`.executor`: which executor spins the nodes (rclpy's C++ EventsExecutor by default).
+- :mod:`.stop`: rclpy initialised without its signal handlers; SIGINT/SIGTERM as a flag.
+- :mod:`.spin`: the spin loop of a process, and the console-script ``main()`` of one node.
+- :mod:`.teardown`: executor, nodes and context torn down in an order that cannot hang.
+- :mod:`.exit`: how a process ends once torn down (``os._exit``, waiting for launch).
+- :mod:`.exit_deadline`: a native deadline on a teardown that hangs in the middleware.
+- :mod:`.affinity`: the one build-specific teardown mitigation (Fast DDS of the PyPI wheels).
+- :mod:`.same_process`: the same-process transport a composing process (``robot``) gives
+  its nodes.
+- :mod:`.local_endpoints`: Fast DDS's ``ignore_local_endpoints`` for such a process.
+- :mod:`.clock_subscription`: one /clock subscription for every node of a process.
+- :mod:`.team_participant`: radio mode's two graphs in one process: the robot's own and a
+  small team participant on the team's domain.
+
+Node classes live in :mod:`region_tracking.nodes`; rclpy helpers they share (parameters,
+QoS, conversions, TF, throttled logs) in :mod:`region_tracking.ros`.
 """

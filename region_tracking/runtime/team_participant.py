@@ -51,6 +51,7 @@ from rclpy.context import Context
 from rclpy.node import Node
 from rclpy.parameter import Parameter
 from rclpy.signals import SignalHandlerOptions
+from region_tracking.runtime import local_endpoints
 
 RANGE_ENV = 'ROS_AUTOMATIC_DISCOVERY_RANGE'
 PEERS_ENV = 'ROS_STATIC_PEERS'
@@ -198,8 +199,6 @@ def fastdds_reader_profiles(topics: Sequence[str], domain: int,
         '    </data_reader>\n' for topic in topics)
 
 
-#: The environment variable rmw_fastrtps (Fast DDS 2.14) reads XML profiles from.
-FASTDDS_PROFILES_ENV = 'FASTRTPS_DEFAULT_PROFILES_FILE'
 #: Set once this process gave Fast DDS the multicast reader profile of the team's reports.
 _FASTDDS_MULTICAST_READERS = [False]
 
@@ -321,6 +320,37 @@ def namespace_of(ros_args: Sequence[str]) -> str:
     return namespace if namespace.startswith('/') else '/' + namespace
 
 
+def add_local_arguments(parser, prefix: str = '') -> None:
+    """Add --local-domain and --local-peers (a radio-mode process's own graph) to parser."""
+    parser.add_argument('--local-domain', type=int, default=DEFAULT_LOCAL_DOMAIN,
+                        help=prefix + "the domain of this robot's own graph (default "
+                        f'{DEFAULT_LOCAL_DOMAIN})')
+    parser.add_argument('--local-peers', default='',
+                        help=prefix + "static peers of this robot's own graph (its other "
+                        "computers), ';'-separated")
+
+
+@contextlib.contextmanager
+def first_participants(radio: Optional['RadioProcess'],
+                       not_asked: Optional[str]) -> Iterator[None]:
+    """
+    Make a process's first DDS participants in the block, with its Fast DDS profile.
+
+    Flat mode: runtime/local_endpoints.py's profile (the property), unless not_asked says
+    why not. Radio mode: :func:`fastdds_profile`, with the property unless not_asked, on
+    Fast DDS without a profile of the user's.
+    """
+    xml = radio.fastdds_profile_xml(not_asked is None) if radio is not None else None
+    if xml is None:
+        with local_endpoints.asked(radio is None and not_asked is None):
+            yield
+        return
+    with local_endpoints.asked(True, xml):
+        yield
+    assert radio is not None
+    radio.note_profile()
+
+
 class TeamParticipant:
     """The team context and its one node (:func:`make_team_node`), closed together."""
 
@@ -367,8 +397,8 @@ class RadioProcess:
     def fastdds_profile_xml(self, ignore_local_endpoints: bool) -> Optional[str]:
         """Return the process's Fast DDS profile, or None (another RMW, a profile of yours)."""
         if self.rmw != 'rmw_fastrtps_cpp' or any(
-                os.environ.get(name, '').strip() for name in (FASTDDS_PROFILES_ENV,
-                                                              'FASTDDS_DEFAULT_PROFILES_FILE')):
+                os.environ.get(name, '').strip() for name in (local_endpoints.PROFILES_ENV,
+                                                              local_endpoints.PROFILES_ENV_3)):
             return None
         return fastdds_profile(ignore_local_endpoints,
                                [REPORTS_TOPIC] if self.team.multicast else [],

@@ -19,11 +19,11 @@ Probe: radio mode's two contexts in one process (runtime/team_participant.py's c
 
 The process's environment is the team's network (ROS_DOMAIN_ID = T, as for robot --radio);
 its own context runs on --local-domain. It makes the team participant first, then a local
-node, puts both on one executor of the package (runtime.make_executor: events or single),
+node, puts both on one executor of the package (runtime/executor.py: events or single),
 and publishes std_msgs/String 'team' on /probe_team (team node) and 'local' on /probe_local
 (local node) until --duration. Other processes (the test's echoes) listen on each domain.
-Prints a RESULT line: the publishers each node's graph knows, the team node's services and publishers,
-the environment after the contexts were made, and what its own subscriptions got.
+Prints a RESULT line: the publishers each node's graph knows, the team node's services and
+publishers, the environment after the contexts were made, and what its own subscriptions got.
 """
 
 import argparse
@@ -35,8 +35,8 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 
 import rclpy  # noqa: E402
-from region_tracking.nodes import runtime  # noqa: E402
-from region_tracking.nodes.guard import GuardedNode  # noqa: E402
+from region_tracking.ros.guarded_node import GuardedNode  # noqa: E402
+from region_tracking.runtime import executor as runtime_executor  # noqa: E402
 from region_tracking.runtime import team_participant  # noqa: E402
 from std_msgs.msg import String  # noqa: E402
 
@@ -51,7 +51,7 @@ def main() -> int:
     parser.add_argument('--executor', choices=('events', 'single'), default='events')
     parser.add_argument('--duration', type=float, default=8.0)
     args = parser.parse_args()
-    os.environ[runtime.EXECUTOR_ENV] = args.executor
+    os.environ[runtime_executor.EXECUTOR_ENV] = args.executor
     before = {name: os.environ.get(name) for name in WATCHED}
     radio = team_participant.RadioProcess(args.local_domain, '')
     with radio.local_environment():
@@ -64,7 +64,7 @@ def main() -> int:
     team.node.create_subscription(String, '/probe_team', lambda m: got['team'].append(m.data),
                                   10)
     local.create_subscription(String, '/probe_local', lambda m: got['local'].append(m.data), 10)
-    executor = runtime.make_executor()
+    executor = runtime_executor.make_executor()
     executor.add_node(local)
     executor.add_node(team.node)
     end = time.monotonic() + args.duration

@@ -26,7 +26,8 @@ its busiest subscription (every k-th message), so it adds no timer wake-ups of i
 its CPU is a floor under any rclpy robot process with this traffic, whatever its
 callbacks compute. Both are measured on the chosen executor(s), CPU time from /proc.
 
-    python benchmarks/bench_robot_floor.py [--executor events|single|both] [--window 20]
+    python benchmarks/investigations/bench_robot_floor.py [--executor events|single|both] \
+        [--window 20]
 """
 
 from __future__ import annotations
@@ -41,10 +42,11 @@ import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
+BENCHMARKS = os.path.dirname(HERE)
+ROOT = os.path.dirname(BENCHMARKS)
 sys.path.insert(0, os.path.join(ROOT, 'test'))
 sys.path.insert(0, ROOT)
-sys.path.insert(0, HERE)
+sys.path.insert(0, BENCHMARKS)
 
 import bench_robot  # noqa: E402 - the scenario and the CPU sampling are bench_robot's
 from region_tracking.tools.topic import message_class  # noqa: E402
@@ -77,7 +79,7 @@ def survey(out_path: str) -> int:
     """Child: write the robot's subscriptions, publications, rates and samples as JSON."""
     import rclpy
     from rclpy.serialization import serialize_message
-    from region_tracking.nodes.qos import SENSOR_QOS
+    from region_tracking.ros.qos import SENSOR_QOS
 
     rclpy.init()
     node = rclpy.create_node('floor_survey', start_parameter_services=False)
@@ -140,8 +142,8 @@ def mirror(plan_path: str) -> int:
     import rclpy
     from rclpy.node import Node
     from rclpy.serialization import deserialize_message
-    from region_tracking.nodes.qos import SENSOR_QOS
-    from region_tracking.nodes.runtime import make_executor
+    from region_tracking.ros.qos import SENSOR_QOS
+    from region_tracking.runtime.executor import make_executor
 
     with open(plan_path, encoding='utf-8') as handle:
         plan = json.load(handle)
@@ -200,7 +202,7 @@ def mirror(plan_path: str) -> int:
 def measure(window: float, executor: str) -> dict:
     """Return {'robot': cpu result, 'mirror': cpu result, 'plan': survey} for one executor."""
     from ros_harness import RosEnv
-    from region_tracking.nodes.runtime import EXECUTOR_ENV
+    from region_tracking.runtime.executor import EXECUTOR_ENV
     from region_tracking.tools.sim_team import robot_command, sim_command
     env = RosEnv()
     env.env[EXECUTOR_ENV] = executor
@@ -209,7 +211,7 @@ def measure(window: float, executor: str) -> dict:
     try:
         env.start(sim_command([ROBOT], 12, 3, 1.0, ['publish_clock:=false', 'odom_rate:=50.0'],
                               poses=[25.0, 10.0, 1.57]), name='sim')
-        env.start([os.path.join(HERE, 'bench_robot.py'), '--teammates',
+        env.start([os.path.join(BENCHMARKS, 'bench_robot.py'), '--teammates',
                    str(bench_robot.TEAMMATES)], name='team')
         robot = env.start(robot_command(ROBOT, 'global_max', sim_time=False), name=ROBOT)
         robot.wait_for(r'goal \(', timeout=120)

@@ -20,12 +20,12 @@ file, which wraps every callback its nodes create (GuardedNode's guard) and rclp
 `Publisher.publish` with `time.thread_time()` and writes the sums every 2 s. Over a window
 after warm-up it prints, per callback: share of a core, calls per second, CPU per call; and
 the process's whole CPU beside them (/proc). A callback that publishes to the same
-process's subscriptions (nodes/in_process.py) includes their callbacks, which are also
+process's subscriptions (runtime/same_process.py) includes their callbacks, which are also
 listed on their own: the rows overlap and do not add up to the process.
 
-    python benchmarks/bench_callback_cpu.py [--window 30] [--out FILE]
+    python benchmarks/investigations/bench_callback_cpu.py [--window 30] [--out FILE]
 
-Rows go to benchmarks/callback_cpu.json (one JSON line per run).
+Rows go to benchmarks/results/callback_cpu.json (one JSON line per run).
 """
 
 from __future__ import annotations
@@ -41,12 +41,13 @@ import threading
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-ROOT = os.path.dirname(HERE)
+BENCHMARKS = os.path.dirname(HERE)
+ROOT = os.path.dirname(BENCHMARKS)
 sys.path.insert(0, os.path.join(ROOT, 'test'))
 sys.path.insert(0, ROOT)
-sys.path.insert(0, HERE)
+sys.path.insert(0, BENCHMARKS)
 
-RESULTS = os.path.join(HERE, 'callback_cpu.json')
+RESULTS = os.path.join(BENCHMARKS, 'results', 'callback_cpu.json')
 SUMS_ENV = 'REGION_TRACKING_CALLBACK_CPU_FILE'
 WARMUP = 6.0      # s after every robot planned
 DUMP_PERIOD = 2.0
@@ -72,7 +73,8 @@ def run_accounted_robot(path: str) -> int:
     import inspect
 
     import rclpy.publisher
-    from region_tracking.nodes import guard, robot
+    from region_tracking.nodes import robot
+    from region_tracking.ros import guarded_node as guard
 
     cpu: collections.Counter = collections.Counter()
     calls: collections.Counter = collections.Counter()
