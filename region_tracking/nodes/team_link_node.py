@@ -164,6 +164,9 @@ class TeamLinkNode(GuardedNode):
         self.steady = Clock(clock_type=ClockType.STEADY_TIME)
         reliable = bool(self.params['reliable'])
         node = team.node
+        transport = kwargs.get('same_process')
+        if transport is not None:   # its own reports must not come back: not a lost pair
+            transport.exempt(node)
         self.report_pub = node.create_publisher(UInt8MultiArray, REPORTS_TOPIC,
                                                 wire_qos(reliable))
         node.create_subscription(UInt8MultiArray, REPORTS_TOPIC, self._on_report,

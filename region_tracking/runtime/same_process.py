@@ -141,6 +141,9 @@ class SameProcessTransport:
         self._entities: Optional[frozenset] = None   # the entities at the last check
         #: The pairs that made the process refuse to run (exit code 2), if any.
         self.refused: list[str] = []
+        #: Nodes whose own pairs are meant to get nothing (radio mode's team participant:
+        #: its own reports on the team's shared topic must not come back), by id.
+        self._exempt: set[int] = set()
 
     # --- what a GuardedNode calls -------------------------------------------------------
 
@@ -205,6 +208,10 @@ class SameProcessTransport:
 
     # --- what the process calls ---------------------------------------------------------
 
+    def exempt(self, node: Node) -> None:
+        """Leave node's own pairs (publisher and subscription both its) out of the check."""
+        self._exempt.add(id(node))
+
     def attach(self, executor) -> None:
         """Deliver through executor from now on (what waits is scheduled at once)."""
         self._executor = executor
@@ -254,6 +261,8 @@ class SameProcessTransport:
                 key = (id(node.context), subscription.topic_name, subscription.msg_type)
                 shared = id(subscription) in self._by_subscription
                 for source, source_shared in publishers.get(key, ()):
+                    if source is node and id(node) in self._exempt:
+                        continue
                     if not (shared and source_shared):
                         pairs.append(f'{key[1]} ({getattr(key[2], "__name__", key[2])}) '
                                      f'from {source.get_fully_qualified_name()} to '
