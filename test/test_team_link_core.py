@@ -132,6 +132,16 @@ def test_full_link_lowers_the_rate_then_drops_targets():
     assert plan.max_targets == 0 and plan.rate == pytest.approx(0.5) and plan.degraded
 
 
+def test_discovery_first_on_a_limited_link():
+    budget = 10.0 * team_link.report_cost('/robot1', 3, 8, True)
+    free = team_link.plan('/robot1', 3, 8, True, budget, max_rate=2.0, min_rate=1.0)
+    held = team_link.plan('/robot1', 3, 8, True, budget, max_rate=2.0, min_rate=1.0,
+                          hold=True)
+    assert free.rate == 2.0 and held.rate == 1.0 and held.max_targets == 3
+    unlimited = team_link.plan('/robot1', 3, 8, True, math.inf, 2.0, 1.0, hold=True)
+    assert unlimited.rate == 2.0
+
+
 def test_multicast_costs_one_copy():
     assert team_link.copies_for(-1, unicast=False, teammates=11) == 1
     assert team_link.copies_for(-1, unicast=True, teammates=11) == 11

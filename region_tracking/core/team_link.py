@@ -30,6 +30,10 @@ multicast, one per teammate by unicast). :func:`plan` then says how often and ho
    a robot whose pose its teammates lose drops out of their robot density altogether.
 4. If even the pose alone does not fit at the floor, the rate goes below it (:attr:`LinkPlan.
    degraded`), and the node says so.
+5. While the team's discovery runs (a robot joined or came back: its DDS participant and
+   endpoints are announced to every teammate at once, and repaired when the link dropped
+   some), reports go at the floor rate (``hold``): discovery goes first, since a teammate
+   not discovered gets no report at all.
 
 A report that is not due yet is not queued: the newest one replaces it (the state is
 replaced every report; an old one is worth nothing once a newer exists). No rclpy here.
@@ -110,10 +114,16 @@ def budget_bytes(link_rate: float, link_share: float) -> float:
 
 
 def plan(name: str, targets: int, copies: int, unicast: bool, budget: float,
-         max_rate: float, min_rate: float) -> LinkPlan:
-    """Return the plan for a report of name with targets targets (see the module docstring)."""
+         max_rate: float, min_rate: float, hold: bool = False) -> LinkPlan:
+    """
+    Return the plan for a report of name with targets targets (see the module docstring).
+
+    hold: discovery runs (rule 5); it changes nothing on a link that is not limited.
+    """
     if not budget < math.inf:
         return LinkPlan(1.0 / max_rate, targets, False)
+    if hold:
+        max_rate = min(max_rate, min_rate)
     keep = targets
     while keep > 0 and report_cost(name, keep, copies, unicast) * min_rate > budget:
         # drop all the targets that cannot fit at once, then step to the exact count

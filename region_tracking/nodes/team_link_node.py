@@ -78,6 +78,9 @@ TEAMMATE_TIMEOUT = 10.0
 FLUSH_PERIOD = 0.05
 #: How often the team graph is looked at for teammates' team_link nodes, s.
 GRAPH_PERIOD = 0.25
+#: On a limited link, reports go at min_report_rate this long after this robot started or
+#: the team graph gained a team_link (discovery first: core/team_link.py, rule 5), s.
+DISCOVERY_HOLD = 10.0
 
 PARAMS = param_specs(TeamLinkConfig, FrameConfig)
 
@@ -185,6 +188,8 @@ class TeamLinkNode(GuardedNode):
         self.degraded = False
         self._flush_timer = self.create_timer(FLUSH_PERIOD, self._flush, clock=self.steady)
         self._flush_timer.cancel()
+        self._team_links: frozenset = frozenset()
+        self._hold_until = time.monotonic() + DISCOVERY_HOLD
         self.create_timer(GRAPH_PERIOD, self._watch_team, clock=self.steady)
         # the robot's own team topics: from its tracker_adapter (same-process in `robot`)
         self.create_subscription(PoseWithCovarianceStamped, 'team/pose', self._on_own_pose,
@@ -212,9 +217,13 @@ class TeamLinkNode(GuardedNode):
         except Exception as error:  # noqa: B902 - a graph query failing must not kill us
             self._warn(f'team graph query failed: {error}')
             return
-        for node_name, namespace in found:
-            if node_name == 'team_link' and namespace != self.name:
-                self._mirror(namespace)
+        links = frozenset(namespace for node_name, namespace in found
+                          if node_name == 'team_link' and namespace != self.name)
+        if links - self._team_links:            # a teammate joined or came back
+            self._hold_until = time.monotonic() + DISCOVERY_HOLD
+        self._team_links = links
+        for namespace in links:
+            self._mirror(namespace)
 
     def _mirror(self, name: str) -> Optional[_Mirror]:
         """Return the mirror of teammate name, made if new (None: too many teammates)."""
@@ -259,7 +268,8 @@ class TeamLinkNode(GuardedNode):
         return team_link.plan(self.name, targets, copies, self.unicast,
                               team_link.budget_bytes(self.params['link_rate'],
                                                      self.params['link_share']),
-                              self.params['max_report_rate'], self.params['min_report_rate'])
+                              self.params['max_report_rate'], self.params['min_report_rate'],
+                              hold=time.monotonic() < self._hold_until)
 
     def _flush(self) -> None:
         """Send the waiting report if the link allows it now; else look again shortly."""
