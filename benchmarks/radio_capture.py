@@ -17,7 +17,7 @@ Where a robot's radio bytes go: a packet count of what leaves one interface, by 
 
 Run inside a host of the hosts harness while a team runs (root; no tcpdump needed):
 
-    sudo ip netns exec rthost<pid>x<n>-robot1 python3 benchmarks/radio_capture.py eth0 10
+    sudo ip netns exec rrhost<pid>x<n>-robot1 python3 benchmarks/radio_capture.py eth0 10
 
 It reads every outgoing frame of the interface for the given seconds (an AF_PACKET socket)
 and prints bytes/s by destination (address, UDP port) and by RTPS submessage: DATA by its
@@ -90,9 +90,9 @@ def main() -> int:
     print(f'{dev}, {seconds:g} s: frames by destination (count, bytes/s with headers)')
     for key, size in dst_bytes.most_common():
         print(f'  {key:24s} {by_dst[key]:6d} {size / seconds:9.0f}')
-    print('RTPS submessages (count, bytes/s of the submessage)')
+    print('RTPS submessages (count, bytes/s of the submessage, mean bytes)')
     for key, size in sub_bytes.most_common():
-        print(f'  {key:24s} {by_sub[key]:6d} {size / seconds:9.0f}')
+        print(f'  {key:24s} {by_sub[key]:6d} {size / seconds:9.0f} {size / by_sub[key]:7.1f}')
     return 0
 
 
