@@ -37,10 +37,10 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
-from region_tracking.core import strategies  # noqa: E402
 from region_tracking.core.density import direct_density  # noqa: E402
 from region_tracking.core.geometry import Pose2D  # noqa: E402
 from region_tracking.core.planner import PlannerConfig, RegionPlanner  # noqa: E402
+from region_tracking.core.strategy.paper_fields import peak  # noqa: E402
 from region_tracking.core.team import TeamState  # noqa: E402
 from region_tracking.core.urgency import urgency, utility  # noqa: E402
 
@@ -93,7 +93,7 @@ def direct_plan(planner: RegionPlanner, team: TeamState) -> tuple:
     u = urgency(d_t, d_r, planner.region.peak(), config.regularisation)
     me = view.positions[view.self_index]
     big_u = utility(u, planner.grid, me[0], me[1], config.cost_scale)
-    return planner.grid.centre(*strategies.global_max(big_u)), d_r, d_t
+    return planner.grid.centre(*peak(big_u)), d_r, d_t
 
 
 def timed(function, repeats: int) -> tuple[float, float, float]:

@@ -44,9 +44,6 @@
     cost_scale: 10.0
     # Urgency regularisation: u = Dt / (Dr + regularisation * R(0)). (range [0.0001, 100])
     regularisation: 0.05
-    # Longest local_gradient climb (and explore step) (>= grid_resolution). (m, range (0,
-    #   1000])
-    gradient_horizon: 5.0
     # Gaussian stamps are truncated at this many sigmas. (range [2, 10])
     gaussian_cutoff: 5.0
     # Lattice spacing of the patrol tour followed when there is nothing to track. (m, range
@@ -56,6 +53,9 @@
     #   only the cells in line of sight (the walls cut the disc or Gaussian of Eqs. 6-7).
     #   Off: the paper's regions. Without a map it has no effect.
     line_of_sight: false
+    # Longest local_gradient climb (and explore step) (>= grid_resolution). (m, range (0,
+    #   1000])
+    gradient_horizon: 5.0
     # acmommt: targets nearer than this repel the robot. (m, range [0, 1000])
     acmommt_do1: 1.0
     # acmommt: target attraction rises linearly from do1 to 1 at do2. (m, range (0, 1000])

@@ -22,8 +22,9 @@ import pytest
 from region_tracking.core.density import density, direct_density, rasterise, Region
 from region_tracking.core.geometry import Pose2D
 from region_tracking.core.grid import Grid
-from region_tracking.core.planner import Plan, PlannerConfig, RegionPlanner, STRATEGIES
-from region_tracking.core.strategies import limit_step, patrol_goal, patrol_tour
+from region_tracking.core.planner import (patrol_goal, patrol_tour, Plan, PlannerConfig,
+                                          RegionPlanner, STRATEGIES)
+from region_tracking.core.strategy.local_gradient import limit_step
 from region_tracking.core.team import merge_targets, TeamState
 from region_tracking.core.urgency import travel_cost, urgency
 

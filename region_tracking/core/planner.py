@@ -42,8 +42,10 @@ reading aid.)
 
 Nothing to track (no target known to global_max / local_gradient, none in view for
 cog_following): the robot explores along a closed patrol tour over the bounds (lattice of
-explore_spacing metres): the goal is the tour waypoint after the one nearest the robot (a
-step of at most gradient_horizon towards it for local_gradient), so it keeps sweeping.
+explore_spacing metres, :func:`patrol_tour`): the goal is the tour waypoint after the one
+nearest the robot (:func:`patrol_goal`; a step of at most gradient_horizon towards it for
+local_gradient). As the robot moves the goal only ever advances along the tour, so an idle
+robot sweeps the whole area and never stands still (nor dithers) for ever.
 The goal is always finite and inside the bounds; the same inputs give the same goal.
 """
 
@@ -55,7 +57,7 @@ from typing import Optional
 
 import numpy as np
 
-from region_tracking.core import strategies, strategy as registry
+from region_tracking.core import strategy as registry
 from region_tracking.core.density import density, POINT_MODELS, Region, REGION_MODELS
 from region_tracking.core.geometry import Pose2D
 from region_tracking.core.grid import FieldBuffers, Grid
@@ -67,7 +69,8 @@ from region_tracking.core.urgency import travel_cost, urgency, utility
 
 #: The planner's strategies, from the registry (region_tracking/core/strategy/__init__.py).
 STRATEGIES = registry.NAMES
-__all__ = ['MAX_CELLS', 'Plan', 'PlannerConfig', 'RegionPlanner', 'STRATEGIES']
+__all__ = ['MAX_CELLS', 'patrol_goal', 'patrol_tour', 'Plan', 'PlannerConfig', 'RegionPlanner',
+           'STRATEGIES']
 #: Largest grid the planner accepts (cells), so a typo in bounds cannot exhaust memory.
 MAX_CELLS = 25_000_000
 
@@ -115,9 +118,6 @@ class PlannerConfig:
                               low=0.1, high=1e4)
     regularisation: float = param(0.05, 'Urgency regularisation: u = Dt / (Dr + regularisation '
                                   '* R(0)).', low=1e-4, high=100.0)
-    gradient_horizon: float = param(5.0, 'Longest local_gradient climb (and explore step) '
-                                    '(>= grid_resolution).', unit='m', low=0.0, high=1000.0,
-                                    low_open=True)
     gaussian_cutoff: float = param(5.0, 'Gaussian stamps are truncated at this many sigmas.',
                                    low=2.0, high=10.0)
     explore_spacing: float = param(10.0, 'Lattice spacing of the patrol tour followed when '
@@ -138,9 +138,6 @@ class PlannerConfig:
         if self.region_radius < self.grid_resolution:
             raise ValueError(f'region_radius ({self.region_radius} m) must be at least '
                              f'grid_resolution ({self.grid_resolution} m)')
-        if self.gradient_horizon < self.grid_resolution:
-            raise ValueError(f'gradient_horizon ({self.gradient_horizon} m) must be at least '
-                             f'grid_resolution ({self.grid_resolution} m)')
         for strategy_class in registry.REGISTRY.values():
             strategy_class.validate_settings(self)
 
@@ -159,6 +156,35 @@ class PlannerConfig:
         return config
 
 
+def patrol_tour(grid: Grid, spacing: float) -> np.ndarray:
+    """
+    Return the (N, 2) waypoints of a closed tour over the bounds, about spacing m apart.
+
+    The lattice has an even number of rows (>= 2) and >= 2 columns; the tour runs the rows
+    as a serpentine from the top row down over columns 1.., then back up column 0, and
+    closes on its start: every lattice point once, consecutive points adjacent.
+    """
+    width, height = grid.xmax - grid.xmin, grid.ymax - grid.ymin
+    cols = max(2, int(round(width / spacing)))
+    rows = max(2, int(round(height / spacing)))
+    rows += rows % 2
+    xs = grid.xmin + (np.arange(cols) + 0.5) * width / cols
+    ys = grid.ymin + (np.arange(rows) + 0.5) * height / rows
+    tour: list[tuple[float, float]] = []
+    for k, row in enumerate(range(rows - 1, -1, -1)):
+        columns = range(1, cols) if k % 2 == 0 else range(cols - 1, 0, -1)
+        tour.extend((xs[c], ys[row]) for c in columns)
+    tour.extend((xs[0], ys[row]) for row in range(rows))
+    return np.array(tour, dtype=float)
+
+
+def patrol_goal(tour: np.ndarray, x: float, y: float) -> tuple[int, tuple[float, float]]:
+    """Return (index, waypoint) of the tour waypoint after the one nearest (x, y)."""
+    d2 = (tour[:, 0] - x) ** 2 + (tour[:, 1] - y) ** 2
+    index = (int(np.argmin(d2)) + 1) % len(tour)
+    return index, (float(tour[index, 0]), float(tour[index, 1]))
+
+
 class RegionPlanner:
     """The Region-based Approach for one robot: densities, urgency, utility, strategy."""
 
@@ -171,7 +197,7 @@ class RegionPlanner:
         self.fields = FieldBuffers(self.grid.shape)
         self.region = Region(config.region_model, float(config.region_radius),
                              float(config.region_sigma))
-        self.tour = strategies.patrol_tour(self.grid, float(config.explore_spacing))
+        self.tour = patrol_tour(self.grid, float(config.explore_spacing))
         #: The known map on this grid (set_map), or None: plan in open space.
         self.free_space: Optional[FreeSpace] = None
         #: (inputs, (u, Dr, Dt)) of the last urgency (see urgency()).
@@ -295,7 +321,7 @@ class RegionPlanner:
     # Shared by the strategies --------------------------------------------------------------
     def explore_goal(self, me: Pose2D, why: str) -> tuple:
         """Return (goal, reason) of the explore fall-back: the next patrol tour waypoint."""
-        index, goal = strategies.patrol_goal(self.tour, me.x, me.y)
+        index, goal = patrol_goal(self.tour, me.x, me.y)
         return goal, f'{why}: exploring, patrol waypoint {index + 1} of {len(self.tour)}'
 
     def goal_pose(self, me: Pose2D, goal: tuple) -> Pose2D:

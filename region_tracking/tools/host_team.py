@@ -41,6 +41,7 @@ import tempfile
 import time
 from typing import Optional, Sequence
 
+from region_tracking.core.strategy import DEFAULT as DEFAULT_STRATEGY
 from region_tracking.tools import hosts as hostlib
 from region_tracking.tools.processes import stop_process
 from region_tracking.tools.sim_team import robot_command, robot_names, sim_command
@@ -113,7 +114,7 @@ class HostTeam:
 
     def __init__(self, hosts: hostlib.Hosts, env: dict, log_dir: str,
                  static_peers: bool = False, robot_params: Sequence[str] = (),
-                 strategy: str = 'global_max', team_profile: Optional[str] = None,
+                 strategy: str = DEFAULT_STRATEGY, team_profile: Optional[str] = None,
                  targets: int = 12, seed: int = 3) -> None:
         self.hosts = hosts
         self.env = env
@@ -211,7 +212,7 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     parser.add_argument('--robots', type=int, default=3, help='team size (1..20)')
     parser.add_argument('--duration', type=float, default=60.0,
                         help='wall seconds to run once every robot heard every other')
-    parser.add_argument('--strategy', default='global_max')
+    parser.add_argument('--strategy', default=DEFAULT_STRATEGY)
     parser.add_argument('--static-peers', action='store_true',
                         help='ROS_STATIC_PEERS with every address a host can reach')
     parser.add_argument('--no-multicast', action='store_true',

@@ -283,7 +283,7 @@ def parse_args(argv: list[str]) -> argparse.Namespace:
     parser.add_argument('--targets', type=int, default=12, help='targets at start (>= 0)')
     parser.add_argument('--duration', type=float, default=120.0,
                         help='simulated seconds, counted once every robot is up')
-    parser.add_argument('--strategy', default='global_max', choices=STRATEGIES)
+    parser.add_argument('--strategy', default=STRATEGIES[0], choices=STRATEGIES)
     parser.add_argument('--seed', type=int, default=0, help='sim seed (same seed, same targets)')
     parser.add_argument('--real-time-factor', type=float, default=1.0,
                         help='simulated seconds per wall second')

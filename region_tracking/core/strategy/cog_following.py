@@ -17,8 +17,17 @@
 
 from __future__ import annotations
 
-from region_tracking.core import strategies
+import numpy as np
+
 from region_tracking.core.strategy.base import Context, Plan, Strategy
+
+
+def centre_of_targets(targets_xy: np.ndarray) -> tuple[float, float]:
+    """Return the mean of an (N >= 1, 2) array of targets."""
+    pts = np.asarray(targets_xy, dtype=float).reshape(-1, 2)
+    if len(pts) == 0:
+        raise ValueError('no targets to take the centre of')
+    return float(pts[:, 0].mean()), float(pts[:, 1].mean())
 
 
 class CogFollowing(Strategy):
@@ -35,7 +44,7 @@ class CogFollowing(Strategy):
         planner, view, me = ctx.planner, ctx.view, ctx.me
         own = view.own_targets_xy
         if len(own):
-            goal = planner.grid.clamp(*strategies.centre_of_targets(own))
+            goal = planner.grid.clamp(*centre_of_targets(own))
             return Plan(planner.goal_pose(me, goal), self.name,
                         f'centre of {len(own)} own target(s)', robots=1, targets=len(own))
         goal, reason = planner.explore_goal(me, 'no target in view')

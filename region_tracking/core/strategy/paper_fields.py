@@ -16,16 +16,23 @@
 """
 The paper's fields for a strategy: urgency (Eq. 10) and utility (Eq. 11) of a Context.
 
-Shared by the strategies that choose their goal on the utility (Global Max, Local Gradient),
-so none of them borrows from another.
+Shared by the strategies that choose their goal on the utility (Global Max, Local Gradient,
+Region Plus), so none of them borrows from another. :func:`peak` is Eq. 13: the utility's
+peak, the first cell in row-major order on ties (deterministic, never at random).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from region_tracking.core import strategies
 from region_tracking.core.strategy.base import Context, Plan
+
+
+def peak(utility_field: np.ndarray) -> tuple[int, int]:
+    """Return the (row, col) of the largest utility (Eq. 13), the first one on ties."""
+    flat = int(np.argmax(utility_field))
+    row, col = divmod(flat, utility_field.shape[1])
+    return row, col
 
 
 def utility_plan(ctx: Context, name: str) -> tuple[Plan, np.ndarray, tuple[int, int]]:
@@ -42,9 +49,9 @@ def utility_plan(ctx: Context, name: str) -> tuple[Plan, np.ndarray, tuple[int, 
     plan = Plan(goal=me, strategy=name, reason='', urgency=u, utility=big_u,
                 robots=len(view.names), targets=len(view.targets_xy),
                 robot_density=d_r, target_density=d_t)
-    peak = strategies.global_max(big_u)
-    if len(view.targets_xy) == 0 or not big_u[peak] > 0.0:
+    top = peak(big_u)
+    if len(view.targets_xy) == 0 or not big_u[top] > 0.0:
         goal, plan.reason = planner.explore_goal(me, 'no targets known')
         plan.exploring = True
         plan.goal = planner.goal_pose(me, goal)
-    return plan, big_u, peak
+    return plan, big_u, top

@@ -61,12 +61,12 @@ from typing import Optional
 
 import numpy as np
 
-from region_tracking.core import strategies
 from region_tracking.core.density import density, Region
 from region_tracking.core.grid import Grid
 from region_tracking.core.params import param
 from region_tracking.core.sensing import sensing_range_field
 from region_tracking.core.strategy.base import Context, Plan, Strategy
+from region_tracking.core.strategy.paper_fields import peak
 from region_tracking.core.team import TeamView
 from region_tracking.core.urgency import travel_cost, urgency, utility
 
@@ -199,7 +199,7 @@ def place_team(grid: Grid, target_field: np.ndarray, robot_fields: list, goal_fi
             else:
                 big_u = np.divide(u, travel_cost(distances[k], cost_scale))
                 big_u[~np.isfinite(distances[k])] = 0.0
-            cell = strategies.global_max(big_u)
+            cell = peak(big_u)
             value = float(big_u[cell])
             if best is None or value > best[2]:
                 best = (k, cell, value, u, big_u)
@@ -282,7 +282,7 @@ class RegionPlus(Strategy):
                     region.peak(), cfg.regularisation, cfg.cost_scale, distances)
                 plan.reason = f'own place in the team placement ({lost} lost target(s) kept)'
             else:
-                goal = grid.centre(*strategies.global_max(big_u))
+                goal = grid.centre(*peak(big_u))
                 plan.reason = f'peak of utility ({lost} lost target(s) kept)'
             if len(view.targets_xy) == 0 and lost == 0:
                 plan.exploring = True
