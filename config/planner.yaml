@@ -7,7 +7,8 @@
   ros__parameters:
     # Motion strategy (the registry in region_tracking/core/strategy/ lists and describes
     #   them). The sim-only oracle is refused. (one of [global_max, local_gradient,
-    #   acmommt, region_plus, cog_following, horizon_cover])
+    #   acmommt, region_plus, cog_following, horizon_cover, voronoi, greedy_primitives,
+    #   kolling_carpin])
     strategy: global_max
     # Robot position model: delta (Eq. 2) or gaussian (Eq. 3, from the pose covariance).
     #   (one of [delta, gaussian])
@@ -140,6 +141,30 @@
     # horizon_cover: unseen space reaches the full worth after this long. (s, range (0,
     #   3600])
     cover_explore_tau: 60.0
+    # voronoi: detection probability: a watched cell keeps 1 - this of its mass each plan.
+    #   (range [0, 1])
+    voronoi_detection: 0.9
+    # voronoi: mass of long-unseen space, targets per sensing disc (the PHD birth). (range
+    #   [0, 100])
+    voronoi_prior_weight: 0.05
+    # voronoi: unseen space regains the prior mass over this long. (s, range (0, 3600])
+    voronoi_prior_tau: 60.0
+    # voronoi: limited-range cells: the centroid of the own cell within this many sensing
+    #   ranges (the whole cell when that part holds no mass). (range (0, 1000])
+    voronoi_reach: 2.0
+    # greedy_primitives: headings of the drive primitives (and stay). (range [1, 64])
+    greedy_headings: 8
+    # greedy_primitives: length of a primitive (targets are counted at its end). (s, range
+    #   [0.1, 60])
+    greedy_duration: 3.0
+    # greedy_primitives: top speed of every robot. (m/s, range (0, 20])
+    greedy_robot_speed: 1.0
+    # kolling_carpin: a tracked target farther than this fraction of the sensing range is
+    #   about to escape (a help request). (range (0, 1])
+    kc_escape: 0.75
+    # kolling_carpin: a robot that lost its last target searches where it saw it for this
+    #   long (0 = off). (s, range [0, 600])
+    kc_search: 10.0
     # Least rate of planning and of goal_pose (it also plans when new team information
     #   arrives, up to max_replan_rate). (Hz, range [0.01, 100])
     update_rate: 2.0

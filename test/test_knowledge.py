@@ -27,10 +27,12 @@ def _fig3(duration):
 def test_probe_is_called_once_per_plan_period_with_the_planner():
     calls = []
     run_once(_fig3(10.0), 'horizon_cover', math.inf, 3,
-             probe=lambda now, poses, targets, planner: calls.append(
-                 (now, poses.shape, targets.shape, planner.strategy.name)))
+             probe=lambda now, poses, targets, planner, plans: calls.append(
+                 (now, poses.shape, targets.shape, planner.strategy.name, plans)))
     assert [c[0] for c in calls] == [float(t) for t in range(10)]
     assert all(c[1] == (3, 3) and c[2] == (12, 2) and c[3] == 'horizon_cover' for c in calls)
+    assert all(len(c[4]) == 3 and all(p.strategy == 'horizon_cover' for p in c[4])
+               for c in calls)
 
 
 def test_a_team_knows_at_least_what_it_observes():

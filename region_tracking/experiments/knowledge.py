@@ -54,7 +54,8 @@ class KnowledgeProbe:
         self.observed: list[float] = []
         self.known: list[float] = []
 
-    def __call__(self, now: float, poses: np.ndarray, targets: np.ndarray, planner) -> None:
+    def __call__(self, now: float, poses: np.ndarray, targets: np.ndarray, planner,
+                 plans: Optional[list] = None) -> None:
         """Record one plan period (the runner's probe)."""
         if not len(targets):
             return

@@ -94,8 +94,9 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
     the team reports between robots (loss, delay, partitions; a report counts from its
     arrival, as the planner node stamps reports on receipt); None = every report at once.
     probe, when given, is called once per plan period after the plans as probe(now, robot
-    poses (M, 3), true targets (N, 2), planner), for diagnostics that read the strategy's
-    state (experiments/knowledge.py).
+    poses (M, 3), true targets (N, 2), planner, plans), plans being this period's Plan of
+    each robot in order (None for a centralised planner), for diagnostics that read the
+    strategy's state (experiments/knowledge.py, experiments/diagnose.py).
     """
     start = time.perf_counter()
     world = build_world(scenario, seed)
@@ -176,13 +177,15 @@ def run_once(scenario: Scenario, strategy: str, comm_range: float, seed: int,
                     np.zeros_like(targets)
                 goals = central.plan(poses[:, :2], targets, velocity, now)
                 plans += len(names)
+            period_plans: list = [None] * len(names)
             for i, name in enumerate(names if central is None else ()):
                 plan = planner.plan(name, teams[name], now)
                 goals[i] = (plan.goal.x, plan.goal.y)
                 plans += 1
                 exploring += plan.exploring
+                period_plans[i] = plan
             if probe is not None:
-                probe(now, poses, targets, planner)
+                probe(now, poses, targets, planner, period_plans)
             if trace is not None:
                 trace.append({'time': now, 'robots': poses.copy(), 'goals': goals.copy(),
                               'targets': targets.copy(),

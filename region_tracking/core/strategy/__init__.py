@@ -43,6 +43,9 @@ ENTRIES = (
     'region_plus',
     'cog_following',
     'horizon_cover',
+    'voronoi',
+    'greedy_primitives',
+    'kolling_carpin',
 )
 
 REGISTRY: dict[str, type[Strategy]] = {}

@@ -71,6 +71,7 @@ from region_tracking.core.occupancy import PathTravel
 from region_tracking.core.params import param
 from region_tracking.core.sensing import sensing_range_field
 from region_tracking.core.strategy.base import Context, Plan, Strategy
+from region_tracking.core.tracks import GATE, match_velocities
 
 
 @dataclass(frozen=True)
@@ -132,12 +133,6 @@ class HorizonCoverConfig:
                              switch_margin=self.commitment, tail=self.tail)
 
 
-#: Largest speed a track may have (m/s); faster = a wrong association.
-MAX_TARGET_SPEED = 3.0
-#: Gate (m) for matching a report to a predicted track, plus MAX_TARGET_SPEED * dt.
-GATE = 1.0
-
-
 @dataclass
 class Memory:
     """What one robot remembers between plans."""
@@ -185,22 +180,7 @@ class HorizonCover(Strategy):
             mem.xy, mem.v, mem.stamp = np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0)
         dt_all = now - mem.stamp
         predicted = mem.predicted(now, s.velocity)
-        used = np.zeros(len(predicted), dtype=bool)
-        new_v = np.zeros_like(current)
-        for i, xy in enumerate(current):
-            if len(predicted) == 0:
-                break
-            d = np.hypot(*(predicted - xy).T)
-            d[used] = np.inf
-            j = int(np.argmin(d))
-            dt = max(dt_all[j], 1e-3)
-            if d[j] <= GATE + MAX_TARGET_SPEED * min(dt, 2.0):
-                used[j] = True
-                raw = (xy - mem.xy[j]) / dt
-                speed = float(np.hypot(*raw))
-                if speed > MAX_TARGET_SPEED:
-                    raw = raw * (MAX_TARGET_SPEED / speed)
-                new_v[i] = 0.5 * raw + 0.5 * mem.v[j] if dt < 5.0 else raw
+        new_v, used = match_velocities(current, mem.xy, mem.v, mem.stamp, now, s.velocity)
         keep = ~used
         age = dt_all
         if s.memory > 0.0:
