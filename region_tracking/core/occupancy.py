@@ -144,16 +144,19 @@ class FreeSpace:
         """
         return self.shortest_paths(x, y)[0]
 
-    def shortest_paths(self, x: float, y: float) -> tuple[np.ndarray, np.ndarray]:
+    def shortest_paths(self, x: float, y: float,
+                       limit: float = math.inf) -> tuple[np.ndarray, np.ndarray]:
         """
         Return (distance, predecessor) of the shortest free-space paths from (x, y).
 
         distance is :meth:`geodesic_distance` (shape grid.shape); predecessor (shape
         grid.shape, flat cell indices) is the previous cell on the path to each cell, -9999
         at the start cell and where no path exists (scipy's convention). One Dijkstra (the
-        last TREE_CACHE start points are remembered); both arrays are read-only.
+        last TREE_CACHE start points are remembered); both arrays are read-only. limit (m):
+        a bounded search: cells whose path from the start cell is longer are ``inf`` (the
+        rest exactly as unbounded); far cheaper for short moves on a large map.
         """
-        key = (float(x), float(y))
+        key = (float(x), float(y), float(limit))
         cached = self._trees.get(key)
         if cached is None:
             cached = self._trees[key] = self._shortest_paths(*key)
@@ -161,7 +164,8 @@ class FreeSpace:
                 del self._trees[next(iter(self._trees))]
         return cached
 
-    def _shortest_paths(self, x: float, y: float) -> tuple[np.ndarray, np.ndarray]:
+    def _shortest_paths(self, x: float, y: float,
+                        limit: float = math.inf) -> tuple[np.ndarray, np.ndarray]:
         start = self.nearest_free(x, y)
         out = np.full(self.grid.shape, math.inf)
         if start is None:
@@ -173,7 +177,7 @@ class FreeSpace:
         cx, cy = self.grid.centre(row, col)
         source = row * self.grid.nx + col
         dist, pred = dijkstra(self._graph, directed=False, indices=source,
-                              return_predecessors=True)
+                              return_predecessors=True, limit=limit)
         out = dist.reshape(self.grid.shape) + math.hypot(cx - x, cy - y)
         out[self.occupied] = math.inf
         pred = pred.reshape(self.grid.shape)
@@ -271,15 +275,22 @@ class PathTravel:
     line_of_sight: the sensors do not see through walls; :attr:`sees` (``FreeSpace.clear``)
     then tells which (robot position, target) pairs a wall hides (the team planner uses it);
     otherwise it is None and a robot is taken to see every target within range.
+
+    limits (M,), optional: robot m is expected to be asked only for points whose paths are
+    at most limits[m] m long (a teammate kept near where it is): its search is bounded there,
+    and redone unbounded the first time a point beyond it is asked for, so the answers are
+    always those of the unbounded search.
     """
 
     def __init__(self, space: FreeSpace, robots_xy: np.ndarray,
-                 line_of_sight: bool = False) -> None:
+                 line_of_sight: bool = False, limits: Optional[np.ndarray] = None) -> None:
         """Keep the robots (robots_xy (M, 2)); each one's shortest paths on first use."""
         self.space = space
         self.sees = space.clear if line_of_sight else None
         self.robots = np.asarray(robots_xy, dtype=float).reshape(-1, 2)
         grid = space.grid
+        self.limits = (np.full(len(self.robots), math.inf) if limits is None
+                       else np.array(limits, dtype=float).reshape(len(self.robots)))
         self._trees: list = [None] * len(self.robots)
         self._chain: list = [None] * len(self.robots)
         self._cx = np.tile(grid.xs(), grid.ny)
@@ -288,9 +299,19 @@ class PathTravel:
     def _tree(self, m: int) -> tuple[np.ndarray, np.ndarray]:
         """Return robot m's (distance, predecessor), flat; one Dijkstra the first time."""
         if self._trees[m] is None:
-            dist, pred = self.space.shortest_paths(*(float(c) for c in self.robots[m]))
+            dist, pred = self.space.shortest_paths(*(float(c) for c in self.robots[m]),
+                                                   limit=float(self.limits[m]))
             self._trees[m] = (dist.ravel(), pred.ravel())
         return self._trees[m]
+
+    def _unbounded_for(self, m: int, cells: np.ndarray) -> None:
+        """Redo robot m's search unbounded when a bounded one does not reach some cell."""
+        if math.isinf(self.limits[m]):
+            return
+        if not np.isfinite(self._tree(m)[0][cells]).all():
+            self.limits[m] = math.inf
+            self._trees[m] = None
+            self._chain[m] = None
 
     def _chains(self, m: int) -> tuple:
         """
@@ -335,6 +356,8 @@ class PathTravel:
         rows = self._rows(rows)
         pts = np.asarray(points, dtype=float).reshape(-1, 2)
         cells = self._cells(pts)
+        for m in rows:
+            self._unbounded_for(int(m), cells)
         last = np.hypot(pts[:, 0] - self._cx[cells], pts[:, 1] - self._cy[cells])
         out = np.array([self._tree(int(m))[0][cells] + last for m in rows]).reshape(
             len(rows), -1)

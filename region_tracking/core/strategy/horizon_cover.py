@@ -298,7 +298,13 @@ class HorizonCover(Strategy):
         # shortest free-space path (one Dijkstra each), and no goal falls in a wall
         travel = None
         if planner.free_space is not None:
-            travel = PathTravel(planner.free_space, robots_xy, s.line_of_sight)
+            # a robot kept at its goal (not re-planned) is asked only for the path to that
+            # goal, close by: a bounded search there (exact; redone unbounded if too short)
+            hop = np.hypot(*(np.where(np.isfinite(previous), previous, robots_xy)
+                             - robots_xy).T)
+            limits = np.where(active_m, math.inf,
+                              3.0 * hop + 4.0 * planner.grid.resolution)
+            travel = PathTravel(planner.free_space, robots_xy, s.line_of_sight, limits)
         bonus = (self._bonus(mem, planner.grid, positions, now, robots_xy, travel)
                  if s.explore else None)
         live = weights > 0.0
