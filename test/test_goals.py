@@ -61,3 +61,24 @@ def test_the_table_pairs_the_seeds_and_reports_the_bound_ratio(tmp_path):
     assert cells[1] == '5..6 (2)'
     assert cells[5].startswith(f'{sum(hc) / 2 - sum(gm) / 2:+.1f} ± ')
     assert cells[6] == f'{sum(hc) / sum(gm):.3f}'
+
+
+def test_the_league_pairs_every_strategy_and_reuses_a_silent_one(tmp_path):
+    scenario = scen.load('fig3', {'duration': 20.0})
+    rows = goals.run_block(scenario, [5, 6], [math.inf, 8.0], 'horizon_cover',
+                           ['global_max', 'cog_following'], str(tmp_path), False)
+    cog = {r['comm_range']: r for r in rows
+           if r['strategy'] == 'cog_following' and r['seed'] == '5'}
+    assert cog['8']['observation'] == cog['inf']['observation']      # one run, both ranges
+    assert float(cog['8']['wall_time']) == 0.0
+    text = goals.league(rows, [math.inf, 8.0], 'horizon_cover', ['global_max', 'cog_following'])
+    lines = [line for line in text.splitlines() if line.startswith('| ')]
+    verdicts = [line for line in lines if '**verdict**' in line]
+    assert len(verdicts) == 2 and all('of 2' in line for line in verdicts)
+    hc = [float(r['observation']) for r in rows
+          if r['strategy'] == 'horizon_cover' and r['comm_range'] == '8']
+    gm = [float(r['observation']) for r in rows
+          if r['strategy'] == 'global_max' and r['comm_range'] == '8']
+    row = next(line for line in lines if '| global_max |' in line and lines.index(line) > 4)
+    assert f'{(sum(hc) - sum(gm)) / 2:+.1f} ± ' in row
+    assert f'{sum(hc) / sum(gm):.3f}' in row

@@ -59,6 +59,14 @@ class HorizonConfig:
     switch_margin: float = 0.05
     tail: float = 0.0          # s beyond the horizon, in steps of tail_step (far targets)
     tail_step: float = 5.0
+    #: Prediction uncertainty (0 = exact predictions: a target is seen or not). > 0: a
+    #: target predicted t s ahead is somewhere around its prediction with a spread of
+    #: sigma0 + uncertainty * speed * t (m; speed: its own, at least the mean of the
+    #: targets'), and counts as seen with the probability that it lies within
+    #: cover_radius; the team's worth is then the expected count (a target two robots may
+    #: see counts 1 - (1 - p1) (1 - p2)).
+    uncertainty: float = 0.0
+    sigma0: float = 0.0
 
     def times(self) -> np.ndarray:
         """Return the prediction instants (s from now): step .. horizon, then the tail."""
@@ -118,9 +126,13 @@ def candidates(robots_xy: np.ndarray, targets_xy: np.ndarray, targets_v: np.ndar
 
 def coverage(robots_xy: np.ndarray, speeds: np.ndarray, cand: np.ndarray, pred: np.ndarray,
              times: np.ndarray, radius: float, travel=None,
-             rows: Optional[np.ndarray] = None) -> np.ndarray:
+             rows: Optional[np.ndarray] = None,
+             sigma: Optional[np.ndarray] = None) -> np.ndarray:
     """
     Return cov (M, K, H, N): robot m driving to candidate k sees target n at step h.
+
+    sigma (H, N), optional: the spread of each prediction (m); cov is then the probability
+    (float) that the target is within radius (see :func:`seen_probability`), else a bool.
 
     Without travel, robots drive in a straight line; travel (e.g. a
     :class:`~region_tracking.core.occupancy.PathTravel` from these robots) gives their
@@ -131,11 +143,11 @@ def coverage(robots_xy: np.ndarray, speeds: np.ndarray, cand: np.ndarray, pred: 
     if travel is not None:
         reach = np.asarray(speeds, dtype=float).reshape(-1, 1) * times[None, :]
         pos = travel.positions(cand, reach, rows)
-        cov = _within(pos, pred, radius)
+        cov = _within(pos, pred, radius, sigma)
         sees = getattr(travel, 'sees', None)
         if sees is not None:                  # walls hide targets: keep the pairs in sight
             m, k, h, n = np.nonzero(cov)
-            cov[m, k, h, n] = sees(pos[m, k, h], pred[h, n])
+            cov[m, k, h, n] = cov[m, k, h, n] * sees(pos[m, k, h], pred[h, n])
         return cov
     robots = np.asarray(robots_xy, dtype=float).reshape(-1, 1, 1, 2)
     delta = cand[None, :, None, :] - robots                       # (M, K, 1, 2)
@@ -143,14 +155,29 @@ def coverage(robots_xy: np.ndarray, speeds: np.ndarray, cand: np.ndarray, pred: 
     reach = np.asarray(speeds, dtype=float).reshape(-1, 1, 1, 1) * times[None, None, :, None]
     frac = np.minimum(1.0, reach / np.maximum(dist, 1e-9))        # (M, K, H, 1)
     pos = robots + frac * delta                                   # (M, K, H, 2)
-    return _within(pos, pred, radius)
+    return _within(pos, pred, radius, sigma)
 
 
-def _within(pos: np.ndarray, pred: np.ndarray, radius: float) -> np.ndarray:
-    """Return (M, K, H, N): position pos[m, k, h] within radius of target n at step h."""
+def seen_probability(distance: np.ndarray, radius: float, sigma: np.ndarray) -> np.ndarray:
+    """
+    Return the probability that a target predicted distance m away is within radius.
+
+    The target lies around its prediction with a spread sigma (m); the probability falls
+    linearly from 1 at radius - 1.25 sigma to 0 at radius + 1.25 sigma (the slope of a
+    Gaussian's edge at radius), and is exactly the step d <= radius for sigma 0.
+    """
+    width = 1.25 * np.maximum(sigma, 1e-9)
+    return np.clip(0.5 + (radius - distance) / (2.0 * width), 0.0, 1.0)
+
+
+def _within(pos: np.ndarray, pred: np.ndarray, radius: float,
+            sigma: Optional[np.ndarray] = None) -> np.ndarray:
+    """Return (M, K, H, N): pos[m, k, h] within radius of target n at step h (see sigma)."""
     dx = pos[:, :, :, None, 0] - pred[None, None, :, :, 0]
     dy = pos[:, :, :, None, 1] - pred[None, None, :, :, 1]
-    return dx * dx + dy * dy <= radius * radius
+    if sigma is None:
+        return dx * dx + dy * dy <= radius * radius
+    return seen_probability(np.sqrt(dx * dx + dy * dy), radius, sigma[None, None, :, :])
 
 
 def plan_team(robots_xy: np.ndarray, speeds: np.ndarray, targets_xy: np.ndarray,
@@ -200,11 +227,16 @@ def plan_team(robots_xy: np.ndarray, speeds: np.ndarray, targets_xy: np.ndarray,
         keep[finite] = m_count + np.arange(len(finite))
     # what each robot would see: every candidate for the movable robots, only the goal they
     # keep for the fixed ones (they never choose)
+    sigma = None
+    if config.uncertainty > 0.0 and len(xy):
+        speed = np.hypot(vel[:, 0], vel[:, 1])
+        floor = np.maximum(speed, float(speed.mean()))
+        sigma = config.sigma0 + config.uncertainty * times[:, None] * floor[None, :]
     cov = coverage(robots[moving], np.asarray(speeds, dtype=float)[moving], cand, pred, times,
-                   config.cover_radius, travel, moving)
+                   config.cover_radius, travel, moving, sigma)
     fixed_cov = {int(j): coverage(robots[j:j + 1], np.asarray(speeds, dtype=float)[j:j + 1],
                                   cand[keep[j]:keep[j] + 1], pred, times, config.cover_radius,
-                                  travel, np.array([j]))[0, 0]
+                                  travel, np.array([j]), sigma)[0, 0]
                  for j in np.flatnonzero(~movable)}
     row_of = {int(m): r for r, m in enumerate(moving)}
     extra_worth = np.zeros((len(moving), k_count))
@@ -223,15 +255,25 @@ def plan_team(robots_xy: np.ndarray, speeds: np.ndarray, targets_xy: np.ndarray,
 
     def score_with(m: int, others: np.ndarray) -> np.ndarray:
         # worth of the union = worth of the others + worth of what only m would add
+        r = row_of[m]
+        if sigma is not None:           # others: the probability nobody else sees each
+            missed = others.ravel()
+            base = float(worth_flat @ (1.0 - missed))
+            return base + flat[r] @ (worth_flat * missed) + extra_worth[r]
         seen = others.ravel()
         base = float(worth_flat[seen].sum())
-        r = row_of[m]
         return base + flat[r] @ np.where(seen, 0.0, worth_flat) + extra_worth[r]
 
     def sees(j: int, k: int) -> np.ndarray:
         return fixed_cov[j] if j in fixed_cov else cov[row_of[j], k]
 
     def others_of(m: int, picks: np.ndarray, placed: np.ndarray) -> np.ndarray:
+        if sigma is not None:
+            missed = np.ones((len(times), len(xy)))
+            for j in np.flatnonzero(placed):
+                if j != m:
+                    missed *= 1.0 - sees(int(j), picks[j])
+            return missed
         seen = np.zeros((len(times), len(xy)), dtype=bool)
         for j in np.flatnonzero(placed):
             if j != m:

@@ -28,7 +28,10 @@ appended to ``runs.csv`` at once and skipped when the command is run again (resu
 ``table.md`` is rewritten after each seed: per range mean ± sd of every strategy, the
 candidate's paired differences to each baseline (mean ± se over the seeds), its ratio to the
 first baseline and to the bound, and the knowledge diagnostic (known / bound,
-observed / known).
+observed / known); ``league.md`` beside it has one row per range and strategy (mean ± sd,
+the candidate's paired difference, whether it exceeds two standard errors, the ratio) and
+per range the verdict against the best other strategy. The candidate defaults to the
+planner's default strategy, the baselines to every other strategy of the registry.
 """
 
 from __future__ import annotations
@@ -42,6 +45,7 @@ from typing import Optional
 
 import numpy as np
 
+from region_tracking.core import strategy as registry
 from region_tracking.experiments import scenario as scen
 from region_tracking.experiments.knowledge import KnowledgeProbe
 from region_tracking.experiments.runner import run_once
@@ -67,7 +71,9 @@ def run_block(scenario: scen.Scenario, seeds: list, ranges: list, candidate: str
     """
     Run what runs.csv in out does not hold yet; return every row.
 
-    The upper bound runs (when bound) on the first bound_runs seeds (None: every seed).
+    The upper bound runs (when bound) on the first bound_runs seeds (None: every seed). A
+    strategy that uses no teammate's message (``communicates`` False, e.g. COG Following)
+    runs at the first range only; its row stands for the other ranges (the same run).
     """
     os.makedirs(out, exist_ok=True)
     path = os.path.join(out, 'runs.csv')
@@ -78,7 +84,8 @@ def run_block(scenario: scen.Scenario, seeds: list, ranges: list, candidate: str
     writer = csv.DictWriter(handle, fieldnames=FIELDS)
     if new_file:
         writer.writeheader()
-    hc_based = scenario.planner_config(candidate, math.inf).strategy == 'horizon_cover'
+    knows = hasattr(registry.get(scenario.planner_config(candidate, math.inf).strategy),
+                    'tracks')
     with handle:
         for index, seed in enumerate(seeds):
             jobs = [(s, r) for r in ranges for s in [candidate] + list(baselines)]
@@ -88,21 +95,35 @@ def run_block(scenario: scen.Scenario, seeds: list, ranges: list, candidate: str
                 label = scen.range_label(comm)
                 if (strategy, str(label), seed) in done:
                     continue
-                probe = (KnowledgeProbe(scenario.sensor_model().max_range)
-                         if strategy == candidate and hc_based else None)
-                result = run_once(scenario, strategy, comm, seed, probe=probe)
-                row = {'strategy': strategy, 'comm_range': label, 'seed': seed,
-                       'observation': round(result.observation, 4),
-                       'observed': (round(100.0 * float(np.mean(probe.observed)), 4)
-                                    if probe and probe.observed else ''),
-                       'known': (round(100.0 * float(np.mean(probe.known)), 4)
-                                 if probe and probe.known else ''),
-                       'wall_time': round(result.wall_time, 2)}
+                first = scen.range_label(ranges[0])
+                if not _communicates(scenario, strategy) and (
+                        strategy, str(first), seed) in done and label != first:
+                    same = next(r for r in rows if _key(r) == (strategy, str(first), seed))
+                    row = {**same, 'comm_range': label, 'wall_time': 0.0}
+                else:
+                    probe = (KnowledgeProbe(scenario.sensor_model().max_range)
+                             if strategy == candidate and knows else None)
+                    result = run_once(scenario, strategy, comm, seed, probe=probe)
+                    row = {'strategy': strategy, 'comm_range': label, 'seed': seed,
+                           'observation': round(result.observation, 4),
+                           'observed': (round(100.0 * float(np.mean(probe.observed)), 4)
+                                        if probe and probe.observed else ''),
+                           'known': (round(100.0 * float(np.mean(probe.known)), 4)
+                                     if probe and probe.known else ''),
+                           'wall_time': round(result.wall_time, 2)}
+                done.add((strategy, str(label), seed))
                 writer.writerow(row)
                 handle.flush()
                 rows.append({k: str(v) for k, v in row.items()})
             write_table(scenario, rows, ranges, candidate, baselines, out)
     return rows
+
+
+def _communicates(scenario: scen.Scenario, strategy: str) -> bool:
+    """Return whether strategy's runs depend on the radio range (central planners: no)."""
+    if strategy in scen.SIM_STRATEGIES:
+        return False
+    return registry.get(scenario.planner_config(strategy, math.inf).strategy).communicates
 
 
 def _value(rows: list, strategy: str, label, seed: int,
@@ -166,14 +187,60 @@ def table(rows: list, ranges: list, candidate: str, baselines: list) -> str:
     return '\n'.join(lines) + '\n'
 
 
+def league(rows: list, ranges: list, candidate: str, baselines: list) -> str:
+    """
+    Return the Markdown league table: per range, one row per strategy, and the verdict.
+
+    Seeds where every strategy of a range finished are paired; the verdict row says whether
+    the candidate is ahead of every other strategy by more than two standard errors of the
+    paired difference, and its ratio to the best other strategy's mean.
+    """
+    seeds = sorted({int(r['seed']) for r in rows})
+    lines = ['| radio range | strategy | Observation % (mean ± sd) | '
+             f'{candidate} − it (mean ± se) | > 2 se | {candidate} / it |',
+             '|---|---|---|---|---|---|']
+    names = [candidate] + [b for b in baselines if b != candidate]
+    for comm in ranges:
+        label = scen.range_label(comm)
+        radio = 'unlimited' if math.isinf(comm) else f'{label} m'
+        full = [s for s in seeds if all(_value(rows, n, label, s) is not None for n in names)]
+        if not full:
+            continue
+        obs = {n: np.array([_value(rows, n, label, s) for s in full]) for n in names}
+        ahead = []
+        for n in names:
+            sd = float(np.std(obs[n], ddof=1)) if len(full) > 1 else 0.0
+            cells = [radio if n == candidate else '', n, f'{np.mean(obs[n]):.1f} ± {sd:.1f}']
+            if n == candidate:
+                cells += [f'({len(full)} seeds {full[0]}..{full[-1]})', '', '']
+            else:
+                d = obs[candidate] - obs[n]
+                se = float(np.std(d, ddof=1) / math.sqrt(len(d))) if len(d) > 1 else math.nan
+                ok = bool(np.mean(d) > 2.0 * se)
+                ahead.append(ok)
+                cells += [f'{np.mean(d):+.1f} ± {se:.1f}', 'yes' if ok else '**no**',
+                          f'{np.mean(obs[candidate]) / np.mean(obs[n]):.3f}']
+            lines.append('| ' + ' | '.join(cells) + ' |')
+        others = [n for n in names if n != candidate]
+        if others:
+            best = max(others, key=lambda n: float(np.mean(obs[n])))
+            ratio = float(np.mean(obs[candidate]) / np.mean(obs[best]))
+            lines.append(f'| | **verdict** | best other: {best} | '
+                         f'ahead of {sum(ahead)} of {len(ahead)} | '
+                         f'{"**all**" if all(ahead) else "not all"} | {ratio:.3f} |')
+    return '\n'.join(lines) + '\n'
+
+
 def write_table(scenario: scen.Scenario, rows: list, ranges: list, candidate: str,
                 baselines: list, out: str) -> str:
-    """Write table.md (a title line and :func:`table`) to out; return its text."""
-    text = (f'{scenario.name}: {scenario.description}; {scenario.duration:.0f} s runs; '
-            f'Observation % (mean ± sd), paired differences mean ± se over the seeds\n\n'
-            + table(rows, ranges, candidate, baselines))
+    """Write table.md (a title line and :func:`table`) and league.md to out; return table.md."""
+    title = (f'{scenario.name}: {scenario.description}; {scenario.duration:.0f} s runs; '
+             f'Observation % (mean ± sd), paired differences mean ± se over the seeds\n\n')
+    text = title + table(rows, ranges, candidate, baselines)
     with open(os.path.join(out, 'table.md'), 'w', encoding='utf-8') as handle:
         handle.write(text)
+    with open(os.path.join(out, 'league.md'), 'w', encoding='utf-8') as handle:
+        handle.write(title + league(rows, ranges, candidate, baselines))
     return text
 
 
@@ -185,8 +252,11 @@ def main(argv: Optional[list] = None) -> int:
     parser.add_argument('--runs', type=int, default=10)
     parser.add_argument('--duration', type=float, default=None)
     parser.add_argument('--comm-ranges', nargs='+', default=['inf', '8'])
-    parser.add_argument('--candidate', default='horizon_cover')
-    parser.add_argument('--baselines', nargs='+', default=['global_max', 'acmommt'])
+    parser.add_argument('--candidate', default=registry.DEFAULT,
+                        help='a strategy or a variant of the scenario (default: the '
+                             "planner's default)")
+    parser.add_argument('--baselines', nargs='+', default=None,
+                        help='default: every other strategy of the registry')
     parser.add_argument('--no-bound', action='store_true', help='skip the upper bound')
     parser.add_argument('--bound-runs', type=int, default=None,
                         help='run the upper bound on the first N seeds only')
@@ -196,10 +266,12 @@ def main(argv: Optional[list] = None) -> int:
     scenario = scen.load(args.scenario, overrides)
     ranges = [scen.parse_range(r) for r in args.comm_ranges]
     seeds = list(range(args.seed, args.seed + args.runs))
-    rows = run_block(scenario, seeds, ranges, args.candidate, args.baselines, args.out,
+    baselines = args.baselines or [n for n in registry.NAMES if n != args.candidate]
+    rows = run_block(scenario, seeds, ranges, args.candidate, baselines, args.out,
                      not args.no_bound, args.bound_runs)
-    print(write_table(scenario, rows, ranges, args.candidate, args.baselines, args.out),
-          end='')
+    write_table(scenario, rows, ranges, args.candidate, baselines, args.out)
+    with open(os.path.join(args.out, 'league.md'), encoding='utf-8') as handle:
+        print(handle.read(), end='')
     return 0
 
 

@@ -123,6 +123,10 @@ class HorizonCoverConfig:
     explore_tau: float = param(60.0, 'horizon_cover: unseen space reaches the full worth '
                                'after this long.', unit='s', low=0.0, low_open=True,
                                high=3600.0)
+    uncertainty: float = param(0.0, 'horizon_cover: spread of a prediction t s ahead, per '
+                               'm/s of the target and s (0 = exact predictions); a target '
+                               'counts with the probability that it is within the cover '
+                               'radius.', low=0.0, high=10.0)
 
     def horizon_config(self) -> HorizonConfig:
         """Return the team planner's settings."""
@@ -130,7 +134,8 @@ class HorizonCoverConfig:
                              horizon=self.horizon, step=1.0, discount=self.discount,
                              lead_times=(0.0, 0.5 * self.horizon, self.horizon),
                              grid_step=self.grid_step, rounds=2,
-                             switch_margin=self.commitment, tail=self.tail)
+                             switch_margin=self.commitment, tail=self.tail,
+                             uncertainty=self.uncertainty, sigma0=0.5 * self.margin)
 
 
 @dataclass
