@@ -299,8 +299,8 @@ class PathTravel:
     def _tree(self, m: int) -> tuple[np.ndarray, np.ndarray]:
         """Return robot m's (distance, predecessor), flat; one Dijkstra the first time."""
         if self._trees[m] is None:
-            dist, pred = self.space.shortest_paths(*(float(c) for c in self.robots[m]),
-                                                   limit=float(self.limits[m]))
+            x, y = (float(c) for c in self.robots[m])
+            dist, pred = self.space.shortest_paths(x, y, limit=float(self.limits[m]))
             self._trees[m] = (dist.ravel(), pred.ravel())
         return self._trees[m]
 
