@@ -13,11 +13,11 @@
 # limitations under the License.
 
 """
-Planning time of the issue-9 strategies next to Global Max: one plan of one robot.
+Planning time of every strategy of the registry: one plan of one robot.
 
 Two team sizes: the paper's (50 x 50 m at 1 m, 3 robots, 12 targets) and the grouped
-scenario's (100 x 100 m at 1 m, 6 robots, 30 targets). region_plus is timed with its memory
-and prior warm (a few plans first), so the numbers are the steady state; oracle is the
+scenario's (100 x 100 m at 1 m, 6 robots, 30 targets). Strategies with memory (tracks,
+densities) are timed warm (a few plans first), so the numbers are the steady state; oracle is the
 centralised placement of the whole team (sim only). Goal: every plan under 50 ms, so a
 planner node at 2 Hz uses at most a tenth of a core.
 
@@ -35,12 +35,13 @@ sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 from region_tracking.core.geometry import Pose2D  # noqa: E402
 from region_tracking.core.planner import PlannerConfig, RegionPlanner  # noqa: E402
+from region_tracking.core.strategy import NAMES  # noqa: E402
 from region_tracking.core.team import TeamState  # noqa: E402
 from region_tracking.sim.oracle import greedy_cover  # noqa: E402
 
 SIZES = [('3 robots, 12 targets, 50 m', 50.0, 3, 12),
          ('6 robots, 30 targets, 100 m', 100.0, 6, 30)]
-STRATEGIES = ['global_max', 'acmommt', 'region_plus']
+STRATEGIES = list(NAMES)
 GOAL_MS = 50.0
 
 

@@ -16,17 +16,19 @@
 """
 Does the batch ranking hold on the real nodes? The team over DDS next to the batch runs.
 
-For each seed and each of Global Max, Horizon Cover and COG Following, the whole team runs
-over DDS (tools/sim_team: the sim world plus one robot process per robot, with localizer,
+For each seed and each strategy of the planner's registry (or those named with
+--strategies), the whole team runs over DDS (tools/sim_team: the sim world plus one robot process per robot, with localizer,
 navigator and planner, on sim time, unlimited radio range) for --duration simulated seconds,
 and the batch experiment runs the fig3 world for the same seed and duration. Not the same
 trajectories (the DDS team starts on the southern edge and drives with VFH+; the batch robots
 start at random and drive straight), so compare the ranking and the means, not seed by seed.
 
-    python benchmarks/bench_team_ranking.py [--seeds 3] [--duration 300] [--rtf 1.0]
+    python benchmarks/bench_team_ranking.py [--seeds 3] [--duration 300] [--rtf 1.0] \
+        [--strategies horizon_cover global_max ...] [--out rows.json]
 
-It takes about seeds x 3 x duration / rtf seconds (15 min for 3 seeds x 300 s at 1x). Not part
-of `make bench` (run_all skips it unless asked: RUN_TEAM_RANKING=1).
+It takes about seeds x strategies x duration / rtf seconds (45 min for 3 seeds x 3
+strategies x 300 s at 1x). Not part of `make bench` (run_all skips it unless asked:
+RUN_TEAM_RANKING=1).
 """
 
 import argparse
@@ -44,7 +46,9 @@ sys.path.insert(0, os.path.join(ROOT, 'test'))
 
 from ros_harness import _claim_domain  # noqa: E402 - the test runs' domain locks, shared
 
-STRATEGIES = ('global_max', 'horizon_cover', 'cog_following')
+from region_tracking.core.strategy import NAMES  # noqa: E402 - the registry, default first
+
+STRATEGIES = NAMES
 
 
 def dds_run(strategy: str, seed: int, duration: float, rtf: float, domain: int) -> float:
@@ -74,7 +78,7 @@ def batch_run(strategy: str, seed: int, duration: float) -> float:
 
 
 def run(seeds: int = 3, duration: float = 300.0, rtf: float = 1.0, first_seed: int = 5000,
-        force: bool = False) -> list[dict]:
+        force: bool = False, strategies: tuple = STRATEGIES) -> list[dict]:
     """Return one row per strategy: DDS mean, batch mean, per seed (see the module)."""
     import numpy as np
     if not (force or os.environ.get('RUN_TEAM_RANKING')):
@@ -82,10 +86,10 @@ def run(seeds: int = 3, duration: float = 300.0, rtf: float = 1.0, first_seed: i
                  'met': None, 'note': 'long (seeds x 3 x duration): set RUN_TEAM_RANKING=1 or '
                                       'run benchmarks/bench_team_ranking.py'}]
     domain, lock = _claim_domain()
-    results = {s: {'dds': [], 'batch': []} for s in STRATEGIES}
+    results: dict = {s: {'dds': [], 'batch': []} for s in strategies}
     try:
         for seed in range(first_seed, first_seed + seeds):
-            for strategy in STRATEGIES:
+            for strategy in strategies:
                 start = time.perf_counter()
                 results[strategy]['dds'].append(dds_run(strategy, seed, duration, rtf, domain))
                 results[strategy]['batch'].append(batch_run(strategy, seed, duration))
@@ -118,6 +122,13 @@ if __name__ == '__main__':
     parser.add_argument('--first-seed', type=int, default=5000)
     parser.add_argument('--duration', type=float, default=300.0)
     parser.add_argument('--rtf', type=float, default=1.0)
+    parser.add_argument('--strategies', nargs='+', default=list(STRATEGIES))
+    parser.add_argument('--out', default=None, help='also write the rows here (JSON)')
     args = parser.parse_args()
-    for row in run(args.seeds, args.duration, args.rtf, args.first_seed, force=True):
+    rows = run(args.seeds, args.duration, args.rtf, args.first_seed, force=True,
+               strategies=tuple(args.strategies))
+    for row in rows:
         print(row)
+    if args.out:
+        with open(args.out, 'w', encoding='utf-8') as handle:
+            json.dump(rows, handle, indent=1)
