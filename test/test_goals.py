@@ -82,3 +82,15 @@ def test_the_league_pairs_every_strategy_and_reuses_a_silent_one(tmp_path):
     row = next(line for line in lines if '| global_max |' in line and lines.index(line) > 4)
     assert f'{(sum(hc) - sum(gm)) / 2:+.1f} ± ' in row
     assert f'{sum(hc) / sum(gm):.3f}' in row
+
+
+def test_the_verdict_reads_a_block_and_names_the_best_other(tmp_path):
+    from region_tracking.experiments import verdict
+    out = str(tmp_path / 'block')
+    goals.main(['fig3', '--seed', '5', '--runs', '2', '--duration', '10', '--comm-ranges',
+                'inf', '--candidate', 'horizon_cover', '--baselines', 'global_max',
+                'cog_following', '--no-bound', '--out', out])
+    (row,) = verdict.cells(out)
+    assert row['scenario'] == 'fig3' and row['seeds'] == 2 and row['of'] == 2
+    assert row['best'] in ('global_max', 'cog_following') and 0 <= row['ahead'] <= 2
+    assert 'fig3 | unlimited | 2 |' in verdict.markdown([row])

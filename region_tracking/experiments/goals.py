@@ -38,6 +38,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import json
 import math
 import os
 import sys
@@ -267,6 +268,11 @@ def main(argv: Optional[list] = None) -> int:
     ranges = [scen.parse_range(r) for r in args.comm_ranges]
     seeds = list(range(args.seed, args.seed + args.runs))
     baselines = args.baselines or [n for n in registry.NAMES if n != args.candidate]
+    os.makedirs(args.out, exist_ok=True)
+    with open(os.path.join(args.out, 'block.json'), 'w', encoding='utf-8') as handle:
+        json.dump({'scenario': scenario.name, 'candidate': args.candidate,
+                   'baselines': baselines, 'seeds': seeds, 'duration': scenario.duration,
+                   'comm_ranges': [scen.range_label(r) for r in ranges]}, handle, indent=1)
     rows = run_block(scenario, seeds, ranges, args.candidate, baselines, args.out,
                      not args.no_bound, args.bound_runs)
     write_table(scenario, rows, ranges, args.candidate, baselines, args.out)

@@ -123,6 +123,9 @@ class HorizonCoverConfig:
     explore_tau: float = param(60.0, 'horizon_cover: unseen space reaches the full worth '
                                'after this long.', unit='s', low=0.0, low_open=True,
                                high=3600.0)
+    centre: bool = param(False, 'horizon_cover: when the plan keeps the robot near the '
+                         'targets its goal covers, drive to their centre weighted towards '
+                         'the one farthest away (the one about to escape) instead.')
     uncertainty: float = param(0.0, 'horizon_cover: spread of a prediction t s ahead, per '
                                'm/s of the target and s (0 = exact predictions); a target '
                                'counts with the probability that it is within the cover '
@@ -242,6 +245,19 @@ class HorizonCover(Strategy):
 
         return bonus
 
+    def _centred(self, goal: np.ndarray, here: np.ndarray, xy: np.ndarray,
+                 v: np.ndarray) -> np.ndarray:
+        """Return the weighted centre of the targets goal covers, when goal is close by."""
+        radius = self.settings.horizon_config().cover_radius
+        if np.hypot(*(goal - here)) > radius:
+            return goal                       # the plan moves the robot on: follow it
+        covered = np.hypot(*(xy - goal).T) <= radius
+        if not covered.any():
+            return goal
+        ahead = xy[covered] + v[covered]      # one plan period ahead
+        w = np.hypot(*(ahead - here).T) / radius + 1e-3
+        return (w[:, None] * ahead).sum(axis=0) / w.sum()
+
     @staticmethod
     def _watched(weights: np.ndarray, xy: np.ndarray, their: np.ndarray) -> np.ndarray:
         """Return weights with the tracks within 1 m of a teammate's own reports at 0."""
@@ -328,6 +344,8 @@ class HorizonCover(Strategy):
             if name in names:
                 mem.goals[name] = tuple(goal)
         own = goals[view.self_index]
+        if s.centre and live.any():
+            own = self._centred(own, positions[view.self_index], xy[live], v[live])
         plan.exploring = not live.any()
         plan.reason = (f'own goal in the team plan ({int(live.sum())} target(s), '
                        f'{len(plan_names) - len(names)} teammate(s) out of range kept)')
