@@ -17,8 +17,9 @@
 Does the batch ranking hold on the real nodes? The team over DDS next to the batch runs.
 
 For each seed and each strategy of the planner's registry (or those named with
---strategies), the whole team runs over DDS (tools/sim_team: the sim world plus one robot process per robot, with localizer,
-navigator and planner, on sim time, unlimited radio range) for --duration simulated seconds,
+--strategies), the whole team runs over DDS (tools/sim_team: the sim world plus one robot
+process per robot, with localizer, navigator and planner, on sim time, unlimited radio
+range) for --duration simulated seconds,
 and the batch experiment runs the fig3 world for the same seed and duration. Not the same
 trajectories (the DDS team starts on the southern edge and drives with VFH+; the batch robots
 start at random and drive straight), so compare the ranking and the means, not seed by seed.
@@ -44,9 +45,8 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, ROOT)
 sys.path.insert(0, os.path.join(ROOT, 'test'))
 
-from ros_harness import _claim_domain  # noqa: E402 - the test runs' domain locks, shared
-
 from region_tracking.core.strategy import NAMES  # noqa: E402 - the registry, default first
+from ros_harness import _claim_domain  # noqa: E402 - the test runs' domain locks, shared
 
 STRATEGIES = NAMES
 

@@ -12,10 +12,10 @@
 # See the License for the specific language governing permissions and
 # limitations under the License.
 
-"""
-The verdict over many goal blocks: is the candidate ahead of every strategy in every cell?
+r"""
+The verdict over many goal blocks: the candidate against every strategy in every cell.
 
-    python -m region_tracking.experiments.verdict docs/results/issue33/report/* \\
+    python -m region_tracking.experiments.verdict docs/results/issue33/report/* \
         --out docs/results/issue33/report/verdict.md
 
 Reads each block directory written by :mod:`region_tracking.experiments.goals` (block.json,
