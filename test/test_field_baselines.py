@@ -23,6 +23,7 @@ from region_tracking.core.geometry import Pose2D
 from region_tracking.core.grid import Grid
 from region_tracking.core.occupancy import OccupancyMap
 from region_tracking.core.planner import PlannerConfig, RegionPlanner
+from region_tracking.core.requests import help_requests
 from region_tracking.core.strategy import greedy_primitives as greedy
 from region_tracking.core.strategy import kolling_carpin as kc
 from region_tracking.core.strategy import voronoi
@@ -118,8 +119,8 @@ def test_greedy_plan_avoids_primitives_through_walls_and_explores_without_gain()
 
 # Kolling and Carpin --------------------------------------------------------------------------
 def test_help_requests_only_for_escaping_targets_of_a_robot_with_several():
-    assert kc.help_requests((0.0, 0.0), np.array([[7.0, 0.0]]), 8.0, 0.75).shape == (0, 2)
-    req = kc.help_requests((0.0, 0.0), np.array([[7.0, 0.0], [1.0, 0.0]]), 8.0, 0.75)
+    assert help_requests((0.0, 0.0), np.array([[7.0, 0.0]]), 8.0, 0.75).shape == (0, 2)
+    req = help_requests((0.0, 0.0), np.array([[7.0, 0.0], [1.0, 0.0]]), 8.0, 0.75)
     assert req.tolist() == [[7.0, 0.0]]
 
 

@@ -69,6 +69,7 @@ from region_tracking.core.coverage import HorizonConfig, plan_team
 from region_tracking.core.metrics import observed_mask
 from region_tracking.core.occupancy import PathTravel
 from region_tracking.core.params import param
+from region_tracking.core.requests import help_requests, nearest_request
 from region_tracking.core.sensing import sensing_range_field
 from region_tracking.core.strategy.base import Context, Plan, Strategy
 from region_tracking.core.tracks import GATE, match_velocities
@@ -126,6 +127,9 @@ class HorizonCoverConfig:
     centre: bool = param(False, 'horizon_cover: when the plan keeps the robot near the '
                          'targets its goal covers, drive to their centre weighted towards '
                          'the one farthest away (the one about to escape) instead.')
+    help: bool = param(False, 'horizon_cover: a robot whose goal covers no target answers '
+                       'the nearest implicit help request of a teammate (a target about to '
+                       'escape it, core/requests.py) before exploring.')
     uncertainty: float = param(0.0, 'horizon_cover: spread of a prediction t s ahead, per '
                                'm/s of the target and s (0 = exact predictions); a target '
                                'counts with the probability that it is within the cover '
@@ -139,6 +143,11 @@ class HorizonCoverConfig:
                              grid_step=self.grid_step, rounds=2,
                              switch_margin=self.commitment, tail=self.tail,
                              uncertainty=self.uncertainty, sigma0=0.5 * self.margin)
+
+
+#: A teammate's target farther than this fraction of the sensing range is about to escape it
+#: (Kolling and Carpin's help request, core/requests.py).
+HELP_ESCAPE = 0.75
 
 
 @dataclass
@@ -245,6 +254,33 @@ class HorizonCover(Strategy):
 
         return bonus
 
+    def _covers(self, goal: np.ndarray, xy: np.ndarray, v: np.ndarray) -> bool:
+        """Return whether a robot at goal has some track within the cover radius soon."""
+        cfg = self.settings.horizon_config()
+        if not len(xy):
+            return False
+        t = np.concatenate([[0.0], cfg.times()])
+        pred = xy[None, :, :] + t[:, None, None] * v[None, :, :]
+        return bool((np.hypot(pred[..., 0] - goal[0], pred[..., 1] - goal[1])
+                     <= cfg.cover_radius).any())
+
+    def _help(self, ctx: Context, positions: np.ndarray) -> np.ndarray:
+        """Return the help request this robot answers (empty: none), see core/requests.py."""
+        view, r = ctx.view, self.settings.sensing_range
+        requests: list = []
+        free: list = []
+        for k, name in enumerate(view.names):
+            if name == view.self_name:
+                continue
+            theirs = ctx.team.targets_of(name, ctx.now)
+            if len(theirs) == 0:
+                free.append(positions[k])
+            requests.extend(help_requests(positions[k], theirs, r, HELP_ESCAPE))
+        if not requests:
+            return np.zeros(0)
+        return nearest_request(positions[view.self_index], np.array(requests),
+                               np.array(free).reshape(-1, 2))
+
     def _centred(self, goal: np.ndarray, here: np.ndarray, xy: np.ndarray,
                  v: np.ndarray) -> np.ndarray:
         """Return the weighted centre of the targets goal covers, when goal is close by."""
@@ -349,6 +385,11 @@ class HorizonCover(Strategy):
         plan.exploring = not live.any()
         plan.reason = (f'own goal in the team plan ({int(live.sum())} target(s), '
                        f'{len(plan_names) - len(names)} teammate(s) out of range kept)')
+        if s.help and not self._covers(own, xy[live], v[live]):
+            answer = self._help(ctx, positions)
+            if answer.size:
+                own, plan.exploring = answer, False
+                plan.reason = 'covering nothing: answering a help request'
         plan.goal = planner.goal_pose(me, (float(own[0]), float(own[1])))
         return plan
 

@@ -55,6 +55,7 @@ from typing import Optional
 import numpy as np
 
 from region_tracking.core.params import param
+from region_tracking.core.requests import help_requests
 from region_tracking.core.sensing import sensing_range_field
 from region_tracking.core.strategy.base import Context, Plan, Strategy
 
@@ -78,16 +79,6 @@ def weighted_centre(robot_xy: np.ndarray, targets_xy: np.ndarray,
     pts = np.asarray(targets_xy, dtype=float).reshape(-1, 2)
     w = np.hypot(*(pts - np.asarray(robot_xy, dtype=float)).T) / radius + 1e-3
     return float((w * pts[:, 0]).sum() / w.sum()), float((w * pts[:, 1]).sum() / w.sum())
-
-
-def help_requests(robot_xy: np.ndarray, targets_xy: np.ndarray, radius: float,
-                  escape: float) -> np.ndarray:
-    """Return the targets (K, 2) a robot tracking targets_xy asks help with (see module)."""
-    pts = np.asarray(targets_xy, dtype=float).reshape(-1, 2)
-    if len(pts) < 2:
-        return np.zeros((0, 2))
-    d = np.hypot(*(pts - np.asarray(robot_xy, dtype=float)).T)
-    return pts[d > escape * radius]
 
 
 @dataclass
