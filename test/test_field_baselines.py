@@ -25,7 +25,6 @@ from region_tracking.core.occupancy import OccupancyMap
 from region_tracking.core.planner import PlannerConfig, RegionPlanner
 from region_tracking.core.requests import help_requests
 from region_tracking.core.strategy import greedy_primitives as greedy
-from region_tracking.core.strategy import kolling_carpin as kc
 from region_tracking.core.strategy import voronoi
 from region_tracking.core.team import TeamState
 

@@ -70,7 +70,7 @@ def test_a_robot_that_covers_nothing_answers_a_help_request(help_on):
     # r1 holds two targets, one 7 m away (about to escape); r2 is far and holds nothing
     team = _team({'r1': (20.0, 20.0), 'r2': (50.0, 50.0)},
                  {'r1': [(27.0, 20.0), (19.0, 20.0)]})
-    planner = RegionPlanner(PlannerConfig(strategy='horizon_cover', cover_help=help_on,
+    planner = RegionPlanner(PlannerConfig(strategy='horizon_cover', cover_support=help_on,
                                           bounds=BOUNDS))
     plan = planner.plan('r2', team, 0.0)
     assert ('help request' in plan.reason) == help_on

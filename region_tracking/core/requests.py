@@ -42,8 +42,10 @@ def help_requests(robot_xy: Sequence[float], targets_xy: np.ndarray, radius: flo
 def nearest_request(me_xy: Sequence[float], requests: np.ndarray,
                     free_xy: np.ndarray) -> np.ndarray:
     """
-    Return the request (2,) this robot answers, or an empty array: the nearest one to it that
-    no free teammate (free_xy (F, 2): teammates that track nothing) is nearer to.
+    Return the request (2,) this robot answers, or an empty array when none.
+
+    It answers the request nearest to it that no free teammate (free_xy (F, 2): teammates
+    that track nothing) is nearer to.
     """
     reqs = np.asarray(requests, dtype=float).reshape(-1, 2)
     free = np.asarray(free_xy, dtype=float).reshape(-1, 2)

@@ -127,9 +127,9 @@ class HorizonCoverConfig:
     centre: bool = param(False, 'horizon_cover: when the plan keeps the robot near the '
                          'targets its goal covers, drive to their centre weighted towards '
                          'the one farthest away (the one about to escape) instead.')
-    help: bool = param(False, 'horizon_cover: a robot whose goal covers no target answers '
-                       'the nearest implicit help request of a teammate (a target about to '
-                       'escape it, core/requests.py) before exploring.')
+    support: bool = param(False, 'horizon_cover: a robot whose goal covers no target answers '
+                          'the nearest implicit help request of a teammate (a target about '
+                          'to escape it, core/requests.py) before exploring.')
     uncertainty: float = param(0.0, 'horizon_cover: spread of a prediction t s ahead, per '
                                'm/s of the target and s (0 = exact predictions); a target '
                                'counts with the probability that it is within the cover '
@@ -385,7 +385,7 @@ class HorizonCover(Strategy):
         plan.exploring = not live.any()
         plan.reason = (f'own goal in the team plan ({int(live.sum())} target(s), '
                        f'{len(plan_names) - len(names)} teammate(s) out of range kept)')
-        if s.help and not self._covers(own, xy[live], v[live]):
+        if s.support and not self._covers(own, xy[live], v[live]):
             answer = self._help(ctx, positions)
             if answer.size:
                 own, plan.exploring = answer, False
