@@ -141,6 +141,18 @@
     # horizon_cover: unseen space reaches the full worth after this long. (s, range (0,
     #   3600])
     cover_explore_tau: 60.0
+    # horizon_cover: when the plan keeps the robot near the targets its goal covers, drive
+    #   to their centre weighted towards the one farthest away (the one about to escape)
+    #   instead.
+    cover_centre: false
+    # horizon_cover: a robot whose goal covers no target answers the nearest implicit help
+    #   request of a teammate (a target about to escape it, core/requests.py) before
+    #   exploring.
+    cover_support: false
+    # horizon_cover: spread of a prediction t s ahead, per m/s of the target and s (0 =
+    #   exact predictions); a target counts with the probability that it is within the
+    #   cover radius. (range [0, 10])
+    cover_uncertainty: 0.5
     # voronoi: detection probability: a watched cell keeps 1 - this of its mass each plan.
     #   (range [0, 1])
     voronoi_detection: 0.9

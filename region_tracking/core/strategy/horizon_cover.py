@@ -41,7 +41,18 @@ Each idea is switchable (ablation):
   team's far side every period.
 - ``cover_explore``: space nobody has seen for a while (up to ``cover_explore_tau`` s) adds
   a worth of ``cover_explore_weight`` (in target-seconds) to the candidates in it, so
-  robots with nothing to track go and look.
+  robots with nothing to track go and look (1 since issue 33; 5 before, which sent robots
+  that held nothing alone in the plan away from grouped targets, see
+  docs/beyond_the_paper.md).
+- ``cover_uncertainty`` (0.5 since issue 33; 0 = exact predictions): a target predicted t s
+  ahead lies around its prediction with a spread of 0.25 m + this x its speed x t, and
+  counts with the probability that it is within the cover radius; the team's worth is the
+  expected count, so a robot holds its targets well inside its range rather than at the edge
+  and a second robot near an uncertain target is worth something (core/coverage.py).
+- ``cover_support`` (off): a robot whose goal covers nothing answers a teammate's implicit
+  help request (core/requests.py) before exploring; ``cover_centre`` (off): a robot the plan
+  keeps by its targets drives to their centre weighted towards the farthest. Both measured
+  on the development seeds of issue 33 and left off (no gain beyond noise).
 
 The paper's urgency (Dt / Dr of two convolutions with the same region) peaks past a watched
 target, away from the robots; this strategy does not use it: its candidates are predicted
@@ -53,7 +64,9 @@ free-space path (:class:`~region_tracking.core.occupancy.PathTravel`, one Dijkst
 per plan): travel times, the positions on the way and the exploration discount use the path
 length, and candidates in a wall or out of reach are never chosen; with ``cover_line_of_sight``
 a target behind a wall does not count as seen (and a lost track a wall hides from the robots
-is kept; ``cover_keep_hidden`` keeps such tracks without the line-of-sight coverage).
+is kept; ``cover_keep_hidden`` keeps such tracks without the line-of-sight coverage);
+``cover_line_of_sight`` is on by default since issue 33 (streets and the container yard:
+robots came closer to their targets, see docs/worlds.md).
 Without a map, straight lines, as before.
 """
 
@@ -110,7 +123,7 @@ class HorizonCoverConfig:
                                high=1e5, special=(-1.0,))
     teammate_memory: float = param(60.0, 'horizon_cover: how long an out-of-range teammate '
                                    'is kept.', unit='s', low=0.0, high=3600.0)
-    line_of_sight: bool = param(False, 'horizon_cover: with a map, a target behind a wall '
+    line_of_sight: bool = param(True, 'horizon_cover: with a map, a target behind a wall '
                                 'does not count as seen from a position, and a lost track a '
                                 'wall hides is not dropped (no effect without a map; about '
                                 'doubles the plan time).')
@@ -119,7 +132,7 @@ class HorizonCoverConfig:
                               'of dropped as missed, even without cover_line_of_sight (no '
                               'effect without a map).')
     explore: bool = param(True, 'horizon_cover: worth of space not seen lately.')
-    explore_weight: float = param(5.0, 'horizon_cover: worth of a long-unseen candidate, '
+    explore_weight: float = param(1.0, 'horizon_cover: worth of a long-unseen candidate, '
                                   'target-seconds.', low=0.0, high=100.0)
     explore_tau: float = param(60.0, 'horizon_cover: unseen space reaches the full worth '
                                'after this long.', unit='s', low=0.0, low_open=True,
@@ -130,7 +143,7 @@ class HorizonCoverConfig:
     support: bool = param(False, 'horizon_cover: a robot whose goal covers no target answers '
                           'the nearest implicit help request of a teammate (a target about '
                           'to escape it, core/requests.py) before exploring.')
-    uncertainty: float = param(0.0, 'horizon_cover: spread of a prediction t s ahead, per '
+    uncertainty: float = param(0.5, 'horizon_cover: spread of a prediction t s ahead, per '
                                'm/s of the target and s (0 = exact predictions); a target '
                                'counts with the probability that it is within the cover '
                                'radius.', low=0.0, high=10.0)
