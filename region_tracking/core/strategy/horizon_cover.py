@@ -41,7 +41,18 @@ Each idea is switchable (ablation):
   team's far side every period.
 - ``cover_explore``: space nobody has seen for a while (up to ``cover_explore_tau`` s) adds
   a worth of ``cover_explore_weight`` (in target-seconds) to the candidates in it, so
-  robots with nothing to track go and look.
+  robots with nothing to track go and look (1 since issue 33; 5 before, which sent robots
+  that held nothing alone in the plan away from grouped targets, see
+  docs/beyond_the_paper.md).
+- ``cover_uncertainty`` (0.5 since issue 33; 0 = exact predictions): a target predicted t s
+  ahead lies around its prediction with a spread of 0.25 m + this x its speed x t, and
+  counts with the probability that it is within the cover radius; the team's worth is the
+  expected count, so a robot holds its targets well inside its range rather than at the edge
+  and a second robot near an uncertain target is worth something (core/coverage.py).
+- ``cover_support`` (off): a robot whose goal covers nothing answers a teammate's implicit
+  help request (core/requests.py) before exploring; ``cover_centre`` (off): a robot the plan
+  keeps by its targets drives to their centre weighted towards the farthest. Both measured
+  on the development seeds of issue 33 and left off (no gain beyond noise).
 
 The paper's urgency (Dt / Dr of two convolutions with the same region) peaks past a watched
 target, away from the robots; this strategy does not use it: its candidates are predicted
@@ -53,7 +64,9 @@ free-space path (:class:`~region_tracking.core.occupancy.PathTravel`, one Dijkst
 per plan): travel times, the positions on the way and the exploration discount use the path
 length, and candidates in a wall or out of reach are never chosen; with ``cover_line_of_sight``
 a target behind a wall does not count as seen (and a lost track a wall hides from the robots
-is kept; ``cover_keep_hidden`` keeps such tracks without the line-of-sight coverage).
+is kept; ``cover_keep_hidden`` keeps such tracks without the line-of-sight coverage);
+``cover_line_of_sight`` is on by default since issue 33 (streets and the container yard:
+robots came closer to their targets, see docs/worlds.md).
 Without a map, straight lines, as before.
 """
 
@@ -69,8 +82,10 @@ from region_tracking.core.coverage import HorizonConfig, plan_team
 from region_tracking.core.metrics import observed_mask
 from region_tracking.core.occupancy import PathTravel
 from region_tracking.core.params import param
+from region_tracking.core.requests import help_requests, nearest_request
 from region_tracking.core.sensing import sensing_range_field
 from region_tracking.core.strategy.base import Context, Plan, Strategy
+from region_tracking.core.tracks import GATE, match_velocities
 
 
 @dataclass(frozen=True)
@@ -108,7 +123,7 @@ class HorizonCoverConfig:
                                high=1e5, special=(-1.0,))
     teammate_memory: float = param(60.0, 'horizon_cover: how long an out-of-range teammate '
                                    'is kept.', unit='s', low=0.0, high=3600.0)
-    line_of_sight: bool = param(False, 'horizon_cover: with a map, a target behind a wall '
+    line_of_sight: bool = param(True, 'horizon_cover: with a map, a target behind a wall '
                                 'does not count as seen from a position, and a lost track a '
                                 'wall hides is not dropped (no effect without a map; about '
                                 'doubles the plan time).')
@@ -117,11 +132,21 @@ class HorizonCoverConfig:
                               'of dropped as missed, even without cover_line_of_sight (no '
                               'effect without a map).')
     explore: bool = param(True, 'horizon_cover: worth of space not seen lately.')
-    explore_weight: float = param(5.0, 'horizon_cover: worth of a long-unseen candidate, '
+    explore_weight: float = param(1.0, 'horizon_cover: worth of a long-unseen candidate, '
                                   'target-seconds.', low=0.0, high=100.0)
     explore_tau: float = param(60.0, 'horizon_cover: unseen space reaches the full worth '
                                'after this long.', unit='s', low=0.0, low_open=True,
                                high=3600.0)
+    centre: bool = param(False, 'horizon_cover: when the plan keeps the robot near the '
+                         'targets its goal covers, drive to their centre weighted towards '
+                         'the one farthest away (the one about to escape) instead.')
+    support: bool = param(False, 'horizon_cover: a robot whose goal covers no target answers '
+                          'the nearest implicit help request of a teammate (a target about '
+                          'to escape it, core/requests.py) before exploring.')
+    uncertainty: float = param(0.5, 'horizon_cover: spread of a prediction t s ahead, per '
+                               'm/s of the target and s (0 = exact predictions); a target '
+                               'counts with the probability that it is within the cover '
+                               'radius.', low=0.0, high=10.0)
 
     def horizon_config(self) -> HorizonConfig:
         """Return the team planner's settings."""
@@ -129,13 +154,13 @@ class HorizonCoverConfig:
                              horizon=self.horizon, step=1.0, discount=self.discount,
                              lead_times=(0.0, 0.5 * self.horizon, self.horizon),
                              grid_step=self.grid_step, rounds=2,
-                             switch_margin=self.commitment, tail=self.tail)
+                             switch_margin=self.commitment, tail=self.tail,
+                             uncertainty=self.uncertainty, sigma0=0.5 * self.margin)
 
 
-#: Largest speed a track may have (m/s); faster = a wrong association.
-MAX_TARGET_SPEED = 3.0
-#: Gate (m) for matching a report to a predicted track, plus MAX_TARGET_SPEED * dt.
-GATE = 1.0
+#: A teammate's target farther than this fraction of the sensing range is about to escape it
+#: (Kolling and Carpin's help request, core/requests.py).
+HELP_ESCAPE = 0.75
 
 
 @dataclass
@@ -185,22 +210,7 @@ class HorizonCover(Strategy):
             mem.xy, mem.v, mem.stamp = np.zeros((0, 2)), np.zeros((0, 2)), np.zeros(0)
         dt_all = now - mem.stamp
         predicted = mem.predicted(now, s.velocity)
-        used = np.zeros(len(predicted), dtype=bool)
-        new_v = np.zeros_like(current)
-        for i, xy in enumerate(current):
-            if len(predicted) == 0:
-                break
-            d = np.hypot(*(predicted - xy).T)
-            d[used] = np.inf
-            j = int(np.argmin(d))
-            dt = max(dt_all[j], 1e-3)
-            if d[j] <= GATE + MAX_TARGET_SPEED * min(dt, 2.0):
-                used[j] = True
-                raw = (xy - mem.xy[j]) / dt
-                speed = float(np.hypot(*raw))
-                if speed > MAX_TARGET_SPEED:
-                    raw = raw * (MAX_TARGET_SPEED / speed)
-                new_v[i] = 0.5 * raw + 0.5 * mem.v[j] if dt < 5.0 else raw
+        new_v, used = match_velocities(current, mem.xy, mem.v, mem.stamp, now, s.velocity)
         keep = ~used
         age = dt_all
         if s.memory > 0.0:
@@ -256,6 +266,46 @@ class HorizonCover(Strategy):
             return worth[row, col][None, :] * s.discount ** (distance / s.robot_speed)
 
         return bonus
+
+    def _covers(self, goal: np.ndarray, xy: np.ndarray, v: np.ndarray) -> bool:
+        """Return whether a robot at goal has some track within the cover radius soon."""
+        cfg = self.settings.horizon_config()
+        if not len(xy):
+            return False
+        t = np.concatenate([[0.0], cfg.times()])
+        pred = xy[None, :, :] + t[:, None, None] * v[None, :, :]
+        return bool((np.hypot(pred[..., 0] - goal[0], pred[..., 1] - goal[1])
+                     <= cfg.cover_radius).any())
+
+    def _help(self, ctx: Context, positions: np.ndarray) -> np.ndarray:
+        """Return the help request this robot answers (empty: none), see core/requests.py."""
+        view, r = ctx.view, self.settings.sensing_range
+        requests: list = []
+        free: list = []
+        for k, name in enumerate(view.names):
+            if name == view.self_name:
+                continue
+            theirs = ctx.team.targets_of(name, ctx.now)
+            if len(theirs) == 0:
+                free.append(positions[k])
+            requests.extend(help_requests(positions[k], theirs, r, HELP_ESCAPE))
+        if not requests:
+            return np.zeros(0)
+        return nearest_request(positions[view.self_index], np.array(requests),
+                               np.array(free).reshape(-1, 2))
+
+    def _centred(self, goal: np.ndarray, here: np.ndarray, xy: np.ndarray,
+                 v: np.ndarray) -> np.ndarray:
+        """Return the weighted centre of the targets goal covers, when goal is close by."""
+        radius = self.settings.horizon_config().cover_radius
+        if np.hypot(*(goal - here)) > radius:
+            return goal                       # the plan moves the robot on: follow it
+        covered = np.hypot(*(xy - goal).T) <= radius
+        if not covered.any():
+            return goal
+        ahead = xy[covered] + v[covered]      # one plan period ahead
+        w = np.hypot(*(ahead - here).T) / radius + 1e-3
+        return (w[:, None] * ahead).sum(axis=0) / w.sum()
 
     @staticmethod
     def _watched(weights: np.ndarray, xy: np.ndarray, their: np.ndarray) -> np.ndarray:
@@ -318,7 +368,13 @@ class HorizonCover(Strategy):
         # shortest free-space path (one Dijkstra each), and no goal falls in a wall
         travel = None
         if planner.free_space is not None:
-            travel = PathTravel(planner.free_space, robots_xy, s.line_of_sight)
+            # a robot kept at its goal (not re-planned) is asked only for the path to that
+            # goal, close by: a bounded search there (exact; redone unbounded if too short)
+            hop = np.hypot(*(np.where(np.isfinite(previous), previous, robots_xy)
+                             - robots_xy).T)
+            limits = np.where(active_m, math.inf,
+                              3.0 * hop + 4.0 * planner.grid.resolution)
+            travel = PathTravel(planner.free_space, robots_xy, s.line_of_sight, limits)
         bonus = (self._bonus(mem, planner.grid, positions, now, robots_xy, travel)
                  if s.explore else None)
         live = weights > 0.0
@@ -337,9 +393,16 @@ class HorizonCover(Strategy):
             if name in names:
                 mem.goals[name] = tuple(goal)
         own = goals[view.self_index]
+        if s.centre and live.any():
+            own = self._centred(own, positions[view.self_index], xy[live], v[live])
         plan.exploring = not live.any()
         plan.reason = (f'own goal in the team plan ({int(live.sum())} target(s), '
                        f'{len(plan_names) - len(names)} teammate(s) out of range kept)')
+        if s.support and not self._covers(own, xy[live], v[live]):
+            answer = self._help(ctx, positions)
+            if answer.size:
+                own, plan.exploring = answer, False
+                plan.reason = 'covering nothing: answering a help request'
         plan.goal = planner.goal_pose(me, (float(own[0]), float(own[1])))
         return plan
 
