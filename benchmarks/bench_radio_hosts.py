@@ -50,7 +50,7 @@ its link rate (team_link ``link_rate``).
 
     sudo python benchmarks/bench_radio_hosts.py [--sizes 2 4 6 9] [--variants before multicast]
         [--limits ''] [--heal] [--window 20] [--rmw rmw_cyclonedds_cpp]
-        [--out benchmarks/radio_hosts.json] [--table]
+        [--out benchmarks/results/radio_hosts.json] [--table]
 
 Results are appended to --out (JSON lines) and the table printed (markdown). Not CI; heavy:
 run alone on the machine (``flock /work/coord/machine.lock`` here); numbers depend on the sim
@@ -395,7 +395,7 @@ def main() -> int:
     parser.add_argument('--partition', type=float, default=30.0)
     parser.add_argument('--window', type=float, default=20.0)
     parser.add_argument('--domain', type=int, default=173)
-    parser.add_argument('--out', default=os.path.join(HERE, 'radio_hosts.json'))
+    parser.add_argument('--out', default=os.path.join(HERE, 'results', 'radio_hosts.json'))
     parser.add_argument('--table', action='store_true',
                         help='only print the table of every result in --out')
     parser.add_argument('--rmw', default='', choices=('', 'rmw_fastrtps_cpp',
