@@ -50,9 +50,13 @@ its link rate (team_link ``link_rate``).
 
     sudo python benchmarks/bench_radio_hosts.py [--sizes 2 4 6 9] [--variants before multicast]
         [--limits ''] [--heal] [--window 20] [--rmw rmw_cyclonedds_cpp]
-        [--out benchmarks/results/radio_hosts.json] [--table]
+        [--out benchmarks/results/radio_hosts.json]
+    python benchmarks/bench_radio_hosts.py --table [--all]
 
-Results are appended to --out (JSON lines) and the table printed (markdown). Not CI; heavy:
+Results are appended to --out (JSON lines) and the table printed (markdown); ``--table``
+only prints the reference table of docs/deployment.md from --out (the last row of each
+robots, variant, limit and rmw; a row whose sim ran below TRUSTED_RTF of real time notes
+the machine's load), ``--all`` every row. Not CI; heavy:
 run alone on the machine (``flock /work/coord/machine.lock`` here); numbers depend on the sim
 running at real time (the run reports the sim's real-time factor over the window) and each
 row notes the load average before it. :func:`run` (benchmarks/run_all.py) runs one short
@@ -310,36 +314,94 @@ def observation_run(size: int, variant: str, limit: str, at_sim_s: float, env: d
     return result
 
 
+#: The sort order of the limits in the reference table.
+LIMIT_ORDER = ('none', '1mbit', '256kbit', '64kbit')
+#: Below this sim real-time factor a row was taken on a loaded machine (less trustworthy).
+TRUSTED_RTF = 0.9
+
+
+def key(row: dict) -> tuple:
+    """Return the configuration of a result row: (robots, variant, limit, rmw)."""
+    return (row['robots'], row['variant'], row.get('limit', 'none'),
+            row.get('rmw') or 'rmw_fastrtps_cpp')
+
+
+def latest(rows: list) -> list:
+    """
+    Return the last row of each configuration (:func:`key`), in the reference table's order.
+
+    Rows of --observation runs are left out (:func:`observation_table`). Order: radio mode
+    first, then the RMW, the limit, the variant and the team size.
+    """
+    last = {key(r): r for r in rows if 'observation_sim_s' not in r}
+
+    def order(row: dict) -> tuple:
+        robots, variant, limit, rmw = key(row)
+        return (not VARIANTS.get(variant, {}).get('radio', False), rmw != 'rmw_fastrtps_cpp',
+                LIMIT_ORDER.index(limit) if limit in LIMIT_ORDER else len(LIMIT_ORDER),
+                variant, robots)
+    return sorted(last.values(), key=order)
+
+
+def _remerge_failed(row: dict) -> bool:
+    """Say whether a row's heal failed: a teammate not heard within 60 s of the link up."""
+    return 'remerge_s' not in row and "heard' within" in row.get('error', '')
+
+
+def _note(row: dict) -> str:
+    """Return what a reader must know of a row: a loaded machine, a failure, starved robots."""
+    notes = []
+    rtf = row.get('real_time_factor')
+    if rtf is not None and rtf < TRUSTED_RTF:
+        notes.append(f"sim rtf {rtf:g}, load {row.get('load_before', 0.0):.1f} before")
+    if 'error' in row and not _remerge_failed(row):
+        notes.append('failed: ' + row['error'][:70])
+    if row.get('all_plan_for_team') is False:
+        notes.append('not every robot planned for the team '
+                     f"({row.get('forgotten_in_window')} teammates forgotten in the window)")
+    return '; '.join(notes)
+
+
+def _cell(value) -> str:
+    """Return a table cell: the value as measured, '-' where the row has none."""
+    return '-' if value is None or value == '' else str(value)
+
+
 def table(rows: list) -> str:
-    """Return the rows as a markdown table, the columns of docs/deployment.md."""
-    head = ('| RMW | robots | mode | limit | join s (from process start) | re-merge s | sent '
-            'B/s per robot: discovery + data = total | per teammate B/s | joiner discovery '
-            'B | Observation % | all plan for the team | rtf | load |')
-    lines = [head, '|' + '---|' * 13]
+    """Return the rows as a markdown table, the columns of docs/deployment.md (radio mode)."""
+    lines = ['| mode / variant | rmw | robots | limit | join s | re-merge s | sent B/s per robot '
+             '| of it discovery | per teammate B/s | joiner discovery B | Observation % | date '
+             '| note |', '|' + '---|' * 13]
     for r in rows:
         if 'observation_sim_s' in r:
-            lines.append(f"| {r['rmw']} | {r['robots']} | {r['variant']} | {r['limit']} | "
-                         f"Observation at {r['observation_sim_s']:g} sim s: "
-                         f"{r.get('observation_running_pct')} | rtf {r.get('real_time_factor')}"
-                         f" | forgotten {r.get('forgotten')} |" + ' |' * 6)
             continue
-        rmw = {'rmw_fastrtps_cpp': 'Fast DDS', 'rmw_cyclonedds_cpp': 'Cyclone'}.get(
-            r.get('rmw', 'rmw_fastrtps_cpp'), r.get('rmw'))
-        lead = f"| {rmw} | {r['robots']} | {r['variant']} | {r['limit']} | "
-        if 'sent_mean' not in r:
-            lines.append(lead + f"failed: {r.get('error', '?')[:80]} |" + ' |' * 8)
-            continue
-        remerge = r.get('remerge_s', '')
-        if 'error' in r:
-            remerge = 'failed: ' + r['error'][:60]
-        join = f"{r.get('join_s')}" + (f" ({r['join_from_start_s']})"
-                                       if 'join_from_start_s' in r else '')
-        lines.append(
-            lead + f"{join} | {remerge} | {r['sent_discovery_mean']} + {r['sent_data_mean']} "
-            f"= {r['sent_mean']} | {r.get('sent_per_teammate', '')} | "
-            f"{r.get('joiner_discovery_bytes', '')} | {r.get('observation_pct')} | "
-            f"{'yes' if r.get('all_plan_for_team') else 'no'} | {r.get('real_time_factor')} | "
-            f"{r.get('load_before', 0):.1f} |")
+        variant = r['variant']
+        mode = variant if VARIANTS.get(variant, {}).get('radio') else f'flat: {variant}'
+        per_teammate = r.get('sent_per_teammate')
+        if per_teammate is None and 'sent_mean' in r and r['robots'] > 1:
+            per_teammate = round(r['sent_mean'] / (r['robots'] - 1))   # one_run's formula
+        remerge = 'not within 60' if _remerge_failed(r) else r.get('remerge_s')
+        cells = [mode, key(r)[3], r['robots'], r.get('limit', 'none'), r.get('join_s'),
+                 remerge, r.get('sent_mean'), r.get('sent_discovery_mean'), per_teammate,
+                 r.get('joiner_discovery_bytes'), r.get('observation_pct'),
+                 r.get('date', 'undated'), _note(r)]
+        lines.append('| ' + ' | '.join(_cell(c) for c in cells) + ' |')
+    return '\n'.join(lines)
+
+
+def observation_table(rows: list) -> str:
+    """Return the --observation rows as a markdown table ('' if there are none)."""
+    found = [r for r in rows if 'observation_sim_s' in r]
+    if not found:
+        return ''
+    lines = ['| variant | rmw | robots | limit | Observation % at sim s | sim rtf | load '
+             '| date |', '|' + '---|' * 8]
+    for r in found:
+        cells = [r['variant'], key(r)[3], r['robots'], r.get('limit', 'none'),
+                 f"{_cell(r.get('observation_running_pct'))} at {r['observation_sim_s']:g}",
+                 r.get('real_time_factor'), round(r.get('load_before', 0.0), 1),
+                 r.get('date', 'undated')]
+        lines.append('| ' + ' | '.join(_cell(c) for c in cells) + ' |')
     return '\n'.join(lines)
 
 
@@ -397,7 +459,10 @@ def main() -> int:
     parser.add_argument('--domain', type=int, default=173)
     parser.add_argument('--out', default=os.path.join(HERE, 'results', 'radio_hosts.json'))
     parser.add_argument('--table', action='store_true',
-                        help='only print the table of every result in --out')
+                        help='only print the reference table of --out: the last row of each '
+                        'configuration (docs/deployment.md)')
+    parser.add_argument('--all', action='store_true',
+                        help='with --table: every row of --out, not only the last of each')
     parser.add_argument('--rmw', default='', choices=('', 'rmw_fastrtps_cpp',
                                                       'rmw_cyclonedds_cpp'),
                         help='the RMW (rmw_cyclonedds_cpp: built onto the venv by '
@@ -405,7 +470,11 @@ def main() -> int:
     args = parser.parse_args()
     if args.table:
         with open(args.out, encoding='utf-8') as results:
-            print(table([json.loads(line) for line in results if line.strip()]))
+            found = [json.loads(line) for line in results if line.strip()]
+        print(table(found if args.all else latest(found)))
+        observations = observation_table(found)
+        if observations:
+            print('\n' + observations)
         return 0
     reason = hostlib.unavailable_reason()
     if reason:
@@ -438,6 +507,8 @@ def main() -> int:
                         out.write(json.dumps(row) + '\n')
                     print(json.dumps(row), flush=True)
     print(table(rows))
+    if observation_table(rows):
+        print('\n' + observation_table(rows))
     return 0
 
 
