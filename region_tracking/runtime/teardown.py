@@ -23,7 +23,8 @@ its shared-memory ports and joins its threads, and the peers drop the participan
 A process must not end with a live participant: a Fast DDS thread that holds a port's
 interprocess mutex, or is in the middle of a received message, when the process ends leaves
 that port locked, and every peer that writes to it then waits for the lock's timeout, again
-and again (docs/reliability.md).
+and again (docs/reliability.md). Where the teardown runs on one CPU (:mod:`.affinity`), it
+runs in a thread that gives way when it runs long (:mod:`.give_way`).
 """
 
 from __future__ import annotations
@@ -34,14 +35,19 @@ from typing import Sequence
 import rclpy
 from rclpy.node import Node
 from region_tracking.runtime.affinity import threads_on_one_cpu
+from region_tracking.runtime.give_way import run_giving_way
 
 
 def teardown(nodes: Sequence[Node]) -> None:
     """Destroy the nodes (no executor holds them any more), then shut the context down."""
     try:
-        with threads_on_one_cpu():
-            for node in nodes:
-                node.destroy_node()
+        with threads_on_one_cpu() as cpu:
+            run_giving_way(lambda: _destroy(nodes), enabled=cpu is not None)
     finally:
         rclpy.try_shutdown()
         faulthandler.cancel_dump_traceback_later()
+
+
+def _destroy(nodes: Sequence[Node]) -> None:
+    for node in nodes:
+        node.destroy_node()
