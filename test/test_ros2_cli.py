@@ -41,6 +41,7 @@ import time
 
 import launch_output
 import pytest
+from ros_harness import RosEnv
 from region_tracking.runtime.exit_deadline import EXIT_MARK
 
 pytestmark = pytest.mark.ros
@@ -172,6 +173,9 @@ NODE_RUNS = {
                   {'num_targets': r'value is: 3$'}),
     'robot': ('/cli_robot', 'planner', ['strategy:=cog_following'],
               {'strategy': r'value is: cog_following'}),
+    # radio mode's link: its own graph is the CLI's domain, the team a domain of its own
+    'team_link': ('/cli_tl', 'team_link', ['max_report_rate:=4'],
+                  {'max_report_rate': r'value is: 4(\.0)?$'}),
 }
 
 
@@ -194,8 +198,12 @@ def test_ros2_run_every_node_with_params_file_and_overrides(ros2, emulator):
                           {'port': 'value is: ' + emulator, 'keepalive_rate':
                            r'value is: 25(\.0)?$'})
     procs = {}
+    team_domain = RosEnv()              # a domain claimed for team_link's team side
     for exe, (ns, _, overrides, _) in runs.items():
         args = ['ros2', 'run', 'region_tracking', exe, '--ros-args', '-r', f'__ns:={ns}']
+        if exe == 'team_link':
+            args = (['env', f'ROS_DOMAIN_ID={team_domain.domain_id}'] + args[:4]
+                    + ['--local-domain', str(ros2.domain_id)] + args[4:])
         config = ros2.share('config', ('robot' if exe == 'robot' else exe) + '.yaml')
         if os.path.exists(config):
             args += ['--params-file', config]
@@ -242,6 +250,7 @@ def test_ros2_run_every_node_with_params_file_and_overrides(ros2, emulator):
         assert 'value is: region_plus' in param_get(ros2, planner, 'strategy')
     finally:
         codes = {exe: ros2.interrupt(proc) for exe, proc in procs.items()}
+        team_domain.close()
     for exe, proc in procs.items():
         assert_clean_exit(proc, codes[exe], f'ros2 run region_tracking {exe}')
 
