@@ -41,8 +41,8 @@ import time
 
 import launch_output
 import pytest
-from ros_harness import RosEnv
 from region_tracking.runtime.exit_deadline import EXIT_MARK
+from ros_harness import RosEnv
 
 pytestmark = pytest.mark.ros
 
