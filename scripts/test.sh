@@ -2,7 +2,8 @@
 # The whole test suite, as `make test` and CI run it (README: "make test").
 #   1. the ros2 CLI kit and the Cyclone DDS RMW kit (../shared) start building in the
 #      background (cached after the first time; the tests that need them wait for them),
-#   2. lint and mypy, their own fast step: a style error fails in seconds, not minutes,
+#   2. lint and mypy, their own fast step (flake8, pep257, mypy side by side): a style error
+#      fails in about a minute, before any DDS test starts,
 #   3. every other test, TEST_WORKERS at a time (pytest-xdist): the DDS tests isolate
 #      themselves (own ROS_DOMAIN_ID, ROS_HOME, localhost discovery, own namespaces).
 # Extra pytest arguments: TEST_ARGS (e.g. TEST_ARGS="-k team").
@@ -25,7 +26,7 @@ if [ -d "$SHARED" ]; then
   kits_pid=$!
 fi
 echo "test.sh: lint and mypy"
-"$PY" -m pytest -q -m linter -p no:cacheprovider ${TEST_ARGS:-}
+"$PY" -m pytest -q -m linter -p no:cacheprovider -n 3 ${TEST_ARGS:-}
 echo "test.sh: the tests, $WORKERS at a time"
 status=0
 "$PY" -m pytest -m "not linter" -n "$WORKERS" --dist loadgroup ${TEST_ARGS:-} || status=$?
