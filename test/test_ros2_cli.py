@@ -128,18 +128,23 @@ def run_parallel(ros2, commands: list, timeout: float = 90.0, at_once: int = 8) 
     return results
 
 
+#: `ros2 param --no-daemon` waits this long for discovery (its --spin-time; 0.5 s by default,
+#: which a graph of ten processes on a loaded machine often outlasts: "Node not found").
+SPIN_TIME = '2.0'
+
+
 def param_cli(ros2, *args: str) -> str:
     """
     Return `ros2 param ...` output (no daemon; again if the node was not discovered yet).
 
-    Only "Node not found" is asked again (`ros2 param` has no discovery wait of its own, and
-    a loaded machine is slow to discover); a call that hangs fails the test.
+    Only "Node not found" is asked again (a loaded machine can be slower to discover than
+    SPIN_TIME); a call that hangs fails the test.
     """
     deadline = time.monotonic() + 120.0
     while True:
         try:
-            out = ros2.run('ros2', 'param', *args[:1], '--no-daemon', *args[1:],
-                           timeout=60).stdout.strip()
+            out = ros2.run('ros2', 'param', *args[:1], '--no-daemon', '--spin-time', SPIN_TIME,
+                           *args[1:], timeout=60).stdout.strip()
         except subprocess.TimeoutExpired as hung:
             raise AssertionError(f'`ros2 param {" ".join(args)}` hung for 60 s') from hung
         if out != 'Node not found' or time.monotonic() > deadline:
@@ -214,8 +219,9 @@ def test_ros2_run_every_node_with_params_file_and_overrides(ros2, emulator):
         ros2.wait_nodes([f'{ns}/{name}' for ns, name, _, _ in runs.values()], timeout=120)
         gets = [(exe, ns, name, param, pattern) for exe, (ns, name, _, expect) in runs.items()
                 for param, pattern in expect.items()]
-        results = run_parallel(ros2, [['ros2', 'param', 'get', '--no-daemon', f'{ns}/{name}',
-                                       param] for _, ns, name, param, _ in gets])
+        results = run_parallel(ros2, [['ros2', 'param', 'get', '--no-daemon', '--spin-time',
+                                       SPIN_TIME, f'{ns}/{name}', param]
+                                      for _, ns, name, param, _ in gets])
         for (exe, ns, name, param, pattern), (_, out) in zip(gets, results):
             assert out != 'timed out', f'`ros2 param get {ns}/{name} {param}` hung for 90 s'
             if 'Node not found' in out:  # not discovered yet: alone, again
