@@ -154,7 +154,8 @@ def test_partition_and_heal(radio_team):
     team.start()
     team.wait_heard(START_TIMEOUT)
     robot1, robot2 = team.processes['robot1'], team.processes['robot2']
-    plans_for(robot2, 2)
+    plans_for(robot1, 2)     # both: a planner that logged no 2-robot goal before the cut
+    plans_for(robot2, 2)     # logs no 1-robot goal after it (its summary did not change)
     mark1, mark2 = len(robot1.lines()), len(robot2.lines())
     hosts.radio_link('robot1', up=False)
     cut = time.time()
