@@ -36,6 +36,7 @@ from region_tracking.tools import hosts as hostlib
 from region_tracking.tools.host_team import HostTeam, LoggedProcess
 from region_tracking.tools.team_multicast_profile import write_profile
 from ros_harness import json_messages
+from team_goals import plans_for
 
 REASON = hostlib.unavailable_reason()
 pytestmark = [pytest.mark.ros,
@@ -76,11 +77,6 @@ def team_on_hosts(ros_env, tmp_path):
             finally:
                 hosts.close()
         hostlib.sweep()
-
-
-def plans_for(proc: LoggedProcess, count: int, start: int = 0, timeout: float = 60.0):
-    """Wait for a goal of proc's planner planned for count robots (from line start on)."""
-    return proc.wait_for(rf'goal \(.*; {count} robot\(s\)', timeout, start)
 
 
 def echo_on(hosts, team, host, topic, type_name, tmp_path) -> LoggedProcess:

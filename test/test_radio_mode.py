@@ -35,7 +35,8 @@ import time
 
 import pytest
 from region_tracking.tools import hosts as hostlib
-from region_tracking.tools.host_team import HostTeam, LoggedProcess
+from region_tracking.tools.host_team import HostTeam
+from team_goals import plans_for
 
 REASON = hostlib.unavailable_reason()
 pytestmark = [pytest.mark.ros,
@@ -86,11 +87,6 @@ def radio_team(ros_env, tmp_path):
             finally:
                 hosts.close()
         hostlib.sweep()
-
-
-def plans_for(proc: LoggedProcess, count: int, start: int = 0, timeout: float = 60.0):
-    """Wait for a goal of proc's planner planned for count robots (from line start on)."""
-    return proc.wait_for(rf'goal \(.*; {count} robot\(s\)', timeout, start)
 
 
 def on_host(hosts, host: str, env: dict, *argv: str, timeout: float = 60.0) -> str:
