@@ -20,15 +20,17 @@ Run inside a host of the hosts harness while a team runs (root; no tcpdump neede
     sudo ip netns exec rrhost<pid>x<n>-robot1 python3 benchmarks/radio_capture.py eth0 10
 
 It reads every outgoing frame of the interface for the given seconds (an AF_PACKET socket)
-and prints bytes/s by destination (address, UDP port) and by RTPS submessage: DATA by its
-writer entity id (user writers end in 02/03, builtin discovery writers in c2/c3), HEARTBEAT,
-ACKNACK, GAP and the rest. With the RTPS port formula (7400 + 250 domain + offset: even
-offsets discovery, odd ones user data) that says which bytes are discovery and which topic
-writer sends the data. Plain Python 3, no package imports, so it runs with the system
-interpreter.
+and prints bytes/s by destination (address, UDP port) and by RTPS submessage and the writer
+it is of or for (DATA, HEARTBEAT, GAP, ACKNACK: built-in writers by name, user writers by
+entity id, ending in 02/03), the rest by id, with the first bytes of each kind it has no
+name for; RADIO_CAPTURE_PORTS=p1,p2 also counts the submessages to those destination ports
+apart. With the RTPS port formula (7400 + 250 domain + offset: even offsets discovery, odd
+ones user data) that says which bytes are discovery and which topic writer sends the data.
+Plain Python 3, no package imports, so it runs with the system interpreter.
 """
 
 import collections
+import os
 import socket
 import struct
 import sys
@@ -38,6 +40,19 @@ SUBMESSAGES = {0x06: 'ACKNACK', 0x07: 'HEARTBEAT', 0x08: 'GAP', 0x09: 'INFO_TS',
                0x0c: 'INFO_SRC', 0x0e: 'INFO_DST', 0x12: 'NACK_FRAG', 0x13: 'HEARTBEAT_FRAG',
                0x15: 'DATA', 0x16: 'DATA_FRAG'}
 ETH_P_ALL = 0x0003
+#: Destination ports whose submessages are also counted apart (RADIO_CAPTURE_PORTS, ',').
+PORT_DETAIL = set(os.environ.get('RADIO_CAPTURE_PORTS', '').split(','))
+#: The first bytes of the first submessage of each kind this module has no name for.
+EXAMPLES: dict = {}
+#: Where a submessage names its writer (bytes from the submessage's start): DATA and
+#: DATA_FRAG after extra flags, octets to inline QoS and the reader; HEARTBEAT, GAP and
+#: ACKNACK after the reader (an ACKNACK's is the writer it acknowledges).
+WRITER_AT = {0x15: 12, 0x16: 12, 0x07: 8, 0x08: 8, 0x06: 8, 0x13: 8, 0x12: 8}
+#: The RTPS built-in writers (DDSI-RTPS 2.5, 9.3.1.2) and Fast DDS's type lookup ones.
+BUILTIN = {'000100c2': 'SPDP participant', '000003c2': 'SEDP publications',
+           '000004c2': 'SEDP subscriptions', '000200c2': 'WLP participant message',
+           '000300c3': 'type lookup request', '000301c3': 'type lookup reply',
+           '00000000': 'unknown (0)'}
 
 
 def parse_rtps(payload: bytes, counts: collections.Counter, sizes: collections.Counter):
@@ -49,10 +64,14 @@ def parse_rtps(payload: bytes, counts: collections.Counter, sizes: collections.C
         if length == 0:             # the last submessage runs to the end of the message
             length = len(payload) - offset - 4
         name = SUBMESSAGES.get(kind, f'0x{kind:02x}')
-        if kind in (0x15, 0x16) and offset + 16 <= len(payload):
-            name += ' writer ' + payload[offset + 12:offset + 16].hex()
+        at = WRITER_AT.get(kind)
+        if at is not None and offset + at + 4 <= len(payload):
+            writer = payload[offset + at:offset + at + 4].hex()
+            name += ' ' + BUILTIN.get(writer, 'user ' + writer)
         counts[name] += 1
         sizes[name] += length + 4
+        if kind not in SUBMESSAGES:
+            EXAMPLES.setdefault(name, payload[offset:offset + 4 + min(length, 60)].hex())
         offset += 4 + length
 
 
@@ -67,6 +86,8 @@ def main() -> int:
     sock.settimeout(0.5)
     by_dst, dst_bytes = collections.Counter(), collections.Counter()
     by_sub, sub_bytes = collections.Counter(), collections.Counter()
+    by_port_sub = collections.defaultdict(collections.Counter)
+    port_sub_bytes = collections.defaultdict(collections.Counter)
     end = time.monotonic() + seconds
     while time.monotonic() < end:
         try:
@@ -87,12 +108,20 @@ def main() -> int:
         payload = frame[14 + ihl + 8:]
         if payload[:4] == b'RTPS':
             parse_rtps(payload, by_sub, sub_bytes)
+            if str(port) in PORT_DETAIL:
+                parse_rtps(payload, by_port_sub[port], port_sub_bytes[port])
     print(f'{dev}, {seconds:g} s: frames by destination (count, bytes/s with headers)')
     for key, size in dst_bytes.most_common():
         print(f'  {key:24s} {by_dst[key]:6d} {size / seconds:9.0f}')
     print('RTPS submessages (count, bytes/s of the submessage, mean bytes)')
     for key, size in sub_bytes.most_common():
         print(f'  {key:24s} {by_sub[key]:6d} {size / seconds:9.0f} {size / by_sub[key]:7.1f}')
+    for port, counts in by_port_sub.items():
+        print(f'RTPS submessages to port {port}')
+        for key, size in port_sub_bytes[port].most_common():
+            print(f'  {key:24s} {counts[key]:6d} {size / seconds:9.0f}')
+    for key, example in EXAMPLES.items():
+        print(f'  first {key}: {example}')
     return 0
 
 

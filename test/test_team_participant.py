@@ -115,6 +115,21 @@ def test_profiles_name_the_multicast_port_and_the_one_port_range():
     assert '<maxInitialPeersRange>1</maxInitialPeersRange>' in xml
     assert 'fastdds.ignore_local_endpoints' in xml
     assert 'ignore_local_endpoints' not in tp.fastdds_profile(False, [], 7)
+    assert 'avoid_builtin_multicast' not in xml
+
+
+def test_discovery_leaves_once_by_multicast_only_where_the_radio_carries_it(monkeypatch):
+    for name in ('FASTRTPS_DEFAULT_PROFILES_FILE', 'FASTDDS_DEFAULT_PROFILES_FILE'):
+        monkeypatch.delenv(name, raising=False)
+    multicast = tp.RadioProcess(231, environ={'ROS_DOMAIN_ID': '7'})
+    xml = multicast.fastdds_profile_xml(True)
+    assert '<avoid_builtin_multicast>false</avoid_builtin_multicast>' in xml
+    assert 'profile_name="/team/reports"' in xml
+    static = tp.RadioProcess(231, environ={'ROS_DOMAIN_ID': '7', 'ROS_STATIC_PEERS': '10.0.0.2'})
+    xml = static.fastdds_profile_xml(True)
+    assert 'avoid_builtin_multicast' not in xml and '/team/reports' not in xml
+    assert tp.RadioProcess(231, environ={'ROS_DOMAIN_ID': '7', 'RMW_IMPLEMENTATION':
+                                         'rmw_cyclonedds_cpp'}).fastdds_profile_xml(True) is None
     static = tp.Network(7, 'SUBNET', ('10.0.0.2',))
     assert 'AllowMulticast>false' in tp.cyclone_fragment(static)
     multicast = tp.cyclone_fragment(tp.Network(7, 'SUBNET', ()))

@@ -204,7 +204,7 @@ _FASTDDS_MULTICAST_READERS = [False]
 
 
 def fastdds_profile(ignore_local_endpoints: bool, reader_topics: Sequence[str],
-                    domain: int) -> str:
+                    domain: int, builtin_multicast: bool = False) -> str:
     """
     Return radio mode's Fast DDS profile file: the process's participants, the team's readers.
 
@@ -221,6 +221,14 @@ def fastdds_profile(ignore_local_endpoints: bool, reader_topics: Sequence[str],
       process's (and it answers them);
     - two initial announcements instead of five: each goes to every static peer, and the
       periodic ones (every 3 s) follow.
+
+    - with builtin_multicast (a radio that carries multicast), ``avoid_builtin_multicast``
+      off: discovery (participant announcements, endpoint discovery and its heartbeats)
+      leaves once to the discovery multicast group, not once per teammate (Fast DDS's
+      default sends each periodic announcement to every participant it knows by unicast as
+      well: a robot's steady discovery grew with the team). Participants on LOCALHOST (the
+      robot's own graph) have no multicast discovery locators (rmw_fastrtps), so it does
+      not change them.
 
     reader_topics get a multicast locator (:func:`fastdds_reader_profiles`).
     """
@@ -256,7 +264,9 @@ def fastdds_profile(ignore_local_endpoints: bool, reader_topics: Sequence[str],
             '        <builtin>\n          <discovery_config>\n'
             '            <initialAnnouncements><count>2</count>'
             '<period><nanosec>100000000</nanosec></period></initialAnnouncements>\n'
-            '          </discovery_config>\n        </builtin>\n'
+            '          </discovery_config>\n'
+            + ('          <avoid_builtin_multicast>false</avoid_builtin_multicast>\n'
+               if builtin_multicast else '') + '        </builtin>\n'
             + properties + '      </rtps>\n    </participant>\n'
             + fastdds_reader_profiles(reader_topics, domain) + '  </profiles>\n</dds>\n')
 
@@ -402,7 +412,7 @@ class RadioProcess:
             return None
         return fastdds_profile(ignore_local_endpoints,
                                [REPORTS_TOPIC] if self.team.multicast else [],
-                               self.team.domain)
+                               self.team.domain, builtin_multicast=self.team.multicast)
 
     def note_profile(self) -> None:
         """Note that the process's Fast DDS profile is this one (its multicast readers)."""
