@@ -15,10 +15,13 @@
 """Shared pytest fixtures."""
 
 import fcntl
+import json
 import os
 import pathlib
+import resource
 import shutil
 import sys
+import time
 
 import pytest
 
@@ -90,6 +93,31 @@ def pytest_runtest_makereport(item, call):
     env = getattr(item, 'funcargs', {}).get('ros_env')
     if report.when == 'call' and report.failed and isinstance(env, RosEnv):
         report.sections.append(('DDS state at the failure', env.state()))
+
+
+#: RT_TEST_CPU=<file>: each test's CPU seconds (this process and the children it waited for,
+#: setup to teardown) appended to <file> as JSON lines: where the suite's time goes.
+CPU_LOG = os.environ.get('RT_TEST_CPU', '')
+
+
+def _cpu_seconds() -> float:
+    usages = (resource.getrusage(resource.RUSAGE_SELF),
+              resource.getrusage(resource.RUSAGE_CHILDREN))
+    return sum(u.ru_utime + u.ru_stime for u in usages)
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_protocol(item, nextitem):
+    """With RT_TEST_CPU set, log the CPU seconds and wall seconds of each test."""
+    if not CPU_LOG:
+        yield
+        return
+    cpu, wall = _cpu_seconds(), time.monotonic()
+    yield
+    line = json.dumps({'test': item.nodeid, 'cpu_s': round(_cpu_seconds() - cpu, 2),
+                       'wall_s': round(time.monotonic() - wall, 2)})
+    with open(CPU_LOG, 'a') as log:
+        log.write(line + '\n')
 
 
 def shared_tmp(tmp_path_factory) -> pathlib.Path:

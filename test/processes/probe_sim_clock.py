@@ -58,8 +58,11 @@ def main() -> int:
         end = time.monotonic() + timeout
         msg = Clock()
         msg.clock.sec, msg.clock.nanosec = sec, nanosec
+        next_publish = 0.0
         while time.monotonic() < end:
-            pub.publish(msg)
+            if time.monotonic() >= next_publish:    # 20 Hz: spin_once returns at each message
+                pub.publish(msg)
+                next_publish = time.monotonic() + 0.05
             executor.spin_once(timeout_sec=0.05)
             if check():
                 return True

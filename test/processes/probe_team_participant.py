@@ -68,9 +68,12 @@ def main() -> int:
     executor.add_node(local)
     executor.add_node(team.node)
     end = time.monotonic() + args.duration
+    next_publish = 0.0
     while time.monotonic() < end:
-        team_pub.publish(String(data='team'))
-        local_pub.publish(String(data='local'))
+        if time.monotonic() >= next_publish:     # 10 Hz: spin_once returns at each message
+            team_pub.publish(String(data='team'))
+            local_pub.publish(String(data='local'))
+            next_publish = time.monotonic() + 0.1
         executor.spin_once(timeout_sec=0.1)
     result = {
         'team_domain': team.context.get_domain_id(),
