@@ -254,7 +254,7 @@ def one_run(size: int, variant: str, limit: str, heal: bool, window: float,
 
 
 def observation_run(size: int, variant: str, limit: str, at_sim_s: float, env: dict,
-                    log_dir: str) -> dict:
+                    log_dir: str, seed: int = 3) -> dict:
     """
     Run the whole team from the start; return the sim's running Observation at at_sim_s.
 
@@ -267,14 +267,14 @@ def observation_run(size: int, variant: str, limit: str, at_sim_s: float, env: d
     names = robot_names(size)
     result = {'robots': size, 'variant': variant, 'limit': limit or 'none',
               'rmw': env.get('RMW_IMPLEMENTATION') or 'rmw_fastrtps_cpp',
-              'observation_sim_s': at_sim_s, 'load_before': os.getloadavg()[0],
+              'observation_sim_s': at_sim_s, 'seed': seed, 'load_before': os.getloadavg()[0],
               'date': time.strftime('%Y-%m-%d %H:%M')}
     if limit and spec.get('radio'):
         params.append(f'link_rate:={hostlib.parse_rate(limit):.0f}')
     with hostlib.Hosts(names, sim=True) as hosts:
         team = HostTeam(hosts, env, log_dir, robot_params=[f'peer_timeout:={PEER_TIMEOUT}']
                         + params, static_peers=bool(spec.get('static')),
-                        radio=bool(spec.get('radio')))
+                        radio=bool(spec.get('radio')), seed=seed)
         try:
             if spec.get('static'):
                 hosts.drop_multicast()
@@ -394,10 +394,10 @@ def observation_table(rows: list) -> str:
     found = [r for r in rows if 'observation_sim_s' in r]
     if not found:
         return ''
-    lines = ['| variant | rmw | robots | limit | Observation % at sim s | sim rtf | load '
-             '| date |', '|' + '---|' * 8]
+    lines = ['| variant | rmw | robots | limit | seed | Observation % at sim s | sim rtf | load '
+             '| date |', '|' + '---|' * 9]
     for r in found:
-        cells = [r['variant'], key(r)[3], r['robots'], r.get('limit', 'none'),
+        cells = [r['variant'], key(r)[3], r['robots'], r.get('limit', 'none'), r.get('seed', 3),
                  f"{_cell(r.get('observation_running_pct'))} at {r['observation_sim_s']:g}",
                  r.get('real_time_factor'), round(r.get('load_before', 0.0), 1),
                  r.get('date', 'undated')]
@@ -452,7 +452,9 @@ def main() -> int:
     parser.add_argument('--heal', action='store_true', help='measure a partition and heal')
     parser.add_argument('--observation', type=float, default=0.0, metavar='SIM_S',
                         help='instead: the whole team from the start, the running Observation '
-                        'at SIM_S sim seconds (same seed every run)')
+                        'at SIM_S sim seconds, for each of --seeds')
+    parser.add_argument('--seeds', type=int, nargs='+', default=[3],
+                        help="the sim world's seeds of --observation runs")
     parser.add_argument('--repeat', type=int, default=1, help='runs of each cell')
     parser.add_argument('--partition', type=float, default=30.0)
     parser.add_argument('--window', type=float, default=20.0)
@@ -494,10 +496,12 @@ def main() -> int:
                            ROS_HOME=os.path.join(log_dir, 'home'),
                            ROS_LOG_DIR=os.path.join(log_dir, 'home', 'log'),
                            PYTHONUNBUFFERED='1', RCUTILS_COLORIZED_OUTPUT='0')
-                for _ in range(args.repeat):
-                    if args.observation > 0.0:
+                runs = [(seed, r) for seed in args.seeds for r in range(args.repeat)] \
+                    if args.observation > 0.0 else [(None, r) for r in range(args.repeat)]
+                for seed, _ in runs:
+                    if seed is not None:
                         row = observation_run(size, variant, limit, args.observation, env,
-                                              log_dir)
+                                              log_dir, seed)
                     else:
                         row = one_run(size, variant, limit, args.heal, args.window,
                                       args.partition, env, log_dir)
