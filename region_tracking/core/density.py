@@ -40,7 +40,6 @@ from typing import Optional
 
 import numpy as np
 from region_tracking.core.grid import Grid
-from scipy import signal
 
 POINT_MODELS = ('delta', 'gaussian')
 REGION_MODELS = ('binary', 'gaussian')
@@ -285,11 +284,22 @@ def region_kernel(grid: Grid, region: Region, cutoff: float = 5.0) -> np.ndarray
     return region.evaluate(offsets[None, :], offsets[:, None])
 
 
+def _signal():
+    """
+    Return scipy.signal, imported at the first convolution.
+
+    Importing it costs about 0.8 s of CPU (it brings scipy.stats): every node process
+    imports this module (through core.occupancy and ros.convert), few of them convolve.
+    """
+    from scipy import signal
+    return signal
+
+
 def _gaussian_disk(grid: Grid, pts: np.ndarray, covs: np.ndarray, region: Region,
                    cutoff: float) -> np.ndarray:
     mass = rasterise(grid, pts, covs, cutoff)
     kernel = region_kernel(grid, region, cutoff)
-    field = signal.fftconvolve(mass, kernel, mode='same')
+    field = _signal().fftconvolve(mass, kernel, mode='same')
     # FFT round-off leaves values ~1e-16 where the exact result is 0.
     field[field < 1e-9] = 0.0
     return field
@@ -309,4 +319,4 @@ def direct_density(grid: Grid, points: np.ndarray, region: Region,
         span = max(grid.xmax - grid.xmin, grid.ymax - grid.ymin)
         kernel_cutoff = span / region.sigma + 1.0
     kernel = region_kernel(grid, region, kernel_cutoff or cutoff)
-    return signal.convolve2d(mass, kernel, mode='same')
+    return _signal().convolve2d(mass, kernel, mode='same')

@@ -34,7 +34,7 @@ import math
 from typing import Any
 
 from region_tracking.core import rmp_protocol as rp
-from region_tracking.core.ekf import EkfConfig
+from region_tracking.core.ekf_config import EkfConfig
 from region_tracking.core.geodesy import Datum
 from region_tracking.core.params import include, param, specs, validate as validate_params
 
@@ -69,7 +69,7 @@ class LocalizerConfig:
     """
     The localizer node's parameters: its own, then every parameter of :class:`EkfConfig`.
 
-    The EKF's are declared once, in core/ekf.py, and appended here by ``@include``; ekf()
+    The EKF's are declared once, in core/ekf_config.py, and appended here by ``@include``; ekf()
     takes them back to an EkfConfig.
 
     Its frames (map_frame, odom_frame, base_frame) are core/frames.py's FrameConfig.
