@@ -284,12 +284,13 @@ def region_kernel(grid: Grid, region: Region, cutoff: float = 5.0) -> np.ndarray
     return region.evaluate(offsets[None, :], offsets[:, None])
 
 
-def _signal():
+def load_signal():
     """
-    Return scipy.signal, imported at the first convolution.
+    Return scipy.signal, imported on the first call.
 
     Importing it costs about 0.8 s of CPU (it brings scipy.stats): every node process
     imports this module (through core.occupancy and ros.convert), few of them convolve.
+    A planner calls it when it is made (core/planner.py), not at its first plan.
     """
     from scipy import signal
     return signal
@@ -299,7 +300,7 @@ def _gaussian_disk(grid: Grid, pts: np.ndarray, covs: np.ndarray, region: Region
                    cutoff: float) -> np.ndarray:
     mass = rasterise(grid, pts, covs, cutoff)
     kernel = region_kernel(grid, region, cutoff)
-    field = _signal().fftconvolve(mass, kernel, mode='same')
+    field = load_signal().fftconvolve(mass, kernel, mode='same')
     # FFT round-off leaves values ~1e-16 where the exact result is 0.
     field[field < 1e-9] = 0.0
     return field
@@ -319,4 +320,4 @@ def direct_density(grid: Grid, points: np.ndarray, region: Region,
         span = max(grid.xmax - grid.xmin, grid.ymax - grid.ymin)
         kernel_cutoff = span / region.sigma + 1.0
     kernel = region_kernel(grid, region, kernel_cutoff or cutoff)
-    return _signal().convolve2d(mass, kernel, mode='same')
+    return load_signal().convolve2d(mass, kernel, mode='same')

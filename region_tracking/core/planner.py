@@ -58,7 +58,8 @@ from typing import Optional
 import numpy as np
 
 from region_tracking.core import strategy as registry
-from region_tracking.core.density import density, POINT_MODELS, Region, REGION_MODELS
+from region_tracking.core.density import (density, load_signal, POINT_MODELS, Region,
+                                          REGION_MODELS)
 from region_tracking.core.geometry import Pose2D
 from region_tracking.core.grid import FieldBuffers, Grid
 from region_tracking.core.occupancy import FreeSpace, OccupancyMap
@@ -192,6 +193,7 @@ class RegionPlanner:
         """Validate config and prepare the grid and region model."""
         config.validate()
         self.config = config
+        load_signal()       # its convolutions' import now, not in the first plan's time
         self.grid = Grid.from_bounds(config.bounds, config.grid_resolution)
         #: Reused field arrays (no page faults per plan on large grids).
         self.fields = FieldBuffers(self.grid.shape)
