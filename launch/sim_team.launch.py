@@ -40,6 +40,21 @@ from region_tracking.tools.sim_team import robot_names, start_poses
 PACKAGE = 'region_tracking'
 
 
+def sim_world_exited(event, context):
+    """
+    Shut the team down once the sim world is gone, unless the launch is shutting down already.
+
+    After a Ctrl-C every node has its SIGINT (the terminal's, to the process group); a second
+    shutdown for the world's exit would signal again nodes that are exiting, and launch's
+    signal polls the process first (Popen.send_signal): one that has just exited is reaped
+    there, and asyncio's child watcher then reports it as "process has died" with exit code
+    255 (seen in CI, 2026-12-24).
+    """
+    if context.is_shutdown:
+        return None
+    return [Shutdown(reason='sim_world exited')]
+
+
 def _whole(context, name, low, high):
     """Return launch argument name as an int in [low, high]; raise with the reason if not."""
     text = LaunchConfiguration(name).perform(context)
@@ -74,7 +89,7 @@ def _team(context):
                              {'publish_clock': True, 'frame_prefix': True, 'robot_names': names,
                               'robot_poses': start_poses(count), 'num_targets': targets,
                               'seed': seed, 'real_time_factor': rate_value}],
-                 on_exit=Shutdown(reason='sim_world exited'))
+                 on_exit=sim_world_exited)
     robot_launch = os.path.join(os.path.dirname(os.path.abspath(__file__)), 'robot.launch.py')
     robots = [IncludeLaunchDescription(
         PythonLaunchDescriptionSource(robot_launch),

@@ -261,6 +261,34 @@ def test_ros2_run_every_node_with_params_file_and_overrides(ros2, emulator):
         assert_clean_exit(proc, codes[exe], f'ros2 run region_tracking {exe}')
 
 
+#: Run in launch's interpreter: sim_team.launch.py's handler of the sim world's exit.
+SIM_WORLD_EXITED = """
+import importlib.util, sys, types
+from launch.actions import Shutdown
+spec = importlib.util.spec_from_file_location('sim_team_launch', sys.argv[1])
+module = importlib.util.module_from_spec(spec)
+spec.loader.exec_module(module)
+running = module.sim_world_exited(None, types.SimpleNamespace(is_shutdown=False))
+stopping = module.sim_world_exited(None, types.SimpleNamespace(is_shutdown=True))
+print('running', [type(action).__name__ for action in running or []])
+print('stopping', stopping)
+"""
+
+
+def test_sim_world_exit_shuts_a_running_launch_down_and_a_stopping_one_not_again(ros2):
+    """
+    The world's exit shuts the team down; after a Ctrl-C it signals nobody a second time.
+
+    A second SIGINT to nodes already exiting made launch report one of them "process has died"
+    with exit code 255 (launch's signal polls and reaps it; asyncio's watcher then finds it
+    gone): twice in CI on 2026-12-24.
+    """
+    result = ros2.run('python', '-c', SIM_WORLD_EXITED, ros2.share('launch', 'sim_team.launch.py'),
+                      check=True)
+    assert "running ['Shutdown']" in result.stdout, result.stdout
+    assert 'stopping None' in result.stdout, result.stdout
+
+
 def test_ros2_run_bad_value_exits_2_with_the_reason(ros2):
     result = ros2.run('ros2', 'run', 'region_tracking', 'planner', '--ros-args', '-p',
                       'grid_resolution:=-1', timeout=90)
