@@ -29,7 +29,7 @@ import os
 
 from launch import LaunchDescription
 from launch.actions import (DeclareLaunchArgument, IncludeLaunchDescription, OpaqueFunction,
-                            Shutdown)
+                            Shutdown, TimerAction)
 from launch.launch_description_sources import PythonLaunchDescriptionSource
 from launch.substitutions import LaunchConfiguration, PathJoinSubstitution
 from launch_ros.actions import Node
@@ -40,16 +40,32 @@ from region_tracking.tools.sim_team import robot_names, start_poses
 PACKAGE = 'region_tracking'
 
 
+#: s from a clean exit of the sim world to the team's shutdown, if no Ctrl-C came meanwhile.
+WORLD_GONE_GRACE_S = 5.0
+
+
 def sim_world_exited(event, context):
     """
-    Shut the team down once the sim world is gone, unless the launch is shutting down already.
+    Shut the team down once the sim world is gone, but never signal a stopping team again.
 
-    After a Ctrl-C every node has its SIGINT (the terminal's, to the process group); a second
-    shutdown for the world's exit would signal again nodes that are exiting, and launch's
-    signal polls the process first (Popen.send_signal): one that has just exited is reaped
-    there, and asyncio's child watcher then reports it as "process has died" with exit code
-    255 (seen in CI, 2026-12-24).
+    A world that failed (exit code not 0) shuts the team down at once. A clean exit is a stop
+    signal: after a Ctrl-C (SIGINT to the process group, as a terminal sends) every node has
+    its own, and a shutdown now would signal nodes that are exiting; launch signals through
+    Popen.send_signal, which polls first and so reaps a node that has just exited, and
+    asyncio's child watcher then reports it "process has died" with exit code 255 (CI,
+    2026-12-24; launch may see the world's exit before its own SIGINT). So a clean exit shuts
+    the team down WORLD_GONE_GRACE_S later, and only if the launch is not shutting down by
+    then (a world stopped on its own).
     """
+    if context.is_shutdown:
+        return None
+    if event.returncode != 0:
+        return [Shutdown(reason=f'sim_world exited with code {event.returncode}')]
+    return [TimerAction(period=WORLD_GONE_GRACE_S,
+                        actions=[OpaqueFunction(function=_shutdown_unless_stopping)])]
+
+
+def _shutdown_unless_stopping(context):
     if context.is_shutdown:
         return None
     return [Shutdown(reason='sim_world exited')]

@@ -268,25 +268,32 @@ from launch.actions import Shutdown
 spec = importlib.util.spec_from_file_location('sim_team_launch', sys.argv[1])
 module = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(module)
-running = module.sim_world_exited(None, types.SimpleNamespace(is_shutdown=False))
-stopping = module.sim_world_exited(None, types.SimpleNamespace(is_shutdown=True))
-print('running', [type(action).__name__ for action in running or []])
-print('stopping', stopping)
+running, stopping = (types.SimpleNamespace(is_shutdown=flag) for flag in (False, True))
+failed, clean = (types.SimpleNamespace(returncode=code) for code in (1, 0))
+for name, event, context in (('failed', failed, running), ('clean', clean, running),
+                             ('stopping', clean, stopping), ('stopping-failed', failed, stopping)):
+    actions = module.sim_world_exited(event, context)
+    print(name, actions if actions is None else [type(a).__name__ for a in actions])
+later = module._shutdown_unless_stopping
+print('later', [type(a).__name__ for a in later(running)], later(stopping))
 """
 
 
 def test_sim_world_exit_shuts_a_running_launch_down_and_a_stopping_one_not_again(ros2):
     """
-    The world's exit shuts the team down; after a Ctrl-C it signals nobody a second time.
+    A failed world shuts the team down; a clean exit (a stop signal) only later, if no Ctrl-C.
 
     A second SIGINT to nodes already exiting made launch report one of them "process has died"
     with exit code 255 (launch's signal polls and reaps it; asyncio's watcher then finds it
-    gone): twice in CI on 2026-12-24.
+    gone): three times in CI on 2026-12-24, once after a first fix that looked only at whether
+    the launch was shutting down (it may see the world's exit before its own SIGINT).
     """
     result = ros2.run('python', '-c', SIM_WORLD_EXITED, ros2.share('launch', 'sim_team.launch.py'),
                       check=True)
-    assert "running ['Shutdown']" in result.stdout, result.stdout
-    assert 'stopping None' in result.stdout, result.stdout
+    out = result.stdout
+    assert "failed ['Shutdown']" in out and "clean ['TimerAction']" in out, out
+    assert 'stopping None' in out and 'stopping-failed None' in out, out
+    assert "later ['Shutdown'] None" in out, out
 
 
 def test_ros2_run_bad_value_exits_2_with_the_reason(ros2):
