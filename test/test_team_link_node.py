@@ -51,13 +51,16 @@ def local_env():
 
 
 def test_reports_out_and_in_garbage_dropped(ros_env, local_env):
+    # reliable:=true: the endpoints made with the team participant (best effort) give way to
+    # reliable ones, which the reliable echo of the reports proves (it matches no other)
     link = ros_env.start_module('region_tracking.nodes.team_link_node', '--local-domain',
                                 str(local_env.domain_id), '--ros-args', '-r', '__ns:=/robot1',
-                                name='team_link')
+                                '-p', 'reliable:=true', name='team_link')
     link.wait_for('team link of /robot1: team domain', timeout=60.0)
     # the team side: robot1's reports, and its named topic for base stations
     reports = ros_env.start_module('region_tracking.tools.topic', 'echo', '/team/reports',
-                                   'std_msgs/msg/UInt8MultiArray', name='reports')
+                                   'std_msgs/msg/UInt8MultiArray', '--reliable',
+                                   name='reports')
     named = ros_env.start_module('region_tracking.tools.topic', 'echo', '/robot1/team/pose',
                                  'geometry_msgs/msg/PoseWithCovarianceStamped', '--reliable',
                                  name='named')

@@ -208,8 +208,9 @@ def main(args: Optional[list[str]] = None) -> int:
     try:
         with team_participant.first_participants(radio, not_asked):
             if radio is not None:   # first: it discovers the team while the rest is built
+                from region_tracking.nodes.team_link_node import TeamEndpoints
                 team = radio.open_team(team_participant.namespace_of(ros_arguments(argv)),
-                                       GuardedNode)
+                                       GuardedNode, TeamEndpoints)
             robot = RobotNode()     # the first node of its own graph: its DDS participant
         nodes.append(robot)
         transport = make_transport(robot)

@@ -48,7 +48,7 @@ from __future__ import annotations
 import math
 import sys
 import time
-from typing import Optional
+from typing import Callable, Optional
 
 from geometry_msgs.msg import PoseArray, PoseWithCovarianceStamped
 import numpy as np
@@ -132,6 +132,51 @@ def targets_message(report: team_report.Report, frame: str) -> PoseArray:
     return msg
 
 
+class TeamEndpoints:
+    """
+    The team link's endpoints on the team participant, made right after its node.
+
+    Made then (``open_team(..., TeamEndpoints)``), they are in the participant's graph
+    before any teammate has discovered it, so teammates learn of them with the participant:
+    every endpoint made later is one more ros_discovery_info update to every teammate (a
+    reliable DATA with its heartbeats and acknowledgements: a third of a join's discovery
+    bytes on Fast DDS, docs/deployment.md). The defaults are config/team_link.yaml's; a
+    TeamLinkNode whose parameters differ makes its own (:meth:`fits`).
+    """
+
+    def __init__(self, node: Node, reliable: bool = False, named_topics: bool = True) -> None:
+        self.node = node
+        self.reliable, self.named_topics = reliable, named_topics
+        self._on_report: Optional[Callable[[UInt8MultiArray], None]] = None
+        self.reports = node.create_publisher(UInt8MultiArray, REPORTS_TOPIC, wire_qos(reliable))
+        self.subscription = node.create_subscription(
+            UInt8MultiArray, REPORTS_TOPIC, self._deliver, wire_qos(reliable, READER_DEPTH))
+        self.named_pose = self.named_targets = None
+        if named_topics:
+            self.named_pose = node.create_publisher(PoseWithCovarianceStamped, 'team/pose',
+                                                    NAMED_QOS)
+            self.named_targets = node.create_publisher(PoseArray, 'team/targets', NAMED_QOS)
+
+    def fits(self, reliable: bool, named_topics: bool) -> bool:
+        """Return True if these endpoints have the QoS and topics of these parameters."""
+        return (self.reliable, self.named_topics) == (reliable, named_topics)
+
+    def deliver_to(self, on_report: Callable[[UInt8MultiArray], None]) -> None:
+        """Hand every report from now on to on_report (until then they are dropped)."""
+        self._on_report = on_report
+
+    def _deliver(self, msg: UInt8MultiArray) -> None:
+        if self._on_report is not None:
+            self._on_report(msg)
+
+    def destroy(self) -> None:
+        """Destroy the endpoints (parameters that ask for others)."""
+        for publisher in (self.reports, self.named_pose, self.named_targets):
+            if publisher is not None:
+                self.node.destroy_publisher(publisher)
+        self.node.destroy_subscription(self.subscription)
+
+
 class _Mirror:
     """One teammate on the local graph: its two topics, published by this node."""
 
@@ -170,15 +215,15 @@ class TeamLinkNode(GuardedNode):
         transport = kwargs.get('same_process')
         if transport is not None:   # its own reports must not come back: not a lost pair
             transport.exempt(node)
-        self.report_pub = node.create_publisher(UInt8MultiArray, REPORTS_TOPIC,
-                                                wire_qos(reliable))
-        node.create_subscription(UInt8MultiArray, REPORTS_TOPIC, self._on_report,
-                                 wire_qos(reliable, READER_DEPTH))
-        self.named_pose = self.named_targets = None
-        if self.params['named_topics']:
-            self.named_pose = node.create_publisher(PoseWithCovarianceStamped, 'team/pose',
-                                                    NAMED_QOS)
-            self.named_targets = node.create_publisher(PoseArray, 'team/targets', NAMED_QOS)
+        named_topics = bool(self.params['named_topics'])
+        endpoints = team.endpoints
+        if not (isinstance(endpoints, TeamEndpoints) and endpoints.fits(reliable, named_topics)):
+            if isinstance(endpoints, TeamEndpoints):
+                endpoints.destroy()
+            endpoints = team.endpoints = TeamEndpoints(node, reliable, named_topics)
+        endpoints.deliver_to(self._on_report)
+        self.report_pub = endpoints.reports
+        self.named_pose, self.named_targets = endpoints.named_pose, endpoints.named_targets
         self.mirrors: dict[str, _Mirror] = {}
         self._own_pose: Optional[PoseWithCovarianceStamped] = None
         self._own_pose_at = -math.inf
@@ -372,7 +417,7 @@ def main(args=None) -> int:
         # one node of its own graph, no same-process pairs: the robot's endpoints may match
         with team_participant.first_participants(radio, 'a process of its own'):
             team = radio.open_team(team_participant.namespace_of(ros_arguments(argv)),
-                                   GuardedNode)
+                                   GuardedNode, TeamEndpoints)
             link = TeamLinkNode(team)
     except (ParameterError, ValueError) as error:
         print(f'[FATAL] {error}', file=sys.stderr)

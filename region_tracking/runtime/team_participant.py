@@ -44,7 +44,7 @@ from __future__ import annotations
 import contextlib
 from dataclasses import dataclass
 import os
-from typing import Iterator, Mapping, Optional, Sequence
+from typing import Callable, Iterator, Mapping, Optional, Sequence
 
 import rclpy
 from rclpy.context import Context
@@ -362,16 +362,25 @@ def first_participants(radio: Optional['RadioProcess'],
 
 
 class TeamParticipant:
-    """The team context and its one node (:func:`make_team_node`), closed together."""
+    """
+    The team context and its one node (:func:`make_team_node`), closed together.
+
+    endpoints, if given, is called with the node as soon as it exists and makes the node's
+    endpoints (team_link_node.TeamEndpoints): before teammates have discovered the
+    participant, so they learn of all of them at once (each endpoint made afterwards is an
+    update of the participant's graph information to every teammate).
+    """
 
     def __init__(self, network: Network, rmw: str, namespace: str,
-                 node_class: type = Node) -> None:
+                 node_class: type = Node,
+                 endpoints: Optional[Callable[[Node], object]] = None) -> None:
         self.network = network
         self.rmw = rmw
         self.context = init_context(network, rmw)
         try:
             self.node = make_team_node(self.context, network, rmw, 'team_link', namespace,
                                        node_class)
+            self.endpoints = endpoints(self.node) if endpoints is not None else None
         except BaseException:
             shutdown(self.context)
             raise
@@ -425,9 +434,10 @@ class RadioProcess:
         with scoped_environment(self.local.environment()):
             yield
 
-    def open_team(self, namespace: str, node_class: type = Node) -> TeamParticipant:
+    def open_team(self, namespace: str, node_class: type = Node,
+                  endpoints: Optional[Callable[[Node], object]] = None) -> TeamParticipant:
         """Make the team participant: before the process's first node of its own graph."""
-        return TeamParticipant(self.team, self.rmw, namespace, node_class)
+        return TeamParticipant(self.team, self.rmw, namespace, node_class, endpoints)
 
     def child_environment(self) -> dict:
         """Return the environment of a child process on the robot's own graph."""
