@@ -17,9 +17,14 @@ if ! "$PYTHON" -c 'import sys; sys.exit(0 if sys.version_info >= (3, 11) else 1)
   exit 1
 fi
 
+# The venv is not part of the package: ament's linters (test_flake8 walks the repository)
+# and colcon skip a directory holding these files.
+mark_ignored() { touch "$VENV/AMENT_IGNORE" "$VENV/COLCON_IGNORE"; }
+
 stamp="$VENV/.region_tracking-requirements"
 want=$(cat "${REQS[@]}" | sha256sum | cut -d' ' -f1)
 if [ -x "$VENV/bin/python" ] && [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$want" ]; then
+  mark_ignored
   echo "setup: reusing $VENV (requirements unchanged)"
   exit 0
 fi
@@ -27,6 +32,7 @@ if [ ! -x "$VENV/bin/python" ]; then
   echo "setup: creating $VENV with $("$PYTHON" --version 2>&1)"
   "$PYTHON" -m venv "$VENV"
 fi
+mark_ignored
 echo "setup: installing pinned requirements into $VENV (ROS 2 Jazzy wheels, libraries, test tools)"
 "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check -r requirements-dev.txt
 echo "$want" > "$stamp"
