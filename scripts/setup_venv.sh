@@ -34,6 +34,9 @@ if [ ! -x "$VENV/bin/python" ]; then
 fi
 mark_ignored
 echo "setup: installing pinned requirements into $VENV (ROS 2 Jazzy wheels, libraries, test tools)"
-"$VENV/bin/python" -m pip install --quiet --disable-pip-version-check -r requirements-dev.txt
+# --no-compile: modules are byte-compiled when first imported, not all of them now (a third
+# of the install's time: a fresh clone's CI waits for it).
+"$VENV/bin/python" -m pip install --quiet --no-compile --disable-pip-version-check \
+  -r requirements-dev.txt
 echo "$want" > "$stamp"
 echo "setup: $VENV ready"

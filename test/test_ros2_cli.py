@@ -237,8 +237,9 @@ def test_ros2_run_every_node_with_params_file_and_overrides(ros2, emulator):
                                      for topic, kind in driver_topics], timeout=120)
         for (topic, _), (_, out) in zip(driver_topics, echoes):
             assert '---' in out, f'{topic}: nothing with the default QoS: {out[-500:]}'
-        transforms = _echo_transforms(ros2, '/tf', 5.0, [])
-        assert ('cli_rmp/odom', 'cli_rmp/base_link') in transforms, transforms
+        transforms, out = _echo_transforms(ros2, '/tf', {('cli_rmp/odom', 'cli_rmp/base_link')},
+                                           [])
+        assert ('cli_rmp/odom', 'cli_rmp/base_link') in transforms, (transforms, out)
         for exe, proc in procs.items():
             assert proc.alive(), f'{exe} exited:\n{proc.output[-4000:]}'
         planner = f'{runs["planner"][0]}/planner'
@@ -480,25 +481,39 @@ def test_team_topics_reach_a_default_qos_subscriber(team):
     assert not silent, silent
 
 
-def _echo_transforms(ros2, topic: str, seconds: float, qos: list) -> set:
+def _echo_transforms(ros2, topic: str, wanted: set, qos: list,
+                     timeout: float = 60.0) -> tuple[set, str]:
+    """Echo topic until every wanted (parent, child) pair came or timeout: (pairs, output)."""
     proc = ros2.start('ros2', 'topic', 'echo', *qos, topic, 'tf2_msgs/msg/TFMessage',
                       name=f'echo {topic}')
-    time.sleep(seconds)
+
+    def pairs() -> set:
+        found = re.findall(r'frame_id: (\S+)\n\s+child_frame_id: (\S+)', proc.output)
+        return {(parent.strip("'"), child.strip("'")) for parent, child in found}
+
+    deadline = time.monotonic() + timeout   # the echo's own start-up counts in it
+    while not wanted <= pairs() and time.monotonic() < deadline and proc.alive():
+        time.sleep(0.2)
     ros2.interrupt(proc)
-    pairs = re.findall(r'frame_id: (\S+)\n\s+child_frame_id: (\S+)', proc.output)
-    return {(parent.strip("'"), child.strip("'")) for parent, child in pairs}
+    return pairs(), proc.output[-2000:]
 
 
 @team_test
 def test_team_tf_tree(team):
     """REP 105 per robot: map -> robotN/odom -> robotN/base_link, laser mount static."""
     ros2 = team.ros2
-    dynamic = _echo_transforms(ros2, '/tf', 6.0, [])
-    static = _echo_transforms(ros2, '/tf_static', 6.0, [])
-    for robot in ('robot1', 'robot2'):
-        assert ('map', f'{robot}/odom') in dynamic, dynamic
-        assert (f'{robot}/odom', f'{robot}/base_link') in dynamic, dynamic
-        assert (f'{robot}/base_link', f'{robot}/laser') in static, static
+    robots = ('robot1', 'robot2')
+    dynamic, dynamic_out = _echo_transforms(ros2, '/tf', {pair for r in robots for pair in (
+        ('map', f'{r}/odom'), (f'{r}/odom', f'{r}/base_link'))}, [])
+    # /tf_static is latched (sent once, transient local): say so, as tf2's listeners do; the
+    # echo's own QoS choice follows the publishers it has discovered when it starts
+    static, static_out = _echo_transforms(ros2, '/tf_static', {
+        (f'{r}/base_link', f'{r}/laser') for r in robots},
+        ['--qos-reliability', 'reliable', '--qos-durability', 'transient_local'])
+    for robot in robots:
+        assert ('map', f'{robot}/odom') in dynamic, (dynamic, dynamic_out)
+        assert (f'{robot}/odom', f'{robot}/base_link') in dynamic, (dynamic, dynamic_out)
+        assert (f'{robot}/base_link', f'{robot}/laser') in static, (static, static_out)
     scan = ros2.run('ros2', 'topic', 'echo', '--once', '--no-arr', '/robot1/scan',
                     'sensor_msgs/msg/LaserScan', timeout=60).stdout
     assert 'frame_id: robot1/laser' in scan, scan
