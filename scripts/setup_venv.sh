@@ -34,9 +34,8 @@ if [ ! -x "$VENV/bin/python" ]; then
 fi
 mark_ignored
 echo "setup: installing pinned requirements into $VENV (ROS 2 Jazzy wheels, libraries, test tools)"
-# --no-compile: modules are byte-compiled when first imported, not all of them now (a third
-# of the install's time: a fresh clone's CI waits for it).
-"$VENV/bin/python" -m pip install --quiet --no-compile --disable-pip-version-check \
-  -r requirements-dev.txt
+# Byte-compiled at install (pip's default), not at first import: an environment with
+# PYTHONDONTWRITEBYTECODE (this CI's) would compile every module in every process.
+"$VENV/bin/python" -m pip install --quiet --disable-pip-version-check -r requirements-dev.txt
 echo "$want" > "$stamp"
 echo "setup: $VENV ready"
