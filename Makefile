@@ -1,6 +1,6 @@
 # region_tracking: the two commands of the README, plus benchmarks.
 #   make sim    run the simulated team (3 robots, 12 targets) and print the Observation
-#   make test   run the whole test suite (what CI runs): lint + mypy beside the rest, in
+#   make test   run the whole test suite (what CI runs): lint + mypy, then the rest in
 #               parallel (scripts/test.sh; TEST_WORKERS=4, TEST_ARGS=... for pytest)
 #   make test-fast  the tests that start no ROS processes (pytest -m "not ros"): a quick loop
 #   make bench  run every benchmark under benchmarks/, results in benchmarks/results/ (suite.json, suite.md)
