@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 VENV=${VENV:-.venv}
 PYTHON=${PYTHON:-python3}
-REQS=(requirements-dev.txt requirements.txt requirements-ros.txt)
+REQS=(requirements-uv.txt requirements-dev.txt requirements.txt requirements-ros.txt)
 
 if ! command -v "$PYTHON" >/dev/null 2>&1; then
   echo "setup: '$PYTHON' not found; install Python 3.11 or newer (or set PYTHON=...)" >&2
@@ -34,8 +34,17 @@ if [ ! -x "$VENV/bin/python" ]; then
 fi
 mark_ignored
 echo "setup: installing pinned requirements into $VENV (ROS 2 Jazzy wheels, libraries, test tools)"
-# Byte-compiled at install (pip's default), not at first import: an environment with
-# PYTHONDONTWRITEBYTECODE (this CI's) would compile every module in every process.
-"$VENV/bin/python" -m pip install --quiet --disable-pip-version-check -r requirements-dev.txt
+# With uv (pinned in requirements-uv.txt): parallel downloads and installs, ~16 s for what
+# pip does in ~75 s on 2 cores; pip when uv cannot be had. Byte-compiled at install either
+# way, not at first import: an environment with PYTHONDONTWRITEBYTECODE (this CI's) would
+# compile every module in every process.
+if "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check \
+     -r requirements-uv.txt 2> >(grep -v "^WARNING: Location '.*' is ignored" >&2); then
+  "$VENV/bin/uv" pip install --quiet --python "$VENV/bin/python" --compile-bytecode \
+    -r requirements-dev.txt
+else
+  echo "setup: uv could not be installed; installing with pip" >&2
+  "$VENV/bin/python" -m pip install --quiet --disable-pip-version-check -r requirements-dev.txt
+fi
 echo "$want" > "$stamp"
 echo "setup: $VENV ready"

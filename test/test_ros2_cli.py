@@ -143,8 +143,7 @@ def param_cli(ros2, *args: str) -> str:
     deadline = time.monotonic() + 120.0
     while True:
         try:
-            out = ros2.run('ros2', 'param', *args[:1], '--no-daemon', '--spin-time', SPIN_TIME,
-                           *args[1:], timeout=60).stdout.strip()
+            out = ros2.run(*param_command(*args), timeout=60).stdout.strip()
         except subprocess.TimeoutExpired as hung:
             raise AssertionError(f'`ros2 param {" ".join(args)}` hung for 60 s') from hung
         if out != 'Node not found' or time.monotonic() > deadline:
@@ -152,14 +151,32 @@ def param_cli(ros2, *args: str) -> str:
         time.sleep(1.0)
 
 
+def param_command(verb: str, node: str, *args: str) -> list:
+    """Return the argv of `ros2 param <verb> node ...` as param_cli runs it."""
+    return ['ros2', 'param', verb, '--no-daemon', '--spin-time', SPIN_TIME, node, *args]
+
+
+def param_round(ros2, calls: list) -> list:
+    """
+    Run `ros2 param` calls [(verb, node, *args)] side by side; return their outputs in order.
+
+    A call that hung fails the test; one that did not find its node yet is asked again alone
+    (param_cli).
+    """
+    outputs = []
+    for call, (_, out) in zip(calls, run_parallel(ros2, [param_command(*c) for c in calls],
+                                                  timeout=60)):
+        assert out != 'timed out', f'`ros2 param {" ".join(call)}` hung for 60 s'
+        out = out.strip()
+        if out == 'Node not found':
+            out = param_cli(ros2, *call)
+        outputs.append(out)
+    return outputs
+
+
 def param_get(ros2, node: str, name: str) -> str:
     """Return `ros2 param get` output."""
     return param_cli(ros2, 'get', node, name)
-
-
-def param_set(ros2, node: str, name: str, value: str) -> str:
-    """Return `ros2 param set` output."""
-    return param_cli(ros2, 'set', node, name, value)
 
 
 # -- ros2 run: every executable, its params file, -p overrides ------------------------------
@@ -219,14 +236,10 @@ def test_ros2_run_every_node_with_params_file_and_overrides(ros2, emulator):
         ros2.wait_nodes([f'{ns}/{name}' for ns, name, _, _ in runs.values()], timeout=120)
         gets = [(exe, ns, name, param, pattern) for exe, (ns, name, _, expect) in runs.items()
                 for param, pattern in expect.items()]
-        results = run_parallel(ros2, [['ros2', 'param', 'get', '--no-daemon', '--spin-time',
-                                       SPIN_TIME, f'{ns}/{name}', param]
-                                      for _, ns, name, param, _ in gets])
-        for (exe, ns, name, param, pattern), (_, out) in zip(gets, results):
-            assert out != 'timed out', f'`ros2 param get {ns}/{name} {param}` hung for 90 s'
-            if 'Node not found' in out:  # not discovered yet: alone, again
-                out = param_get(ros2, f'{ns}/{name}', param)
-            assert re.search(pattern, out.strip(), re.M), f'{exe} {param}: {out}'
+        results = param_round(ros2, [('get', f'{ns}/{name}', param)
+                                     for _, ns, name, param, _ in gets])
+        for (exe, ns, name, param, pattern), out in zip(gets, results):
+            assert re.search(pattern, out, re.M), f'{exe} {param}: {out}'
         # the driver's topics reach a default-QoS subscriber (REP 2003), and its TF
         driver_topics = [('/cli_rmp/odom', 'nav_msgs/msg/Odometry'),
                          ('/cli_rmp/rmp/imu', 'sensor_msgs/msg/Imu'),
@@ -243,18 +256,22 @@ def test_ros2_run_every_node_with_params_file_and_overrides(ros2, emulator):
         for exe, proc in procs.items():
             assert proc.alive(), f'{exe} exited:\n{proc.output[-4000:]}'
         planner = f'{runs["planner"][0]}/planner'
-        # ranges visible, refused for the range (not the type), whole numbers for floats
-        described = param_cli(ros2, 'describe', planner, 'grid_resolution')
+        # ranges visible, refused for the range (not the type), whole numbers for floats; the
+        # calls of a round touch different parameters, so they run side by side
+        described, refused, rate_set, strategy_set = param_round(ros2, [
+            ('describe', planner, 'grid_resolution'), ('set', planner, 'grid_resolution', '-1'),
+            ('set', planner, 'update_rate', '3'), ('set', planner, 'strategy', 'region_plus')])
         assert re.search(r'Min value', described) and re.search(r'Max value', described), \
             described
-        refused = param_set(ros2, planner, 'grid_resolution', '-1')
         # refused by rclpy itself for the descriptor's range, in its words (not the type)
         assert 'Setting parameter failed' in refused and 'out of range' in refused, refused
         assert 'type' not in refused.lower(), refused
-        assert 'successful' in param_set(ros2, planner, 'update_rate', '3')
-        assert re.search(r'value is: 3(\.0)?$', param_get(ros2, planner, 'update_rate'))
-        assert 'successful' in param_set(ros2, planner, 'strategy', 'region_plus')
-        assert 'value is: region_plus' in param_get(ros2, planner, 'strategy')
+        assert 'successful' in rate_set, rate_set
+        assert 'successful' in strategy_set, strategy_set
+        rate, strategy = param_round(ros2, [('get', planner, 'update_rate'),
+                                            ('get', planner, 'strategy')])
+        assert re.search(r'value is: 3(\.0)?$', rate), rate
+        assert 'value is: region_plus' in strategy, strategy
     finally:
         codes = {exe: ros2.interrupt(proc) for exe, proc in procs.items()}
         team_domain.close()
@@ -351,8 +368,10 @@ def test_ros2_launch_robot_from_readme(ros2):
         nodes = [f'/robot1/{n}' for n in ('rmp_driver', 'localizer', 'tracker_adapter',
                                           'planner', 'navigator')]
         ros2.wait_nodes(nodes, timeout=120)
-        assert 'value is: global_max' in param_get(ros2, '/robot1/planner', 'strategy')
-        assert 'value is: can' in param_get(ros2, '/robot1/rmp_driver', 'interface')
+        strategy, interface = param_round(ros2, [('get', '/robot1/planner', 'strategy'),
+                                                 ('get', '/robot1/rmp_driver', 'interface')])
+        assert 'value is: global_max' in strategy, strategy
+        assert 'value is: can' in interface, interface
     finally:
         code = ros2.interrupt(proc)
     assert_clean_exit(proc, code, 'ros2 launch robot.launch.py')
@@ -563,8 +582,10 @@ def test_teammate_joins_the_launched_team(team):
     team.joined.wait_for(r'\[robot3\.planner\]: goal \(', timeout=150)
     team.proc.wait_for(r'\[robot1\.planner\]: discovered teammate /robot3', timeout=60)
     team.joined.wait_for(r'\[robot3\.planner\]: discovered teammate /robot1', timeout=60)
-    assert 'value is: cog_following' in param_get(ros2, '/robot3/planner', 'strategy')
-    assert 'value is: global_max' in param_get(ros2, '/robot1/planner', 'strategy')
+    joined, first = param_round(ros2, [('get', '/robot3/planner', 'strategy'),
+                                       ('get', '/robot1/planner', 'strategy')])
+    assert 'value is: cog_following' in joined, joined
+    assert 'value is: global_max' in first, first
     for out in (team.proc.output, team.joined.output):
         itself = re.search(r'\[(robot\d)\.planner\]: discovered teammate /\1\b', out)
         assert not itself, itself.group(0)
