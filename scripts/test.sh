@@ -10,6 +10,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY=.venv/bin/python
+# every process of the tests (the ros2 CLI's too) with single-threaded OpenBLAS, as the
+# package's own processes run (region_tracking/__init__.py says why)
+export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}
 WORKERS=${TEST_WORKERS:-4}
 SHARED=$(cd .. && pwd)/shared
 logs=$(mktemp -d)
@@ -25,6 +28,9 @@ if [ -d "$SHARED" ]; then
   ) &
   kits_pid=$!
 fi
+# the package byte-compiled once: with PYTHONDONTWRITEBYTECODE (as in CI) every process of the
+# tests would compile the modules it imports again (~0.2 s CPU per robot process)
+"$PY" -m compileall -q -j 0 region_tracking
 echo "test.sh: lint and mypy"
 "$PY" -m pytest -q -m linter -p no:cacheprovider -n 3 ${TEST_ARGS:-}
 echo "test.sh: the tests, $WORKERS at a time"

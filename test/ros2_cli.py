@@ -75,7 +75,12 @@ def colcon_build(workspace: str) -> str:
                              'console_direct-'], cwd=workspace, env=env, capture_output=True,
                             text=True, timeout=600)
     assert result.returncode == 0, result.stdout[-3000:] + result.stderr[-3000:]
-    return os.path.join(workspace, 'install')
+    install = os.path.join(workspace, 'install')
+    # byte-compiled as an install without PYTHONDONTWRITEBYTECODE is (setuptools skips it when
+    # that is set, as in CI): else every process of the tests compiles the package again
+    subprocess.run([os.path.join(VENV, 'bin', 'python'), '-m', 'compileall', '-q', '-j', '0',
+                    install], check=True, capture_output=True, timeout=300)
+    return install
 
 
 def ros2_base_env() -> tuple[dict, str]:
