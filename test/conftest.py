@@ -96,7 +96,8 @@ def pytest_runtest_makereport(item, call):
 
 
 #: RT_TEST_CPU=<file>: each test's CPU seconds (this process and the children it waited for,
-#: setup to teardown) appended to <file> as JSON lines: where the suite's time goes.
+#: setup to teardown) appended to <file> as JSON lines with the end time and the worker: where
+#: the suite's time goes.
 CPU_LOG = os.environ.get('RT_TEST_CPU', '')
 
 
@@ -115,7 +116,8 @@ def pytest_runtest_protocol(item, nextitem):
     cpu, wall = _cpu_seconds(), time.monotonic()
     yield
     line = json.dumps({'test': item.nodeid, 'cpu_s': round(_cpu_seconds() - cpu, 2),
-                       'wall_s': round(time.monotonic() - wall, 2)})
+                       'wall_s': round(time.monotonic() - wall, 2), 'end': round(time.time(), 1),
+                       'worker': os.environ.get('PYTEST_XDIST_WORKER', '')})
     with open(CPU_LOG, 'a') as log:
         log.write(line + '\n')
 
