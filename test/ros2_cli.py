@@ -149,15 +149,20 @@ class Ros2:
         return proc
 
     @staticmethod
-    def interrupt(proc: RosProcess, timeout: float = 40.0) -> int:
-        """Ctrl-C: SIGINT to the process group, then wait; escalate if it does not end."""
+    def interrupt(proc: RosProcess, timeout: float = 40.0, signalled: bool = False) -> int:
+        """
+        Ctrl-C: SIGINT to the process group, then wait; escalate if it does not end.
+
+        signalled: the SIGINT was sent already (interrupt_all); only wait and escalate.
+        """
         pgid = proc.popen.pid
         for sig, wait in ((signal.SIGINT, timeout), (signal.SIGTERM, 10.0),
                           (signal.SIGKILL, 10.0)):
             if proc.popen.poll() is not None:
                 break
             try:
-                os.killpg(pgid, sig)
+                if not (signalled and sig == signal.SIGINT):
+                    os.killpg(pgid, sig)
             except ProcessLookupError:
                 break
             try:
@@ -172,6 +177,16 @@ class Ros2:
         proc.popen.wait(timeout=10)
         proc._reader.join(timeout=2.0)
         return proc.popen.returncode
+
+    def interrupt_all(self, procs: dict) -> dict:
+        """Ctrl-C to several process groups at once, as in one terminal; return their codes."""
+        for proc in procs.values():
+            if proc.popen.poll() is None:
+                try:
+                    os.killpg(proc.popen.pid, signal.SIGINT)
+                except ProcessLookupError:
+                    pass
+        return {key: self.interrupt(proc, signalled=True) for key, proc in procs.items()}
 
     def _node_list(self, *options: str) -> list[str]:
         result = self.run('ros2', 'node', 'list', *options, timeout=60)

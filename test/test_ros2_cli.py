@@ -273,7 +273,7 @@ def test_ros2_run_every_node_with_params_file_and_overrides(ros2, emulator):
         assert re.search(r'value is: 3(\.0)?$', rate), rate
         assert 'value is: region_plus' in strategy, strategy
     finally:
-        codes = {exe: ros2.interrupt(proc) for exe, proc in procs.items()}
+        codes = ros2.interrupt_all(procs)
         team_domain.close()
     for exe, proc in procs.items():
         assert_clean_exit(proc, codes[exe], f'ros2 run region_tracking {exe}')
@@ -422,10 +422,15 @@ class Team:
         self.joined_code = None
 
     def stop(self) -> None:
+        """Ctrl-C to the team's launch and the joined robot's at once."""
+        running = {}
         if self.joined is not None and self.joined_code is None:
-            self.joined_code = self.ros2.interrupt(self.joined)
+            running['joined'] = self.joined
         if self.code is None:
-            self.code = self.ros2.interrupt(self.proc)
+            running['team'] = self.proc
+        codes = self.ros2.interrupt_all(running)
+        self.joined_code = codes.get('joined', self.joined_code)
+        self.code = codes.get('team', self.code)
 
 
 def team_test(test):

@@ -148,29 +148,27 @@ def test_spawn_remove_clock_and_bad_input(ros_env):
     seconds = [s['sec'] + 1e-9 * s['nanosec'] for s in stamps]
     assert all(b > a for a, b in zip(seconds, seconds[1:]))
 
-    def send(topic, text):
-        # three tries 2 s apart (a first message can go before discovery; 1 s log throttle)
+    def send(topic, text, answer):
+        """Publish text until the world logs its answer: three tries 2 s apart at most."""
+        # a first message can go before discovery; the world's log lines are throttled 1 s
         pub = ros_env.start_module(TOOL, 'pub', topic, 'std_msgs/msg/String',
                                    json.dumps({'data': text}), '--times', '3', '--rate', '0.5')
-        assert pub.wait_exit(timeout=90) == 0, pub.output
+        try:
+            sim.wait_for(answer, timeout=60)
+        finally:
+            pub.stop()
 
     for text in ('!!bad name', 'robot9 1 2', 'robot9 60 5 0'):
-        send('/sim/spawn', text)
-        sim.wait_for(r"sim/spawn '%s' refused" % text, timeout=60)
-    send('/sim/spawn', 'robot9 5 5 0')
-    sim.wait_for(r'spawned robot robot9 at \(5\.00, 5\.00', timeout=60)
+        send('/sim/spawn', text, r"sim/spawn '%s' refused" % text)
+    send('/sim/spawn', 'robot9 5 5 0', r'spawned robot robot9 at \(5\.00, 5\.00')
     odom = ros_env.start_module(TOOL, 'echo', '/robot9/odom', 'nav_msgs/msg/Odometry',
                                 '--count', '1')
     assert odom.wait_exit(timeout=90) == 0, odom.output
     assert json.loads(odom.lines[-1])['header']['frame_id'] == 'odom'
-    send('/sim/remove', 'robot9')
-    sim.wait_for(r'removed robot robot9', timeout=60)
-    send('/sim/spawn_target', '10 10')
-    sim.wait_for(r'spawned target 12', timeout=60)
-    send('/sim/remove_target', '12')
-    sim.wait_for(r'removed target 12', timeout=60)
-    send('/sim/remove_target', 'x')
-    sim.wait_for(r'no target', timeout=60)
+    send('/sim/remove', 'robot9', r'removed robot robot9')
+    send('/sim/spawn_target', '10 10', r'spawned target 12')
+    send('/sim/remove_target', '12', r'removed target 12')
+    send('/sim/remove_target', 'x', r'no target')
     obs = ros_env.start_module(TOOL, 'echo', '/sim/observation', 'std_msgs/msg/Float64',
                                '--count', '1', '--reliable')
     assert obs.wait_exit(timeout=90) == 0, obs.output

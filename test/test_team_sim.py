@@ -13,7 +13,7 @@
 # limitations under the License.
 
 """
-The simulated team end to end: `sim_team` with 3 robots and 12 targets for 60 s of sim time.
+The simulated team end to end: `sim_team` with 3 robots and 12 targets for 40 s of sim time.
 
 Everything runs over real DDS in separate processes (sim world, three `robot` processes,
 recorder). Global Max (on Fast DDS and on Cyclone DDS) and COG Following run on the same seed
@@ -34,7 +34,10 @@ from region_tracking.tools.report import load_run
 pytestmark = pytest.mark.ros
 
 SEED = 3
-DURATION = 60.0
+#: Sim seconds: on seed 3 at 40 s every check holds with room (each robot moved 17-31 m and
+#: published 110-140 goals; the tracking goals' median distance to a target 0.33-0.46 of the
+#: random points'; 2026-12-25), as at 60 s (0.34-0.40).
+DURATION = 40.0
 RTF = 2.0
 
 
